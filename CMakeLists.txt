@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(skillseq VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(SKILLSEQ_BUILD_TESTS "Build the Boost.Test suites" ON)
+option(SKILLSEQ_BUILD_BENCH "Build the skillseq command-line program" ON)
+option(SKILLSEQ_WERROR "Treat warnings as errors" OFF)
+option(SKILLSEQ_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(SKILLSEQ_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SKILLSEQ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Third-party libraries, all from Debian 12 packages (see Makefile `deps`).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+find_package(ccd REQUIRED)
+find_package(fcl 0.7 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+# OMPL 1.5 ships variables only, and its OMPL_LIBRARIES names Boost dev symlinks Debian lacks.
+find_package(ompl 1.5 REQUIRED)
+find_library(SKILLSEQ_OMPL_LIB NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
+add_library(skillseq_ompl INTERFACE)
+target_include_directories(skillseq_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(skillseq_ompl INTERFACE ${SKILLSEQ_OMPL_LIB} Eigen3::Eigen)
+add_library(ompl::ompl ALIAS skillseq_ompl)
+
+# Where the binaries find data/ by default (overridable with --data or SKILLSEQ_DATA).
+set(SKILLSEQ_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
+
+add_subdirectory(world)
+add_subdirectory(planning)
+if(SKILLSEQ_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(SKILLSEQ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

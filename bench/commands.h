@@ -1,0 +1,12 @@
+// Subcommands of the skillseq program, one registration function per file.
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace skillseq::bench {
+
+void addWorldCommands(CLI::App& app);  // scene, sim
+
+}  // namespace skillseq::bench

@@ -1,0 +1,18 @@
+# skillseq::core: the header-only foundation every folder uses (Rng, errors).
+add_library(skillseq_core INTERFACE)
+add_library(skillseq::core ALIAS skillseq_core)
+target_include_directories(skillseq_core INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(skillseq_core INTERFACE SKILLSEQ_DATA_DIR="${SKILLSEQ_DATA_DIR}")
+
+add_library(skillseq_world
+  config_reader.cpp
+  robot_model.cpp
+  scene_config.cpp
+  scene.cpp
+  stages.cpp
+  world.cpp
+)
+add_library(skillseq::world ALIAS skillseq_world)
+target_link_libraries(skillseq_world
+  PUBLIC skillseq::core Eigen3::Eigen
+  PRIVATE PkgConfig::ODE urdfdom::urdfdom_model yaml-cpp)

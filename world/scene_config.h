@@ -1,0 +1,140 @@
+// The drawer scene: geometry, contact and physics settings, randomization
+// ranges and stage thresholds. Field names are the keys of data/scenes/*.yaml.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace skillseq {
+class ConfigMap;
+}
+
+namespace skillseq::world {
+
+/// World frame = Baxter base (torso) frame: +x ahead, +y left, z up; the floor
+/// is at z = -0.93. All lengths [m], masses [kg], times [s].
+struct TableConfig {
+  double top_z{-0.155};                ///< Table surface height; in [-0.5, 0.2].
+  double thickness{0.04};              ///< > 0.
+  std::array<double, 2> x{0.35, 1.10};  ///< Extent along x (near, far edge).
+  std::array<double, 2> y{-0.80, 0.10};  ///< Extent along y.
+};
+
+/// Cabinet: a static box case with an opening toward -x (the robot). Its
+/// centre (x, y) is sampled per episode; its bottom stands on the table.
+struct CabinetConfig {
+  double width{0.295};     ///< Outer size along y.
+  double depth{0.25};      ///< Outer size along x.
+  double height{0.21};     ///< Outer size along z.
+  double side_wall{0.02};  ///< Side and back wall thickness.
+  double top{0.02};        ///< Top plate thickness.
+  double bottom{0.035};    ///< Bottom plate thickness.
+};
+
+/// Drawer: a box open at the top sliding along -x out of the cabinet.
+struct DrawerConfig {
+  double width{0.25};       ///< Outer size along y.
+  double depth{0.225};      ///< Outer size along x.
+  double height{0.15};      ///< Outer size along z (bottom underside to wall tops).
+  double wall{0.02};        ///< Wall thickness.
+  double bottom{0.02};      ///< Bottom thickness.
+  double centre_z{0.1125};  ///< Drawer centre above the table top.
+  double back_gap{0.005};    ///< Closed drawer's back is this far in front of the case back wall.
+  double travel{0.20};      ///< Slider range [0, travel].
+  double mass{0.5};
+  double damping{2.0};      ///< Slider viscous damping [N s/m].
+  double friction{0.5};     ///< Slider Coulomb friction [N]; > 0 keeps Dantzig well posed.
+};
+
+/// U-handle on the drawer front, bar along y, at the drawer centre height.
+struct HandleConfig {
+  double radius{0.01125};  ///< Bar and standoff radius.
+  double length{0.125};    ///< Bar length between the standoff axes.
+  double offset{0.075};    ///< Bar axis distance in front of the drawer face.
+  double mass{0.06};
+};
+
+struct BlockConfig {
+  double size{0.04};  ///< Cube edge.
+  double mass{0.1};
+};
+
+/// Contact model: spring-damper soft contacts, Coulomb friction (Approx1).
+struct ContactConfig {
+  double stiffness{2e4};     ///< Per contact point [N/m].
+  double damping{50.0};      ///< Per contact point [N s/m].
+  double mu_gripper{1.0};    ///< Finger against block or handle.
+  double mu_default{0.5};    ///< Every other pair.
+  int max_contacts{4};       ///< Contact points per geom pair; in [1, 16].
+};
+
+struct PhysicsConfig {
+  double dt{0.002};                 ///< Step [s]; in [1e-4, 0.01].
+  std::string stepper{"dantzig"};   ///< "dantzig" (dWorldStep) or "quickstep".
+  int quickstep_iterations{50};
+  double erp{0.2};
+  double cfm{1e-5};
+  double gravity{-9.81};            ///< Along z [m/s^2].
+  /// The arm links ignore gravity, as Baxter's springs and controller cancel
+  /// it; fingers, block and drawer stay under gravity.
+  bool arm_gravity_compensation{true};
+  double max_speed{20.0};           ///< Above this any body counts as diverged [m/s].
+};
+
+/// Joint servos: velocity motors toward targets, force-limited by the URDF.
+struct ControlConfig {
+  double arm_gain{20.0};            ///< v = v_ref + gain (q_ref - q) [1/s].
+  double finger_gain{20.0};         ///< Master finger P gain [1/s].
+  double finger_max_speed{0.1};     ///< [m/s].
+  double finger_force{20.0};        ///< Master force limit [N].
+  double mimic_gain{50.0};          ///< Slave tracks the master [1/s].
+  double mimic_max_speed{0.5};      ///< [m/s].
+  double mimic_force{40.0};         ///< [N]; must exceed finger_force plus inertial loads.
+  double finger_inset{0.0005};      ///< Targets stay this far inside the slider stops.
+  /// Arm posture at reset (s0 s1 e0 e1 w0 w1 w2) [rad].
+  std::array<double, 7> home{0.177, -1.441, 0.024, 1.849, -0.003, 1.162, 0.203};
+};
+
+/// Per-episode sampling ranges (uniform, from the episode seed).
+struct RandomizationConfig {
+  std::array<double, 2> cabinet_front_x{0.74, 0.80};  ///< Case front face x.
+  std::array<double, 2> cabinet_y{-0.56, -0.48};      ///< Case centre y.
+  std::array<double, 2> block_x{0.47, 0.65};          ///< Block centre.
+  std::array<double, 2> block_y{-0.22, -0.02};
+  std::array<double, 2> block_yaw{-0.7853981634, 0.7853981634};  ///< [rad]
+};
+
+/// Thresholds of the stage predicates.
+struct StageConfig {
+  double drawer_open{0.15};      ///< Opening that counts as open [m].
+  double drawer_closed{0.01};    ///< Opening that counts as closed [m].
+  double lift_height{0.05};      ///< Block bottom above the table top when grasped.
+  double inside_margin{0.002};   ///< Block must be this far inside the drawer's inner walls.
+  double off_table_drop{0.05};   ///< Block below the table top by this much: off the table.
+};
+
+struct SceneConfig {
+  std::string robot;  ///< URDF path (relative paths are relative to the scene file).
+  TableConfig table;
+  CabinetConfig cabinet;
+  DrawerConfig drawer;
+  HandleConfig handle;
+  BlockConfig block;
+  ContactConfig contact;
+  PhysicsConfig physics;
+  ControlConfig control;
+  RandomizationConfig randomization;
+  StageConfig stages;
+
+  /// Reads and validates a scene file. @throws ConfigError with file:line.
+  static SceneConfig load(const std::string& path);
+  /// Reads the keys of `map` (the top level of a scene file) over the defaults.
+  static SceneConfig read(ConfigMap& map);
+};
+
+/// The default scene file: $SKILLSEQ_DATA (or the source tree's data/) + scenes/drawer.yaml.
+std::string defaultScenePath();
+/// The data directory: $SKILLSEQ_DATA if set, else the source tree's data/.
+std::string dataDir();
+
+}  // namespace skillseq::world

@@ -1,0 +1,713 @@
+#include "world/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <map>
+
+#include <ode/ode.h>
+
+#include "world/error.h"
+#include "world/fnv_hash.h"
+
+namespace skillseq::world {
+namespace {
+
+constexpr double kFloorZ = -0.93;  // base frame is 0.93 m above the floor (see the URDF)
+constexpr double kPi = 3.14159265358979323846;
+
+// ODE's handlers are process-wide; messages (such as Dantzig's "LCP internal
+// error") are counted and turn the episode into a diverged one.
+int g_ode_messages = 0;
+
+void odeMessage(int, const char*, va_list) { ++g_ode_messages; }
+
+[[noreturn]] void odeFatal(int num, const char* msg, va_list ap) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, msg, ap);
+  throw Error("ODE error " + std::to_string(num) + ": " + text);
+}
+
+void initOde() {
+  struct Init {
+    Init() {
+      dInitODE2(0);
+      dAllocateODEDataForThread(dAllocateMaskAll);
+      dSetMessageHandler(&odeMessage);
+      dSetErrorHandler(&odeFatal);
+      dSetDebugHandler(&odeFatal);
+    }
+    ~Init() { dCloseODE(); }
+  };
+  static Init init;
+}
+
+void setPose(dBodyID body, const Eigen::Isometry3d& X) {
+  dBodySetPosition(body, X.translation().x(), X.translation().y(), X.translation().z());
+  dMatrix3 R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R[4 * r + c] = X.linear()(r, c);
+  R[3] = R[7] = R[11] = 0.0;
+  dBodySetRotation(body, R);
+}
+
+Eigen::Isometry3d bodyPose(dBodyID body) {
+  const dReal* p = dBodyGetPosition(body);
+  const dReal* R = dBodyGetRotation(body);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) X.linear()(r, c) = R[4 * r + c];
+  X.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  return X;
+}
+
+void toOde(const Eigen::Matrix3d& M, dMatrix3 R) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R[4 * r + c] = M(r, c);
+  R[3] = R[7] = R[11] = 0.0;
+}
+
+Eigen::Isometry3d translation(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+Shape box(double sx, double sy, double sz, const Eigen::Isometry3d& X) {
+  return Shape{Shape::Type::kBox, Eigen::Vector3d(sx, sy, sz), X};
+}
+
+// Rotation that maps local z onto the given world axis.
+Eigen::Matrix3d zTo(const Eigen::Vector3d& axis) {
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+}
+
+double clampAbs(double v, double limit) { return std::clamp(v, -limit, limit); }
+
+}  // namespace
+
+struct World::Impl {
+  SceneConfig config;
+  std::shared_ptr<const RobotModel> robot;
+  std::vector<Part> parts;
+  PartIds ids;
+  int first_env_part{0};
+
+  // ODE handles for the current episode.
+  dWorldID world{nullptr};
+  dSpaceID space{nullptr};
+  dJointGroupID contact_group{nullptr};
+
+  struct Body {
+    dBodyID id{nullptr};
+    int ref_link{-1};                                // link whose frame the body follows
+    Eigen::Vector3d com{Eigen::Vector3d::Zero()};    // COM in the ref link frame
+  };
+  std::vector<Body> bodies;
+  std::vector<int> link_body;                  // body index per link, -1 = static
+  std::vector<Eigen::Isometry3d> X_RL;         // link frame in its body's ref link frame
+  std::array<dJointID, 7> hinges{};
+  std::array<dJointID, 2> fingers{};           // left, right; both positive when opening
+  dJointID drawer_slider{nullptr};
+  dBodyID drawer{nullptr};
+  dBodyID block{nullptr};
+  std::vector<std::pair<dGeomID, int>> geoms;  // geom and its part (creation order)
+  std::vector<dContact> contact_buffer;
+
+  double soft_erp{0.2}, soft_cfm{1e-5};
+  Vector7d q_ref{Vector7d::Zero()}, qd_ref{Vector7d::Zero()};
+  double finger_ref{0.0};
+  double finger_travel{0.0};
+
+  SceneLayout layout;
+  std::uint64_t seed{0};
+  std::uint64_t step_count{0};
+  bool diverged{false};
+  int messages{0};
+  std::vector<std::pair<int, int>> touching;         // last step, sorted
+  std::map<std::pair<int, int>, ContactRecord> log;  // since clearContactLog
+
+  void destroy() {
+    if (contact_group) dJointGroupDestroy(contact_group);
+    if (space) dSpaceDestroy(space);  // destroys its geoms (cleanup mode on)
+    if (world) dWorldDestroy(world);
+    contact_group = nullptr;
+    space = nullptr;
+    world = nullptr;
+    bodies.clear();
+    geoms.clear();
+  }
+
+  void definePart(PartKind kind, int link, std::string name) {
+    parts.push_back(Part{kind, link, std::move(name)});
+  }
+
+  void defineParts() {
+    for (const Link& link : robot->links())
+      definePart(PartKind::kRobotLink, static_cast<int>(&link - robot->links().data()), link.name);
+    first_env_part = static_cast<int>(parts.size());
+    ids.table = static_cast<int>(parts.size());
+    definePart(PartKind::kTable, -1, "table");
+    ids.floor = static_cast<int>(parts.size());
+    definePart(PartKind::kFloor, -1, "floor");
+    ids.cabinet = static_cast<int>(parts.size());
+    definePart(PartKind::kCabinet, -1, "cabinet");
+    ids.drawer = static_cast<int>(parts.size());
+    definePart(PartKind::kDrawer, -1, "drawer");
+    ids.handle = static_cast<int>(parts.size());
+    definePart(PartKind::kHandle, -1, "handle");
+    ids.block = static_cast<int>(parts.size());
+    definePart(PartKind::kBlock, -1, "block");
+    ids.finger_left = robot->arm().finger_left;
+    ids.finger_right = robot->arm().finger_right;
+  }
+
+  dGeomID makeGeom(const Shape& shape) {
+    switch (shape.type) {
+      case Shape::Type::kBox:
+        return dCreateBox(space, shape.size.x(), shape.size.y(), shape.size.z());
+      case Shape::Type::kCylinder:
+        return dCreateCylinder(space, shape.size.x(), shape.size.y());
+      case Shape::Type::kCapsule:
+        return dCreateCapsule(space, shape.size.x(), shape.size.y());
+      case Shape::Type::kSphere:
+        return dCreateSphere(space, shape.size.x());
+    }
+    SKILLSEQ_DEMAND(false);
+  }
+
+  // Adds a geom at X_BS relative to the body frame (or world frame if static).
+  void addGeom(const Shape& shape, dBodyID body, const Eigen::Isometry3d& X, int part) {
+    dGeomID g = makeGeom(shape);
+    dMatrix3 R;
+    toOde(X.linear(), R);
+    if (body) {
+      dGeomSetBody(g, body);
+      dGeomSetOffsetPosition(g, X.translation().x(), X.translation().y(), X.translation().z());
+      dGeomSetOffsetRotation(g, R);
+    } else {
+      dGeomSetPosition(g, X.translation().x(), X.translation().y(), X.translation().z());
+      dGeomSetRotation(g, R);
+    }
+    dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::intptr_t>(geoms.size())));
+    geoms.emplace_back(g, part);
+  }
+
+  void buildRobot(const Vector7d& q0, double finger0) {
+    const auto& links = robot->links();
+    const ArmChain& arm = robot->arm();
+    link_body.assign(links.size(), -1);
+    X_RL.assign(links.size(), Eigen::Isometry3d::Identity());
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      const Link& link = links[i];
+      if (link.parent >= 0 && link.joint_type == JointType::kFixed) {
+        link_body[i] = link_body[static_cast<std::size_t>(link.parent)];
+        X_RL[i] = X_RL[static_cast<std::size_t>(link.parent)] * link.X_PJ;
+      } else if (link.parent >= 0) {
+        link_body[i] = static_cast<int>(bodies.size());
+        bodies.push_back(Body{nullptr, static_cast<int>(i), Eigen::Vector3d::Zero()});
+      }
+    }
+    // Merge the inertials of each body's links about their common COM.
+    const Vector7d zero = Vector7d::Zero();
+    const std::vector<Eigen::Isometry3d> X_W0 = robot->linkPoses(zero, 0.0);
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      double mass = 0.0;
+      Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+      for (std::size_t i = 0; i < links.size(); ++i) {
+        if (link_body[i] != static_cast<int>(b) || !links[i].inertial) continue;
+        mass += links[i].inertial->mass;
+        moment += links[i].inertial->mass * (X_RL[i] * links[i].inertial->com);
+      }
+      if (mass <= 0.0)
+        throw Error("robot link '" + links[static_cast<std::size_t>(bodies[b].ref_link)].name +
+                    "' moves but carries no mass");
+      const Eigen::Vector3d com = moment / mass;
+      Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+      for (std::size_t i = 0; i < links.size(); ++i) {
+        if (link_body[i] != static_cast<int>(b) || !links[i].inertial) continue;
+        const Inertial& in = *links[i].inertial;
+        const Eigen::Matrix3d R = X_RL[i].linear();
+        const Eigen::Vector3d d = X_RL[i] * in.com - com;
+        inertia += R * in.inertia * R.transpose() +
+                   in.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+      }
+      Body& body = bodies[b];
+      body.com = com;
+      body.id = dBodyCreate(world);
+      dMass m;
+      dMassSetParameters(&m, mass, 0, 0, 0, inertia(0, 0), inertia(1, 1), inertia(2, 2),
+                         inertia(0, 1), inertia(0, 2), inertia(1, 2));
+      dBodySetMass(body.id, &m);
+      const bool finger = body.ref_link == arm.finger_left || body.ref_link == arm.finger_right;
+      if (config.physics.arm_gravity_compensation && !finger) dBodySetGravityMode(body.id, 0);
+      setPose(body.id, X_W0[static_cast<std::size_t>(body.ref_link)] * translation(com.x(), com.y(), com.z()));
+    }
+    // Geoms of every link, on its body (or static for the fixed base).
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      const int b = link_body[i];
+      for (const Shape& shape : links[i].collisions) {
+        if (b < 0) {
+          addGeom(shape, nullptr, X_W0[i] * shape.X_LS, static_cast<int>(i));
+        } else {
+          const Eigen::Vector3d& c = bodies[static_cast<std::size_t>(b)].com;
+          addGeom(shape, bodies[static_cast<std::size_t>(b)].id,
+                  translation(-c.x(), -c.y(), -c.z()) * X_RL[i] * shape.X_LS, static_cast<int>(i));
+        }
+      }
+    }
+    // Joints, created at q = 0 so that ODE's joint positions equal the URDF's.
+    auto bodyOf = [&](int link) -> dBodyID {
+      const int b = link_body[static_cast<std::size_t>(link)];
+      return b < 0 ? nullptr : bodies[static_cast<std::size_t>(b)].id;
+    };
+    for (std::size_t j = 0; j < 7; ++j) {
+      const int li = arm.joints[j];
+      const Link& link = links[static_cast<std::size_t>(li)];
+      const Eigen::Isometry3d& X = X_W0[static_cast<std::size_t>(li)];
+      const Eigen::Vector3d axis = X.linear() * link.axis;
+      dJointID h = dJointCreateHinge(world, nullptr);
+      dJointAttach(h, bodyOf(li), bodyOf(link.parent));
+      dJointSetHingeAnchor(h, X.translation().x(), X.translation().y(), X.translation().z());
+      dJointSetHingeAxis(h, axis.x(), axis.y(), axis.z());
+      dJointSetHingeParam(h, dParamLoStop, link.lower);
+      dJointSetHingeParam(h, dParamHiStop, link.upper);
+      hinges[j] = h;
+    }
+    const std::array<int, 2> finger_links{arm.finger_left, arm.finger_right};
+    finger_travel = links[static_cast<std::size_t>(arm.finger_left)].upper -
+                    links[static_cast<std::size_t>(arm.finger_left)].lower;
+    for (std::size_t f = 0; f < 2; ++f) {
+      const int li = finger_links[f];
+      const Link& link = links[static_cast<std::size_t>(li)];
+      // Both sliders measure opening as positive: the right finger's URDF
+      // range is mirrored (-travel .. 0), so its ODE axis is flipped.
+      const double sign = f == 0 ? 1.0 : -1.0;
+      const Eigen::Vector3d axis = sign * (X_W0[static_cast<std::size_t>(li)].linear() * link.axis);
+      dJointID s = dJointCreateSlider(world, nullptr);
+      dJointAttach(s, bodyOf(li), bodyOf(link.parent));
+      dJointSetSliderAxis(s, axis.x(), axis.y(), axis.z());
+      dJointSetSliderParam(s, dParamLoStop, 0.0);
+      dJointSetSliderParam(s, dParamHiStop, finger_travel);
+      fingers[f] = s;
+    }
+    // Move to the initial posture; joints keep their zero references.
+    const std::vector<Eigen::Isometry3d> X_Wq = robot->linkPoses(q0, finger0);
+    for (const Body& body : bodies)
+      setPose(body.id, X_Wq[static_cast<std::size_t>(body.ref_link)] *
+                           translation(body.com.x(), body.com.y(), body.com.z()));
+  }
+
+  void buildEnvironment() {
+    const SceneConfig& c = config;
+    const double t = c.table.top_z;
+    // Table slab and floor.
+    const TableConfig& tb = c.table;
+    addGeom(box(tb.x[1] - tb.x[0], tb.y[1] - tb.y[0], tb.thickness,
+                translation(0, 0, 0)),
+            nullptr,
+            translation((tb.x[0] + tb.x[1]) / 2, (tb.y[0] + tb.y[1]) / 2, t - tb.thickness / 2),
+            ids.table);
+    dGeomID floor = dCreatePlane(space, 0, 0, 1, kFloorZ);
+    dGeomSetData(floor, reinterpret_cast<void*>(static_cast<std::intptr_t>(geoms.size())));
+    geoms.emplace_back(floor, ids.floor);
+
+    for (const Shape& s : cabinetShapes()) addGeom(s, nullptr, s.X_LS, ids.cabinet);
+
+    // Drawer: a dynamic body on a slider toward -x.
+    const DrawerConfig& d = c.drawer;
+    const Eigen::Isometry3d X_WD0 = drawerPose(0.0);
+    drawer = dBodyCreate(world);
+    double mass_total = d.mass + c.handle.mass;
+    std::vector<std::pair<Shape, int>> drawer_shapes = drawerShapes();
+    // Box inertia of the drawer's outer box, with the handle mass at its bar.
+    const double hx = -d.depth / 2 - c.handle.offset;
+    const double com_x = c.handle.mass * hx / mass_total;
+    dMass m;
+    dMassSetBoxTotal(&m, d.mass, d.depth, d.width, d.height);
+    dMass mh;
+    dMassSetSphereTotal(&mh, c.handle.mass, c.handle.radius * 2);
+    dMassTranslate(&mh, hx, 0, 0);
+    dMassAdd(&m, &mh);
+    dMassTranslate(&m, -m.c[0], -m.c[1], -m.c[2]);
+    dBodySetMass(drawer, &m);
+    setPose(drawer, X_WD0 * translation(com_x, 0, 0));
+    for (const auto& [shape, part] : drawer_shapes)
+      addGeom(shape, drawer, translation(-com_x, 0, 0) * shape.X_LS, part);
+    drawer_slider = dJointCreateSlider(world, nullptr);
+    dJointAttach(drawer_slider, drawer, nullptr);
+    dJointSetSliderAxis(drawer_slider, -1, 0, 0);
+    dJointSetSliderParam(drawer_slider, dParamLoStop, 0.0);
+    dJointSetSliderParam(drawer_slider, dParamHiStop, d.travel);
+    if (layout.drawer_opening != 0.0)
+      setPose(drawer, drawerPose(layout.drawer_opening) * translation(com_x, 0, 0));
+
+    // Block: a free cube resting on the table.
+    block = dBodyCreate(world);
+    dMass mb;
+    dMassSetBoxTotal(&mb, c.block.mass, c.block.size, c.block.size, c.block.size);
+    dBodySetMass(block, &mb);
+    Eigen::Isometry3d X_WB = translation(layout.block_x, layout.block_y, t + c.block.size / 2);
+    X_WB.rotate(Eigen::AngleAxisd(layout.block_yaw, Eigen::Vector3d::UnitZ()));
+    setPose(block, X_WB);
+    const double s = c.block.size;
+    addGeom(box(s, s, s, Eigen::Isometry3d::Identity()), block, Eigen::Isometry3d::Identity(),
+            ids.block);
+  }
+
+  // Case centre at the table top, for the current layout.
+  Eigen::Isometry3d cabinetPose() const {
+    return translation(layout.cabinet_front_x + config.cabinet.depth / 2, layout.cabinet_y,
+                       config.table.top_z);
+  }
+
+  // Drawer box centre at a given opening.
+  Eigen::Isometry3d drawerPose(double opening) const {
+    const CabinetConfig& k = config.cabinet;
+    const DrawerConfig& d = config.drawer;
+    const double x = k.depth / 2 - k.side_wall - d.back_gap - d.depth / 2 - opening;
+    return cabinetPose() * translation(x, 0, d.centre_z);
+  }
+
+  // Case boxes in the world frame.
+  std::vector<Shape> cabinetShapes() const {
+    const CabinetConfig& k = config.cabinet;
+    const Eigen::Isometry3d X = cabinetPose();
+    const double inner_h = k.height - k.top - k.bottom;
+    const double inner_w = k.width - 2 * k.side_wall;
+    return {
+        box(k.depth, k.side_wall, k.height, X * translation(0, (k.width - k.side_wall) / 2, k.height / 2)),
+        box(k.depth, k.side_wall, k.height, X * translation(0, -(k.width - k.side_wall) / 2, k.height / 2)),
+        box(k.side_wall, inner_w, inner_h, X * translation((k.depth - k.side_wall) / 2, 0, k.bottom + inner_h / 2)),
+        box(k.depth - k.side_wall, inner_w, k.bottom, X * translation(-k.side_wall / 2, 0, k.bottom / 2)),
+        box(k.depth, k.width, k.top, X * translation(0, 0, k.height - k.top / 2)),
+    };
+  }
+
+  // Drawer walls, bottom and handle in the drawer box frame, with their parts.
+  std::vector<std::pair<Shape, int>> drawerShapes() const {
+    const DrawerConfig& d = config.drawer;
+    const HandleConfig& h = config.handle;
+    const double wall_h = d.height - d.bottom;
+    const double wz = d.bottom / 2;  // walls span from the bottom's top to the rim
+    std::vector<std::pair<Shape, int>> out = {
+        {box(d.depth, d.width, d.bottom, translation(0, 0, -(d.height - d.bottom) / 2)), ids.drawer},
+        {box(d.wall, d.width, wall_h, translation(-(d.depth - d.wall) / 2, 0, wz)), ids.drawer},
+        {box(d.wall, d.width, wall_h, translation((d.depth - d.wall) / 2, 0, wz)), ids.drawer},
+        {box(d.depth - 2 * d.wall, d.wall, wall_h, translation(0, (d.width - d.wall) / 2, wz)), ids.drawer},
+        {box(d.depth - 2 * d.wall, d.wall, wall_h, translation(0, -(d.width - d.wall) / 2, wz)), ids.drawer},
+    };
+    Eigen::Isometry3d bar = translation(-d.depth / 2 - h.offset, 0, 0);
+    bar.linear() = zTo(Eigen::Vector3d::UnitY());
+    out.push_back({Shape{Shape::Type::kCapsule, Eigen::Vector3d(h.radius, h.length, 0), bar}, ids.handle});
+    for (double side : {-1.0, 1.0}) {
+      Eigen::Isometry3d post = translation(-d.depth / 2 - h.offset / 2, side * h.length / 2, 0);
+      post.linear() = zTo(Eigen::Vector3d::UnitX());
+      out.push_back({Shape{Shape::Type::kCapsule, Eigen::Vector3d(h.radius, h.offset, 0), post}, ids.handle});
+    }
+    return out;
+  }
+
+  bool isRobot(int part) const { return part < first_env_part; }
+  bool isGripper(int part) const { return part == ids.finger_left || part == ids.finger_right; }
+
+  void collide(dGeomID a, dGeomID b) {
+    dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+    if (!ba && !bb) return;
+    if (ba == bb) return;
+    if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
+    const int pa = geoms[static_cast<std::size_t>(reinterpret_cast<std::intptr_t>(dGeomGetData(a)))].second;
+    const int pb = geoms[static_cast<std::size_t>(reinterpret_cast<std::intptr_t>(dGeomGetData(b)))].second;
+    // Robot self-contact is the planner's business, and the drawer rides its slider.
+    if (isRobot(pa) && isRobot(pb)) return;
+    const auto pair = std::minmax(pa, pb);
+    if (pair.first == ids.cabinet && (pair.second == ids.drawer || pair.second == ids.handle)) return;
+    const int n = dCollide(a, b, config.contact.max_contacts, &contact_buffer[0].geom,
+                           sizeof(dContact));
+    if (n <= 0) return;
+    const bool grip = (isGripper(pa) && (pb == ids.block || pb == ids.handle)) ||
+                      (isGripper(pb) && (pa == ids.block || pa == ids.handle));
+    double depth = 0.0;
+    for (int i = 0; i < n; ++i) {
+      dContact& ct = contact_buffer[static_cast<std::size_t>(i)];
+      ct.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      ct.surface.mu = grip ? config.contact.mu_gripper : config.contact.mu_default;
+      ct.surface.soft_erp = soft_erp;
+      ct.surface.soft_cfm = soft_cfm;
+      depth = std::max(depth, ct.geom.depth);
+      dJointAttach(dJointCreateContact(world, contact_group, &ct), ba, bb);
+    }
+    touching.emplace_back(pair.first, pair.second);
+    ContactRecord& rec = log[{pair.first, pair.second}];
+    if (rec.steps == 0 || rec.last_step != step_count) {
+      if (rec.steps == 0) rec.first_step = step_count;
+      rec.a = pair.first;
+      rec.b = pair.second;
+      ++rec.steps;
+      rec.last_step = step_count;
+    }
+    rec.max_depth = std::max(rec.max_depth, depth);
+  }
+
+  static void nearCallback(void* data, dGeomID a, dGeomID b) {
+    static_cast<Impl*>(data)->collide(a, b);
+  }
+
+  void applyControls() {
+    const auto& links = robot->links();
+    const ControlConfig& k = config.control;
+    for (std::size_t j = 0; j < 7; ++j) {
+      const Link& link = links[static_cast<std::size_t>(robot->arm().joints[j])];
+      const double q = dJointGetHingeAngle(hinges[j]);
+      const double qd = dJointGetHingeAngleRate(hinges[j]);
+      const double v = qd_ref[static_cast<Eigen::Index>(j)] +
+                       k.arm_gain * (q_ref[static_cast<Eigen::Index>(j)] - q);
+      dJointSetHingeParam(hinges[j], dParamVel, clampAbs(v, link.velocity));
+      dJointSetHingeParam(hinges[j], dParamFMax, link.effort);
+      if (link.damping > 0.0) dJointAddHingeTorque(hinges[j], -link.damping * qd);
+    }
+    // Mimic coupling in our code (ODE has none): the left finger servos to the
+    // target, the right one servos to the left (pure P; feed-forward chatters).
+    const double ql = dJointGetSliderPosition(fingers[0]);
+    const double qr = dJointGetSliderPosition(fingers[1]);
+    dJointSetSliderParam(fingers[0], dParamVel, clampAbs(k.finger_gain * (finger_ref - ql), k.finger_max_speed));
+    dJointSetSliderParam(fingers[0], dParamFMax, k.finger_force);
+    dJointSetSliderParam(fingers[1], dParamVel, clampAbs(k.mimic_gain * (ql - qr), k.mimic_max_speed));
+    dJointSetSliderParam(fingers[1], dParamFMax, k.mimic_force);
+    // Drawer: Coulomb friction as a zero-velocity motor, plus viscous damping.
+    dJointSetSliderParam(drawer_slider, dParamVel, 0.0);
+    dJointSetSliderParam(drawer_slider, dParamFMax, config.drawer.friction);
+    dJointAddSliderForce(drawer_slider, -config.drawer.damping * dJointGetSliderPositionRate(drawer_slider));
+  }
+
+  bool bodiesFinite() const {
+    auto ok = [&](dBodyID b) {
+      const dReal* p = dBodyGetPosition(b);
+      const dReal* v = dBodyGetLinearVel(b);
+      const dReal* w = dBodyGetAngularVel(b);
+      for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(p[i]) || !std::isfinite(v[i]) || !std::isfinite(w[i])) return false;
+      const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      const double spin = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+      return speed <= config.physics.max_speed && spin <= 50.0 * config.physics.max_speed;
+    };
+    for (const Body& b : bodies)
+      if (!ok(b.id)) return false;
+    return ok(drawer) && ok(block);
+  }
+
+  void stepOnce() {
+    touching.clear();
+    applyControls();
+    dSpaceCollide(space, this, &nearCallback);
+    std::sort(touching.begin(), touching.end());
+    touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
+    const int before = g_ode_messages;
+    if (config.physics.stepper == "quickstep")
+      dWorldQuickStep(world, config.physics.dt);
+    else
+      dWorldStep(world, config.physics.dt);
+    dJointGroupEmpty(contact_group);
+    messages += g_ode_messages - before;
+    ++step_count;
+    if (g_ode_messages != before || !bodiesFinite()) diverged = true;
+  }
+
+  void build(const SceneLayout& new_layout, std::uint64_t new_seed, const Vector7d& q0) {
+    initOde();
+    destroy();
+    layout = new_layout;
+    seed = new_seed;
+    step_count = 0;
+    diverged = false;
+    messages = 0;
+    touching.clear();
+    log.clear();
+    dRandSetSeed(static_cast<unsigned long>(seed & 0xFFFFFFFFULL));
+    world = dWorldCreate();
+    const PhysicsConfig& ph = config.physics;
+    dWorldSetGravity(world, 0, 0, ph.gravity);
+    dWorldSetERP(world, ph.erp);  // before any joint: joint stops copy these
+    dWorldSetCFM(world, ph.cfm);
+    dWorldSetAutoDisableFlag(world, 0);
+    dWorldSetQuickStepNumIterations(world, ph.quickstep_iterations);
+    space = dHashSpaceCreate(nullptr);
+    dSpaceSetCleanup(space, 1);
+    contact_group = dJointGroupCreate(0);
+    contact_buffer.assign(static_cast<std::size_t>(config.contact.max_contacts), dContact{});
+    const double h = ph.dt, kp = config.contact.stiffness, kd = config.contact.damping;
+    soft_erp = h * kp / (h * kp + kd);
+    soft_cfm = 1.0 / (h * kp + kd);
+
+    const double open = finger_travel_or_default() - config.control.finger_inset;
+    buildRobot(q0, open);
+    buildEnvironment();
+    q_ref = q0;
+    qd_ref.setZero();
+    finger_ref = open;
+  }
+
+  double finger_travel_or_default() const {
+    const Link& l = robot->link(robot->arm().finger_left);
+    return l.upper - l.lower;
+  }
+
+  WorldState snapshot() const {
+    WorldState s;
+    s.step = step_count;
+    s.time = static_cast<double>(step_count) * config.physics.dt;
+    for (std::size_t j = 0; j < 7; ++j) {
+      s.q[static_cast<Eigen::Index>(j)] = dJointGetHingeAngle(hinges[j]);
+      s.qd[static_cast<Eigen::Index>(j)] = dJointGetHingeAngleRate(hinges[j]);
+    }
+    s.finger_left = dJointGetSliderPosition(fingers[0]);
+    s.finger_right = dJointGetSliderPosition(fingers[1]);
+    s.X_WT = linkPose(robot->arm().tcp);
+    s.X_WBlock = bodyPose(block);
+    const dReal* v = dBodyGetLinearVel(block);
+    s.block_velocity = Eigen::Vector3d(v[0], v[1], v[2]);
+    s.X_WCabinet = cabinetPose();
+    s.drawer_opening = dJointGetSliderPosition(drawer_slider);
+    s.X_WDrawer = drawerPose(s.drawer_opening);
+    s.handle = (s.X_WDrawer * translation(-config.drawer.depth / 2 - config.handle.offset, 0, 0)).translation();
+    s.touching = touching;
+    s.diverged = diverged;
+    s.solver_messages = messages;
+    return s;
+  }
+
+  Eigen::Isometry3d linkPose(int link) const {
+    const int b = link_body[static_cast<std::size_t>(link)];
+    if (b < 0) return X_RL[static_cast<std::size_t>(link)];
+    const Body& body = bodies[static_cast<std::size_t>(b)];
+    return bodyPose(body.id) * translation(-body.com.x(), -body.com.y(), -body.com.z()) *
+           X_RL[static_cast<std::size_t>(link)];
+  }
+};
+
+World::World(const SceneConfig& config)
+    : World(std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(config.robot)), config) {}
+
+World::World(std::shared_ptr<const RobotModel> robot, const SceneConfig& config)
+    : impl_(std::make_unique<Impl>()) {
+  SKILLSEQ_DEMAND(robot != nullptr);
+  impl_->config = config;
+  impl_->robot = std::move(robot);
+  impl_->defineParts();
+  reset(0);
+}
+
+World::~World() {
+  if (impl_) impl_->destroy();
+}
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+void World::reset(std::uint64_t seed) {
+  Vector7d home;
+  for (int j = 0; j < 7; ++j) home[j] = impl_->config.control.home[static_cast<std::size_t>(j)];
+  reset(layoutForSeed(impl_->config, seed), seed, home);
+}
+
+void World::reset(const SceneLayout& layout, std::uint64_t seed, const Vector7d& q0) {
+  impl_->build(layout, seed, q0);
+}
+
+void World::setArmTarget(const Vector7d& q, const Vector7d& qd) {
+  impl_->q_ref = q;
+  impl_->qd_ref = qd;
+}
+
+void World::setGripperTarget(double finger_q) {
+  const double inset = impl_->config.control.finger_inset;
+  impl_->finger_ref = std::clamp(finger_q, inset, impl_->finger_travel - inset);
+}
+
+void World::openGripper() { setGripperTarget(impl_->finger_travel); }
+void World::closeGripper() { setGripperTarget(0.0); }
+double World::fingerTravel() const { return impl_->finger_travel; }
+
+void World::step(int n) {
+  for (int i = 0; i < n && !impl_->diverged; ++i) impl_->stepOnce();
+}
+
+WorldState World::state() const { return impl_->snapshot(); }
+
+StageFlags World::stages() const {
+  return evaluateStages(impl_->snapshot(), impl_->config, impl_->ids);
+}
+
+const SceneLayout& World::layout() const { return impl_->layout; }
+std::uint64_t World::seed() const { return impl_->seed; }
+
+std::uint64_t World::stateHash() const {
+  FnvHash h;
+  auto addBody = [&](dBodyID b) {
+    h.addBytes(dBodyGetPosition(b), 3 * sizeof(dReal));
+    h.addBytes(dBodyGetQuaternion(b), 4 * sizeof(dReal));
+    h.addBytes(dBodyGetLinearVel(b), 3 * sizeof(dReal));
+    h.addBytes(dBodyGetAngularVel(b), 3 * sizeof(dReal));
+  };
+  for (const auto& body : impl_->bodies) addBody(body.id);
+  addBody(impl_->drawer);
+  addBody(impl_->block);
+  for (dJointID j : impl_->hinges) {
+    h.add(dJointGetHingeAngle(j));
+    h.add(dJointGetHingeAngleRate(j));
+  }
+  for (dJointID j : impl_->fingers) h.add(dJointGetSliderPosition(j));
+  h.add(dJointGetSliderPosition(impl_->drawer_slider));
+  h.add(impl_->step_count);
+  return h.value();
+}
+
+const std::vector<Part>& World::parts() const { return impl_->parts; }
+const PartIds& World::partIds() const { return impl_->ids; }
+
+int World::partIndex(std::string_view name) const {
+  for (std::size_t i = 0; i < impl_->parts.size(); ++i)
+    if (impl_->parts[i].name == name) return static_cast<int>(i);
+  throw Error("the world has no part named '" + std::string(name) + "'");
+}
+
+bool World::isRobotPart(int part) const { return impl_->isRobot(part); }
+
+std::vector<ContactRecord> World::contactLog() const {
+  std::vector<ContactRecord> out;
+  out.reserve(impl_->log.size());
+  for (const auto& [key, rec] : impl_->log) out.push_back(rec);
+  return out;
+}
+
+void World::clearContactLog() { impl_->log.clear(); }
+
+std::vector<SceneShape> World::sceneShapes() const {
+  std::vector<SceneShape> out;
+  const TableConfig& tb = impl_->config.table;
+  out.push_back({impl_->ids.table,
+                 box(tb.x[1] - tb.x[0], tb.y[1] - tb.y[0], tb.thickness,
+                     translation((tb.x[0] + tb.x[1]) / 2, (tb.y[0] + tb.y[1]) / 2, tb.top_z - tb.thickness / 2))});
+  for (Shape s : impl_->cabinetShapes()) out.push_back({impl_->ids.cabinet, s});
+  const Eigen::Isometry3d X_WD = impl_->drawerPose(dJointGetSliderPosition(impl_->drawer_slider));
+  for (auto [shape, part] : impl_->drawerShapes()) {
+    shape.X_LS = X_WD * shape.X_LS;
+    out.push_back({part, shape});
+  }
+  const double s = impl_->config.block.size;
+  out.push_back({impl_->ids.block, box(s, s, s, bodyPose(impl_->block))});
+  return out;
+}
+
+std::vector<Eigen::Isometry3d> World::linkPoses() const {
+  std::vector<Eigen::Isometry3d> out;
+  for (std::size_t i = 0; i < impl_->robot->links().size(); ++i)
+    out.push_back(impl_->linkPose(static_cast<int>(i)));
+  return out;
+}
+
+const SceneConfig& World::config() const { return impl_->config; }
+const RobotModel& World::robot() const { return *impl_->robot; }
+std::shared_ptr<const RobotModel> World::robotPtr() const { return impl_->robot; }
+
+}  // namespace skillseq::world

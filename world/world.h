@@ -1,0 +1,85 @@
+// The simulated scene: a Baxter right arm in front of a table with a cabinet,
+// its sliding drawer and a block, stepped by ODE (hidden behind this interface).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "world/robot_model.h"
+#include "world/scene.h"
+#include "world/scene_config.h"
+#include "world/stages.h"
+#include "world/world_state.h"
+
+namespace skillseq::world {
+
+/// A primitive of the environment (not the robot) at its current pose.
+struct SceneShape {
+  int part{-1};  ///< Index into World::parts().
+  Shape shape;   ///< shape.X_LS is the pose in the world frame here.
+};
+
+/// Not thread-safe, and ODE's global state allows one stepping World per
+/// thread at a time: run parallel rollouts in separate processes.
+class World {
+ public:
+  /// Loads the robot named by `config.robot`. @throws skillseq::Error.
+  explicit World(const SceneConfig& config);
+  World(std::shared_ptr<const RobotModel> robot, const SceneConfig& config);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  /// Rebuilds the world with the layout of episode `seed` (layoutForSeed) and
+  /// the arm at control.home; seeds ODE's RNG with `seed`.
+  void reset(std::uint64_t seed);
+  /// Rebuilds with a given layout and initial arm posture (tests, replays).
+  void reset(const SceneLayout& layout, std::uint64_t seed, const Vector7d& q0);
+
+  /// Joint-position servo targets (and feed-forward velocities) for the arm.
+  void setArmTarget(const Vector7d& q, const Vector7d& qd = Vector7d::Zero());
+  /// Per-finger opening target [m], kept control.finger_inset inside the stops.
+  void setGripperTarget(double finger_q);
+  void openGripper();
+  void closeGripper();
+  double fingerTravel() const;  ///< Each finger's joint range [m].
+
+  /// Advances n physics steps. After divergence it does nothing (state().diverged).
+  void step(int n = 1);
+
+  WorldState state() const;
+  StageFlags stages() const;
+  const SceneLayout& layout() const;
+  std::uint64_t seed() const;
+  /// FNV-1a over every body's position, orientation and velocities, the joint
+  /// states and the step counter: equal hashes mean identical simulations.
+  std::uint64_t stateHash() const;
+
+  const std::vector<Part>& parts() const;
+  const PartIds& partIds() const;
+  /// @throws skillseq::Error for an unknown part name.
+  int partIndex(std::string_view name) const;
+  bool isRobotPart(int part) const;
+
+  /// Contacts accumulated since the last clearContactLog(), sorted by pair.
+  std::vector<ContactRecord> contactLog() const;
+  void clearContactLog();
+
+  /// Environment primitives at their current poses (table, cabinet walls,
+  /// drawer walls and bottom, handle, block).
+  std::vector<SceneShape> sceneShapes() const;
+  /// Link frames of every URDF link as simulated (fixed links follow their body).
+  std::vector<Eigen::Isometry3d> linkPoses() const;
+
+  const SceneConfig& config() const;
+  const RobotModel& robot() const;
+  std::shared_ptr<const RobotModel> robotPtr() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace skillseq::world
