@@ -1,3 +1,324 @@
+// Tests of the robot description, the ODE world and the stage predicates.
 #define BOOST_TEST_MODULE world_test
 #include <boost/test/unit_test.hpp>
-BOOST_AUTO_TEST_CASE(placeholder) { BOOST_TEST(true); }
+
+#include <cmath>
+
+#include "world/error.h"
+#include "world/robot_model.h"
+#include "world/scene_config.h"
+#include "world/stages.h"
+#include "world/world.h"
+
+namespace sw = skillseq::world;
+using sw::Vector7d;
+
+namespace {
+
+struct SceneFixture {
+  sw::SceneConfig config = sw::SceneConfig::load(sw::defaultScenePath());
+  std::shared_ptr<const sw::RobotModel> robot =
+      std::make_shared<const sw::RobotModel>(sw::RobotModel::fromUrdfFile(config.robot));
+};
+
+Vector7d home(const sw::SceneConfig& c) {
+  Vector7d q;
+  for (int j = 0; j < 7; ++j) q[j] = c.control.home[static_cast<std::size_t>(j)];
+  return q;
+}
+
+}  // namespace
+
+BOOST_FIXTURE_TEST_SUITE(robot_description, SceneFixture)
+
+BOOST_AUTO_TEST_CASE(urdf_has_seven_revolute_and_two_prismatic_joints_with_fact_sheet_limits) {
+  int revolute = 0, prismatic = 0;
+  for (const sw::Link& l : robot->links()) {
+    revolute += l.joint_type == sw::JointType::kRevolute;
+    prismatic += l.joint_type == sw::JointType::kPrismatic;
+  }
+  BOOST_TEST(revolute == 7);
+  BOOST_TEST(prismatic == 2);
+  // shared/facts/baxter.md §1, final xacro row.
+  const double lower[7] = {-1.70167993878, -2.147, -3.05417993878, -0.05, -3.059, -1.57079632679, -3.059};
+  const double upper[7] = {1.70167993878, 1.047, 3.05417993878, 2.618, 3.059, 2.094, 3.059};
+  const double velocity[7] = {1.5, 1.5, 1.5, 1.5, 4.0, 4.0, 4.0};
+  const double effort[7] = {50, 50, 50, 50, 15, 15, 15};
+  for (std::size_t j = 0; j < 7; ++j) {
+    const sw::Link& l = robot->link(robot->arm().joints[j]);
+    BOOST_TEST_CONTEXT("joint " << l.joint) {
+      BOOST_TEST(l.lower == lower[j], boost::test_tools::tolerance(1e-9));
+      BOOST_TEST(l.upper == upper[j], boost::test_tools::tolerance(1e-9));
+      BOOST_TEST(l.velocity == velocity[j]);
+      BOOST_TEST(l.effort == effort[j]);
+      BOOST_TEST(l.axis.isApprox(Eigen::Vector3d::UnitZ()));
+      BOOST_TEST(l.inertial.has_value());
+    }
+  }
+  const sw::Link& left = robot->link(robot->arm().finger_left);
+  const sw::Link& right = robot->link(robot->arm().finger_right);
+  BOOST_TEST(left.lower == 0.0);
+  BOOST_TEST(left.upper == 0.020833, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(right.lower == -0.020833, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(right.upper == 0.0);
+  BOOST_TEST(left.effort == 20.0);
+}
+
+BOOST_AUTO_TEST_CASE(ode_bodies_at_zero_configuration_match_the_fact_sheet) {
+  sw::World w(robot, config);
+  w.reset(w.layout(), 1, Vector7d::Zero());
+  const std::vector<Eigen::Isometry3d> X = w.linkPoses();
+  // Zero-configuration joint origins from shared/facts/baxter.md §1 (torso frame).
+  const std::vector<std::pair<std::string, Eigen::Vector3d>> expected = {
+      {"right_upper_shoulder", {0.06403, -0.25903, 0.12963}},
+      {"right_lower_shoulder", {0.11282, -0.30782, 0.39998}},
+      {"right_upper_elbow", {0.18494, -0.37994, 0.39998}},
+      {"right_lower_elbow", {0.37050, -0.56550, 0.33098}},
+      {"right_upper_forearm", {0.44375, -0.63875, 0.33098}},
+      {"right_lower_forearm", {0.63516, -0.83017, 0.32098}},
+      {"right_wrist", {0.71717, -0.91217, 0.32098}},
+      {"right_hand", {0.79746, -0.99246, 0.32098}},
+      {"right_gripper_base", {0.81514, -1.01014, 0.32098}},
+      {"right_gripper", {0.88231, -1.07732, 0.32098}},
+  };
+  for (const auto& [name, p] : expected) {
+    BOOST_TEST_CONTEXT(name) {
+      const Eigen::Vector3d got = X[static_cast<std::size_t>(robot->linkIndex(name))].translation();
+      BOOST_TEST((got - p).norm() < 1e-3);
+    }
+  }
+  // The hand's z axis points along (0.7071, -0.7071, 0) and its x axis down.
+  const Eigen::Matrix3d R = X[static_cast<std::size_t>(robot->linkIndex("right_hand"))].linear();
+  BOOST_TEST((R.col(2) - Eigen::Vector3d(M_SQRT1_2, -M_SQRT1_2, 0)).norm() < 1e-3);
+  BOOST_TEST((R.col(0) - Eigen::Vector3d(0, 0, -1)).norm() < 1e-3);
+}
+
+BOOST_AUTO_TEST_CASE(missing_and_malformed_urdf_give_clear_errors) {
+  BOOST_CHECK_EXCEPTION(sw::RobotModel::fromUrdfFile("/nonexistent/robot.urdf"), skillseq::Error,
+                        [](const skillseq::Error& e) {
+                          return std::string(e.what()).find("/nonexistent/robot.urdf: cannot open") !=
+                                 std::string::npos;
+                        });
+  BOOST_CHECK_EXCEPTION(sw::RobotModel::fromUrdfString("<robot name='x'><link", "bad.urdf"),
+                        skillseq::Error, [](const skillseq::Error& e) {
+                          return std::string(e.what()).find("bad.urdf: malformed URDF") != std::string::npos;
+                        });
+  const std::string two_links =
+      "<robot name='r'><link name='a'/><link name='b'/>"
+      "<joint name='j' type='revolute'><parent link='a'/><child link='b'/>"
+      "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>";
+  BOOST_CHECK_EXCEPTION(sw::RobotModel::fromUrdfString(two_links, "short.urdf"), skillseq::Error,
+                        [](const skillseq::Error& e) {
+                          return std::string(e.what()).find("short.urdf: the arm chain needs a joint named 'right_s0'") !=
+                                 std::string::npos;
+                        });
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_FIXTURE_TEST_SUITE(ode_world, SceneFixture)
+
+BOOST_AUTO_TEST_CASE(arm_holds_home_and_block_rests_on_the_table) {
+  sw::World w(robot, config);
+  w.reset(3);
+  const Vector7d q0 = w.state().q;
+  BOOST_TEST((q0 - home(config)).norm() < 1e-9);
+  const Eigen::Vector3d block0 = w.state().X_WBlock.translation();
+  w.step(1000);  // 2 s
+  const sw::WorldState s = w.state();
+  BOOST_TEST(!s.diverged);
+  BOOST_TEST(s.solver_messages == 0);
+  BOOST_TEST((s.q - q0).cwiseAbs().maxCoeff() < 2e-3);
+  BOOST_TEST((s.X_WBlock.translation() - block0).norm() < 2e-3);
+  BOOST_TEST(s.X_WBlock.translation().z() == config.table.top_z + config.block.size / 2,
+             boost::test_tools::tolerance(0.05));
+  BOOST_TEST(sw::touching(s, w.partIds().block, w.partIds().table));
+}
+
+BOOST_AUTO_TEST_CASE(arm_tracks_joint_targets_within_velocity_limits) {
+  sw::World w(robot, config);
+  w.reset(3);
+  Vector7d target = w.state().q;
+  target[0] += 0.3;
+  target[3] -= 0.3;
+  w.setArmTarget(target);
+  double max_rate = 0.0;
+  for (int i = 0; i < 1000; ++i) {
+    w.step();
+    max_rate = std::max(max_rate, w.state().qd.cwiseAbs().maxCoeff());
+  }
+  BOOST_TEST((w.state().q - target).cwiseAbs().maxCoeff() < 2e-3);
+  BOOST_TEST(max_rate <= 1.5 + 1e-3);  // shoulder/elbow velocity limit
+}
+
+BOOST_AUTO_TEST_CASE(fingers_close_together_through_the_mimic_coupling) {
+  sw::World w(robot, config);
+  w.reset(3);
+  const double open = w.state().finger_left;
+  BOOST_TEST(open == w.fingerTravel() - config.control.finger_inset, boost::test_tools::tolerance(1e-3));
+  w.closeGripper();
+  double worst_mismatch = 0.0;
+  for (int i = 0; i < 500; ++i) {
+    w.step();
+    worst_mismatch = std::max(worst_mismatch, std::abs(w.state().finger_left - w.state().finger_right));
+  }
+  const sw::WorldState s = w.state();
+  BOOST_TEST(s.finger_left < 2e-3);
+  BOOST_TEST(s.finger_right < 2e-3);
+  BOOST_TEST(worst_mismatch < 3e-3);
+}
+
+BOOST_AUTO_TEST_CASE(drawer_slider_stops_at_its_limits) {
+  sw::World w(robot, config);
+  w.reset(5);
+  const int drawer = w.partIds().drawer;
+  for (int i = 0; i < 1500; ++i) {  // pull hard toward the robot for 3 s
+    w.applyForce(drawer, Eigen::Vector3d(-20, 0, 0));
+    w.step();
+  }
+  BOOST_TEST(w.state().drawer_opening == config.drawer.travel, boost::test_tools::tolerance(0.01));
+  BOOST_TEST(!w.state().diverged);
+  for (int i = 0; i < 1500; ++i) {  // and push it back in
+    w.applyForce(drawer, Eigen::Vector3d(20, 0, 0));
+    w.step();
+  }
+  BOOST_TEST(std::abs(w.state().drawer_opening) < 1e-3);
+  // Friction holds a released drawer: a small force does not move it.
+  w.step(100);
+  const double rest = w.state().drawer_opening;
+  for (int i = 0; i < 200; ++i) {
+    w.applyForce(drawer, Eigen::Vector3d(-0.3, 0, 0));
+    w.step();
+  }
+  BOOST_TEST(std::abs(w.state().drawer_opening - rest) < 1e-4);
+  BOOST_CHECK_THROW(w.applyForce(w.partIds().table, Eigen::Vector3d::Zero()), skillseq::Error);
+}
+
+BOOST_AUTO_TEST_CASE(seeds_give_different_layouts_within_the_ranges) {
+  sw::World w(robot, config);
+  const auto& r = config.randomization;
+  std::vector<double> xs;
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    w.reset(seed);
+    const sw::SceneLayout& l = w.layout();
+    BOOST_TEST(l.cabinet_front_x >= r.cabinet_front_x[0]);
+    BOOST_TEST(l.cabinet_front_x <= r.cabinet_front_x[1]);
+    BOOST_TEST(l.block_x >= r.block_x[0]);
+    BOOST_TEST(l.block_x <= r.block_x[1]);
+    BOOST_TEST(l.block_y >= r.block_y[0]);
+    BOOST_TEST(l.block_y <= r.block_y[1]);
+    xs.push_back(l.block_x);
+    // The handle sits at the documented place relative to the cabinet front.
+    const sw::WorldState s = w.state();
+    BOOST_TEST(s.handle.x() == l.cabinet_front_x - config.handle.offset, boost::test_tools::tolerance(1e-6));
+    BOOST_TEST(s.handle.z() == config.table.top_z + config.drawer.centre_z, boost::test_tools::tolerance(1e-6));
+  }
+  std::sort(xs.begin(), xs.end());
+  const long distinct = std::unique(xs.begin(), xs.end()) - xs.begin();
+  BOOST_TEST(distinct == 50);
+}
+
+BOOST_AUTO_TEST_CASE(scene_shapes_name_every_environment_part) {
+  sw::World w(robot, config);
+  w.reset(2);
+  const auto shapes = w.sceneShapes();
+  const sw::PartIds& p = w.partIds();
+  auto count = [&](int part) {
+    return std::count_if(shapes.begin(), shapes.end(), [&](const sw::SceneShape& s) { return s.part == part; });
+  };
+  BOOST_TEST(count(p.table) == 1);
+  BOOST_TEST(count(p.cabinet) == 5);
+  BOOST_TEST(count(p.drawer) == 5);
+  BOOST_TEST(count(p.handle) == 3);
+  BOOST_TEST(count(p.block) == 1);
+  BOOST_TEST(w.partIndex("block") == p.block);
+  BOOST_CHECK_THROW(w.partIndex("sofa"), skillseq::Error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_FIXTURE_TEST_SUITE(stage_predicates, SceneFixture)
+
+namespace {
+
+// A state with the drawer of the default layout at `opening`, the block at `p`.
+sw::WorldState stateWith(const sw::World& w, double opening, const Eigen::Vector3d& p) {
+  sw::WorldState s = w.state();
+  const Eigen::Vector3d shift(-opening - s.drawer_opening, 0, 0);
+  s.drawer_opening = opening;
+  s.X_WDrawer.translation() += shift;
+  s.handle += shift;
+  s.X_WBlock = Eigen::Isometry3d::Identity();
+  s.X_WBlock.translation() = p;
+  s.touching.clear();
+  return s;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(drawer_open_and_closed_thresholds) {
+  sw::World w(robot, config);
+  const Eigen::Vector3d on_table(0.55, -0.1, config.table.top_z + 0.02);
+  BOOST_TEST(!sw::drawerOpen(stateWith(w, 0.10, on_table), config));
+  BOOST_TEST(sw::drawerOpen(stateWith(w, 0.16, on_table), config));
+  BOOST_TEST(sw::drawerClosed(stateWith(w, 0.005, on_table), config));
+  BOOST_TEST(!sw::drawerClosed(stateWith(w, 0.02, on_table), config));
+}
+
+BOOST_AUTO_TEST_CASE(block_grasped_needs_both_fingers_lift_and_the_tool_point) {
+  sw::World w(robot, config);
+  const sw::PartIds& p = w.partIds();
+  sw::WorldState s = stateWith(w, 0.0, Eigen::Vector3d(0.55, -0.1, config.table.top_z + 0.12));
+  s.X_WT.translation() = s.X_WBlock.translation() + Eigen::Vector3d(0, 0, 0.01);
+  s.touching = {{std::min(p.block, p.finger_left), std::max(p.block, p.finger_left)},
+                {std::min(p.block, p.finger_right), std::max(p.block, p.finger_right)}};
+  std::sort(s.touching.begin(), s.touching.end());
+  BOOST_TEST(sw::blockGrasped(s, config, p));
+  sw::WorldState one_finger = s;
+  one_finger.touching.pop_back();
+  BOOST_TEST(!sw::blockGrasped(one_finger, config, p));
+  sw::WorldState low = s;
+  low.X_WBlock.translation().z() = config.table.top_z + 0.03;
+  BOOST_TEST(!sw::blockGrasped(low, config, p));
+  sw::WorldState far = s;
+  far.X_WT.translation() += Eigen::Vector3d(0.1, 0, 0);
+  BOOST_TEST(!sw::blockGrasped(far, config, p));
+}
+
+BOOST_AUTO_TEST_CASE(block_in_drawer_and_task_done) {
+  sw::World w(robot, config);
+  const sw::PartIds& p = w.partIds();
+  sw::WorldState open = stateWith(w, 0.2, Eigen::Vector3d::Zero());
+  const double floor_z = open.X_WDrawer.translation().z() - config.drawer.height / 2 + config.drawer.bottom;
+  open.X_WBlock.translation() = open.X_WDrawer.translation();
+  open.X_WBlock.translation().z() = floor_z + config.block.size / 2;
+  BOOST_TEST(sw::blockInDrawer(open, config, p));
+  BOOST_TEST(!sw::evaluateStages(open, config, p).task_done);  // still open
+  // Closing carries the block along: same relative pose, drawer shut.
+  sw::WorldState closed = open;
+  const Eigen::Vector3d shift(0.2, 0, 0);
+  closed.drawer_opening = 0.0;
+  closed.X_WDrawer.translation() += shift;
+  closed.X_WBlock.translation() += shift;
+  BOOST_TEST(sw::evaluateStages(closed, config, p).task_done);
+  // On the rim, or held by a finger, is not "in".
+  sw::WorldState outside = open;
+  outside.X_WBlock.translation().x() += config.drawer.depth / 2;
+  BOOST_TEST(!sw::blockInDrawer(outside, config, p));
+  sw::WorldState held = open;
+  held.touching = {{std::min(p.block, p.finger_left), std::max(p.block, p.finger_left)}};
+  BOOST_TEST(!sw::blockInDrawer(held, config, p));
+}
+
+BOOST_AUTO_TEST_CASE(block_off_table_and_divergence_are_states) {
+  sw::World w(robot, config);
+  const sw::PartIds& p = w.partIds();
+  sw::WorldState fallen = stateWith(w, 0.0, Eigen::Vector3d(0.55, -0.1, config.table.top_z - 0.2));
+  BOOST_TEST(sw::evaluateStages(fallen, config, p).block_off_table);
+  sw::WorldState ok = stateWith(w, 0.0, Eigen::Vector3d(0.55, -0.1, config.table.top_z + 0.02));
+  BOOST_TEST(!sw::evaluateStages(ok, config, p).block_off_table);
+  ok.diverged = true;
+  BOOST_TEST(sw::evaluateStages(ok, config, p).diverged);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -628,6 +628,14 @@ void World::openGripper() { setGripperTarget(impl_->finger_travel); }
 void World::closeGripper() { setGripperTarget(0.0); }
 double World::fingerTravel() const { return impl_->finger_travel; }
 
+void World::applyForce(int part, const Eigen::Vector3d& force) {
+  dBodyID body = part == impl_->ids.block    ? impl_->block
+                 : part == impl_->ids.drawer ? impl_->drawer
+                                             : nullptr;
+  if (!body) throw Error("applyForce: only the block and the drawer take external forces");
+  dBodyAddForce(body, force.x(), force.y(), force.z());
+}
+
 void World::step(int n) {
   for (int i = 0; i < n && !impl_->diverged; ++i) impl_->stepOnce();
 }

@@ -46,6 +46,11 @@ class World {
   void closeGripper();
   double fingerTravel() const;  ///< Each finger's joint range [m].
 
+  /// Adds a force [N] at the centre of mass of the block or drawer part for
+  /// the next step only: a perturbation hook for tests and disturbance studies.
+  /// @throws skillseq::Error for other parts.
+  void applyForce(int part, const Eigen::Vector3d& force);
+
   /// Advances n physics steps. After divergence it does nothing (state().diverged).
   void step(int n = 1);
 
