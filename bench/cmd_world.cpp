@@ -9,61 +9,13 @@
 
 #include "bench/commands.h"
 #include "bench/json_writer.h"
+#include "bench/sweep_script.h"
 #include "world/world.h"
 
 namespace skillseq::bench {
 namespace {
 
 using world::Vector7d;
-
-Vector7d vec7(std::initializer_list<double> v) {
-  Vector7d q;
-  int i = 0;
-  for (double x : v) q[i++] = x;
-  return q;
-}
-
-// The scripted sweep of `sim`: joint-space waypoints from home, out over the
-// block region, across the table and down onto the drawer handle, and back.
-struct Waypoint {
-  Vector7d q;
-  double duration;  // [s] to reach it from the previous one
-  bool close_gripper;
-};
-
-std::vector<Waypoint> sweepScript(const Vector7d& home) {
-  return {
-      {vec7({0.45, -0.90, 0.10, 1.60, -0.05, 0.90, 0.20}), 1.5, false},
-      {vec7({-0.20, -0.70, 0.00, 1.40, 0.00, 0.90, 0.00}), 1.5, true},
-      {vec7({-0.55, -0.45, 0.05, 1.20, 0.00, 0.85, -0.30}), 1.5, true},
-      {vec7({-0.65, -0.30, 0.05, 1.35, 0.05, 0.55, -0.30}), 1.5, false},
-      {vec7({-0.30, -0.60, 0.00, 1.50, 0.00, 0.70, 0.00}), 1.5, false},
-      {home, 2.0, false},
-  };
-}
-
-// Smooth (cosine) blend between waypoints; the servo tracks q and qd.
-void scriptTarget(const std::vector<Waypoint>& script, const Vector7d& start, double t,
-                  Vector7d& q, Vector7d& qd, bool& close) {
-  Vector7d from = start;
-  double t0 = 0.0;
-  for (const Waypoint& w : script) {
-    if (t < t0 + w.duration) {
-      const double s = (t - t0) / w.duration;
-      const double blend = 0.5 - 0.5 * std::cos(M_PI * s);
-      const double rate = 0.5 * M_PI * std::sin(M_PI * s) / w.duration;
-      q = from + blend * (w.q - from);
-      qd = rate * (w.q - from);
-      close = w.close_gripper;
-      return;
-    }
-    t0 += w.duration;
-    from = w.q;
-  }
-  q = from;
-  qd.setZero();
-  close = false;
-}
 
 Json isometryJson(const Eigen::Isometry3d& X) {
   const Eigen::Vector3d p = X.translation();
@@ -107,12 +59,12 @@ void runSim(const std::string& scene_path, std::uint64_t seed, int steps, bool j
   world::World w(config);
   w.reset(seed);
   const Vector7d start = w.state().q;
-  const std::vector<Waypoint> script = sweepScript(start);
+  const std::vector<SweepWaypoint> script = sweepScript(start);
   const auto t_begin = std::chrono::steady_clock::now();  // measured, never decisive
   Vector7d q, qd;
   bool close = false;
   for (int i = 0; i < steps; ++i) {
-    scriptTarget(script, start, static_cast<double>(i) * config.physics.dt, q, qd, close);
+    sweepTarget(script, start, static_cast<double>(i) * config.physics.dt, q, qd, close);
     w.setArmTarget(q, qd);
     if (close) w.closeGripper(); else w.openGripper();
     w.step();

@@ -125,6 +125,7 @@ struct World::Impl {
   std::uint64_t step_count{0};
   bool diverged{false};
   int messages{0};
+  std::function<void(const World&)> observer;
   std::vector<std::pair<int, int>> touching;         // last step, sorted
   std::map<std::pair<int, int>, ContactRecord> log;  // since clearContactLog
 
@@ -637,7 +638,14 @@ void World::applyForce(int part, const Eigen::Vector3d& force) {
 }
 
 void World::step(int n) {
-  for (int i = 0; i < n && !impl_->diverged; ++i) impl_->stepOnce();
+  for (int i = 0; i < n && !impl_->diverged; ++i) {
+    impl_->stepOnce();
+    if (impl_->observer) impl_->observer(*this);
+  }
+}
+
+void World::setStepObserver(std::function<void(const World&)> observer) {
+  impl_->observer = std::move(observer);
 }
 
 WorldState World::state() const { return impl_->snapshot(); }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -53,6 +54,10 @@ class World {
 
   /// Advances n physics steps. After divergence it does nothing (state().diverged).
   void step(int n = 1);
+
+  /// Called after every physics step (recording, monitors); empty to remove.
+  /// Survives reset(). The observer must not step the world.
+  void setStepObserver(std::function<void(const World&)> observer);
 
   WorldState state() const;
   StageFlags stages() const;
