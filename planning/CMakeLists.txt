@@ -2,6 +2,7 @@
 add_library(skillseq_planning
   kinematics.cpp
   ik.cpp
+  cartesian_path.cpp
   collision_model.cpp
   planner_registry.cpp
   motion_planner.cpp
