@@ -48,6 +48,7 @@ set(SKILLSEQ_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 
 add_subdirectory(world)
 add_subdirectory(planning)
+add_subdirectory(skills)
 if(SKILLSEQ_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -100,15 +100,17 @@ std::string trim(const std::string& s) {
 //  - torso and pedestal vs the two shoulder links: the torso box is a guess that
 //    meets the lower shoulder for s0 > 0.5 (workspace.md §1), so the static body
 //    is an obstacle from the upper elbow outward only.
-// Kept, although conservative: right_upper_forearm vs right_lower_shoulder
-// (26 %) is what catches the forearm folding onto the upper arm. With these
-// primitives it fires for e1 > 1.97 rad (any other joints) and e1 < 0, so the
-// model gives up e1 in (1.97, 2.618]; home has e1 = 1.849.
+//  - right_upper_forearm vs right_lower_shoulder (26 %): the w0 joint cylinder
+//    meets the end of the upper-arm tube for any e1 > 1.97 rad, whatever the
+//    other joints, so checking it would give up e1 in (1.97, 2.618] that the
+//    real elbow reaches (its limit is what stops the fold). The oracle's
+//    pre-grasps near the body and the post-pull poses need e1 ~ 2.0-2.3.
 const std::vector<std::pair<std::string, std::string>> kDefaultAllowed = {
     {"right_lower_shoulder", "right_lower_elbow"},
     {"right_lower_elbow", "right_lower_forearm"},
     {"right_upper_shoulder", "right_upper_elbow"},
     {"right_lower_elbow", "right_wrist"},
+    {"right_upper_forearm", "right_lower_shoulder"},
     {"torso", "right_upper_shoulder"},
     {"torso", "right_lower_shoulder"},
     {"pedestal", "right_upper_shoulder"},

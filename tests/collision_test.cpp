@@ -169,7 +169,8 @@ BOOST_AUTO_TEST_CASE(checked_self_pairs_exclude_adjacent_and_allowed_links) {
   BOOST_TEST(!checked("pedestal", "torso"));                // both static
   BOOST_TEST(checked("right_upper_elbow", "torso"));
   BOOST_TEST(checked("right_hand", "pedestal"));
-  BOOST_TEST(checked("right_lower_shoulder", "right_upper_forearm"));
+  BOOST_TEST(!checked("right_lower_shoulder", "right_upper_forearm"));  // allowed: elbow fold
+  BOOST_TEST(checked("right_lower_shoulder", "right_lower_forearm"));
   BOOST_TEST(checked("r_gripper_l_finger", "r_gripper_r_finger"));
   BOOST_TEST(checked("right_hand", "right_upper_shoulder"));
 }
@@ -191,10 +192,19 @@ BOOST_AUTO_TEST_CASE(home_is_collision_free_for_several_seeds) {
   }
 }
 
-// A configuration folding the forearm back onto the upper arm (e1 at 2.6 rad)
+// The w0 cylinder meets the upper-arm tube for e1 > 1.97 rad, so the default
+// allows that pair (the elbow's joint limit stops the real fold). With the pair
+// checked, a configuration folding the forearm onto the upper arm (e1 at 2.6 rad)
 // is invalid even without a scene; straightening the elbow makes it valid.
 BOOST_AUTO_TEST_CASE(folding_the_forearm_into_the_upper_arm_is_a_self_collision) {
-  const sp::CollisionModel model(robot);
+  sp::CollisionConfig strict;
+  std::erase(strict.allowed_self_pairs, std::make_pair(std::string("right_upper_forearm"),
+                                                       std::string("right_lower_shoulder")));
+  BOOST_TEST(strict.allowed_self_pairs.size() + 1 == sp::defaultAllowedSelfPairs().size());
+  const sp::CollisionModel model(robot, strict);
+  Vector7d folded = home(config);
+  folded[3] = 2.3;
+  BOOST_TEST(sp::CollisionModel(robot).isValid(folded, open));  // default: allowed
   Vector7d q = home(config);
   BOOST_TEST(model.isValid(q, open));
   q[3] = 2.6;

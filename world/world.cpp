@@ -689,6 +689,16 @@ int World::partIndex(std::string_view name) const {
 
 bool World::isRobotPart(int part) const { return impl_->isRobot(part); }
 
+const std::vector<std::pair<int, int>>& World::touching() const { return impl_->touching; }
+
+bool World::diverged() const { return impl_->diverged; }
+
+Vector7d World::jointPositions() const {
+  Vector7d q;
+  for (std::size_t j = 0; j < 7; ++j) q[static_cast<Eigen::Index>(j)] = dJointGetHingeAngle(impl_->hinges[j]);
+  return q;
+}
+
 std::vector<ContactRecord> World::contactLog() const {
   std::vector<ContactRecord> out;
   out.reserve(impl_->log.size());

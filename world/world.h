@@ -73,6 +73,12 @@ class World {
   int partIndex(std::string_view name) const;
   bool isRobotPart(int part) const;
 
+  /// Part pairs touching in the last step (a < b, sorted); cheaper than state().
+  const std::vector<std::pair<int, int>>& touching() const;
+  bool diverged() const;  ///< Cheaper than state().diverged.
+  /// Arm joint positions now (cheaper than state()).
+  Vector7d jointPositions() const;
+
   /// Contacts accumulated since the last clearContactLog(), sorted by pair.
   std::vector<ContactRecord> contactLog() const;
   void clearContactLog();

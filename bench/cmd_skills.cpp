@@ -1,0 +1,124 @@
+// `skillseq oracle` and `skillseq tolerance`: the skills and the task on their own.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "bench/commands.h"
+#include "bench/json_writer.h"
+#include "planning/motion_planner.h"
+#include "skills/oracle.h"
+#include "skills/task_env.h"
+#include "world/error.h"
+
+namespace skillseq::bench {
+namespace {
+
+using skills::SkillId;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct OracleOptions {
+  std::string task = skills::defaultTaskPath();
+  int episodes = 100;
+  std::uint64_t seed = 1;
+  bool json = false;
+  bool verbose = false;
+};
+
+void runOracle(const OracleOptions& o) {
+  planning::silenceOmplLogs();
+  const skills::TaskConfig config = skills::TaskConfig::load(o.task);
+  skills::TaskEnv env(config);
+  std::array<int, 4> reached{};
+  double total_return = 0.0;
+  std::vector<double> skill_ms, ik_ms, plan_ms, physics_ms;
+  std::map<std::string, int> failures;
+  const auto t0 = std::chrono::steady_clock::now();
+  int skill_count = 0;
+  for (int e = 0; e < o.episodes; ++e) {
+    const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(e);
+    env.reset(seed);
+    double ret = 0.0;
+    while (!env.done()) {
+      const skills::Action a = skills::oracleAction(env);
+      const skills::StepResult r = env.step(a.skill, a.x, a.y);
+      ret += r.reward;
+      ++skill_count;
+      skill_ms.push_back(r.outcome.totalMs());
+      ik_ms.push_back(r.outcome.ik_ms);
+      plan_ms.push_back(r.outcome.plan_ms);
+      physics_ms.push_back(r.outcome.physics_ms);
+      if (r.invalid || r.collision) {
+        const std::string key = std::string(skills::toString(a.skill)) + ": " +
+                                (r.outcome.completed() ? (r.collision ? "collision " + r.outcome.collision_pair
+                                                                      : std::string("no stage"))
+                                                       : r.outcome.reason);
+        ++failures[key];
+      }
+      if (o.verbose)
+        std::fprintf(stderr, "seed %llu step %d %s(%.3f, %.3f): reward %g stage %d %s %s\n",
+                     static_cast<unsigned long long>(seed), env.steps(), std::string(skills::toString(a.skill)).c_str(),
+                     a.x, a.y, r.reward, r.stage, std::string(skills::toString(r.outcome.status)).c_str(),
+                     (r.outcome.reason + (r.collision ? " collision " + r.outcome.collision_pair : "")).c_str());
+    }
+    for (int s = 0; s < env.stage(); ++s) ++reached[static_cast<std::size_t>(s)];
+    total_return += ret;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<double> success;
+  for (int s = 0; s < 4; ++s) success.push_back(static_cast<double>(reached[static_cast<std::size_t>(s)]) / o.episodes);
+  const double skills_per_s = wall > 0 ? skill_count / wall : 0.0;
+  if (o.json) {
+    Json fails = Json::object();
+    for (const auto& [k, n] : failures) fails.set(k, n);
+    Json out = Json::object();
+    out.set("episodes", o.episodes)
+        .set("seed", o.seed)
+        .set("stage_success", success)
+        .set("mean_return", total_return / o.episodes)
+        .set("median_skill_ms", median(skill_ms))
+        .set("median_ik_ms", median(ik_ms))
+        .set("median_plan_ms", median(plan_ms))
+        .set("median_physics_ms", median(physics_ms))
+        .set("skills_per_s", skills_per_s)
+        .set("skill_executions", skill_count)
+        .set("failures", fails);
+    std::printf("%s\n", out.dump().c_str());
+    return;
+  }
+  std::printf("oracle: %d episodes from seed %llu (%s)\n", o.episodes, static_cast<unsigned long long>(o.seed),
+              o.task.c_str());
+  std::printf("  stage success   1: %.3f  2: %.3f  3: %.3f  4: %.3f\n", success[0], success[1], success[2], success[3]);
+  std::printf("  mean return     %.2f (best 310)\n", total_return / o.episodes);
+  std::printf("  median skill    %.1f ms = IK %.2f + planning %.1f + physics %.1f (medians of each part)\n",
+              median(skill_ms), median(ik_ms), median(plan_ms), median(physics_ms));
+  std::printf("  skill executions %d, %.1f per second\n", skill_count, skills_per_s);
+  for (const auto& [k, n] : failures) std::printf("  failure  %4d x  %s\n", n, k.c_str());
+}
+
+}  // namespace
+
+void addSkillCommands(CLI::App& app) {
+  auto o = std::make_shared<OracleOptions>();
+  CLI::App* oracle = app.add_subcommand("oracle", "Run the scripted expert and report per-stage success");
+  oracle->add_option("--task", o->task, "Task config (YAML)");
+  oracle->add_option("--episodes", o->episodes, "Episodes")->check(CLI::PositiveNumber);
+  oracle->add_option("--seed", o->seed, "First episode seed");
+  oracle->add_flag("--json", o->json, "One JSON object on stdout");
+  oracle->add_flag("-v,--verbose", o->verbose, "A line per step on stderr");
+  oracle->callback([o] { runOracle(*o); });
+}
+
+}  // namespace skillseq::bench

@@ -1,0 +1,73 @@
+# The long-horizon task: put the block into the drawer and close it (paper §IV).
+# Every key is optional; shown here with its default. Lengths m, times s, angles rad.
+scene: scenes/drawer.yaml
+
+planner:                 # OMPL joint-space planning (see planning/planner_config.h)
+  planner: RRTConnect    # any name from `skillseq plan-bench --list`
+  range: 0.0             # 0 = OMPL's default extension
+  goal_bias: 0.05
+  max_checks: 20000      # the budget is validity checks: deterministic
+  time_limit: 0.0        # wall-clock limit, 0 = none (only on request: breaks determinism)
+  check_resolution: 0.005
+  simplify: true
+
+ik:
+  max_iterations: 100
+  restarts: 24
+  position_tolerance: 1.0e-4
+  orientation_tolerance: 1.0e-3
+
+collision:
+  padding: 0.01         # keeps planned motions 1 cm off obstacles (tracking deviates a little)
+
+cartesian:
+  step: 0.005
+  max_joint_jump: 0.3
+
+motion:
+  velocity_scale: 0.85
+  acceleration: 8.0
+  line_speed: 0.4
+  line_acceleration: 2.0
+  contact_speed: 0.2
+  settle_time: 0.02
+  tracking_limit: 0.08
+  guard_limit: 0.03
+  gripper_close_time: 0.4
+  gripper_open_time: 0.3
+
+pull:
+  approach: 0.10
+  stroke: 0.19
+  back_off: 0.04
+  lift: 0.10
+
+grasp:
+  mode: friction         # friction | attach
+  pregrasp_height: 0.12
+  grasp_height: 0.02
+  lift_height: 0.15
+  yaw_search_radius: 0.06
+
+push:
+  approach: 0.06
+  stroke: 0.22
+  back_off: 0.08
+
+put:
+  carry_height: 0.2875
+  release_height: 0.2175
+
+# Exploration regions of each skill's (x, y) parameter.
+bounds:
+  pull:  {x: [0.60, 0.80], y: [-0.64, -0.40]}
+  grasp: {x: [0.44, 0.68], y: [-0.26, 0.02]}
+  push:  {x: [0.40, 0.62], y: [-0.64, -0.40]}
+  put:   {x: [0.56, 0.76], y: [-0.64, -0.40]}
+
+env:
+  max_steps: 10
+  rewards:
+    stage: [60, 70, 80, 100]
+    invalid: -2
+    collision: -8

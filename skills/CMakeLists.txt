@@ -1,0 +1,15 @@
+# skillseq::skills: the four skills, the task environment, the oracle.
+add_library(skillseq_skills
+  skill.cpp
+  task_config.cpp
+  motion_executor.cpp
+  skill_motions.cpp
+  pull.cpp
+  grasp.cpp
+  push.cpp
+  put.cpp
+  task_env.cpp
+  oracle.cpp
+)
+add_library(skillseq::skills ALIAS skillseq_skills)
+target_link_libraries(skillseq_skills PUBLIC skillseq::planning skillseq::world)

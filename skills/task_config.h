@@ -1,0 +1,103 @@
+// The long-horizon task: scene, planning, skill geometry, parameter bounds and
+// rewards. Field names are the keys of data/task.yaml.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "planning/cartesian_path.h"
+#include "planning/collision_model.h"
+#include "planning/ik.h"
+#include "planning/planner_config.h"
+#include "skills/skill.h"
+#include "world/scene_config.h"
+
+namespace skillseq::skills {
+
+/// Region a skill's (x, y) parameter is drawn from when exploring [m].
+struct ParamBounds {
+  std::array<double, 2> x{0.0, 1.0};
+  std::array<double, 2> y{-1.0, 0.0};
+};
+
+/// How skills move the arm.
+struct MotionConfig {
+  double velocity_scale{0.8};       ///< Fraction of the URDF joint velocity limits; in (0, 1].
+  double acceleration{6.0};         ///< Joint acceleration limit [rad/s^2].
+  double line_speed{0.25};          ///< Cartesian segment top speed [m/s].
+  double line_acceleration{1.5};    ///< [m/s^2]
+  double contact_speed{0.12};       ///< Top speed of strokes in contact (pull, push) [m/s].
+  double settle_time{0.05};         ///< Wait after each segment [s].
+  double tracking_limit{0.08};      ///< Max |q_ref - q| (inf-norm) before a segment fails [rad].
+  double guard_limit{0.03};         ///< Tracking error that ends a guarded push stroke [rad].
+  double gripper_close_time{0.5};   ///< [s]
+  double gripper_open_time{0.35};   ///< [s]
+};
+
+struct PullConfig {
+  double approach{0.10};  ///< Pre-grasp distance in front of (x, y) along -x [m].
+  double stroke{0.19};    ///< Pull length along -x [m] (below the drawer travel).
+  double back_off{0.04};  ///< Retreat along -x after opening, enough to clear the bar [m].
+  double lift{0.10};      ///< Rise after the back-off, before going home [m].
+};
+
+struct GraspConfig {
+  /// "friction": the block is held by finger friction alone (default; reliable
+  /// with the measured contact settings). "attach": additionally a fixed joint
+  /// while both fingers touch the block.
+  std::string mode{"friction"};
+  double pregrasp_height{0.12};   ///< TCP above the table before descending [m].
+  double grasp_height{0.02};      ///< TCP above the table when closing [m].
+  double lift_height{0.15};       ///< TCP above the table after lifting [m].
+  double yaw_search_radius{0.06};  ///< Align to a block within this distance of (x, y) [m].
+};
+
+struct PushConfig {
+  double approach{0.06};  ///< Start this far in front of (x, y) along -x [m].
+  double stroke{0.22};    ///< Push length along +x [m]; a guard stops it at the stop.
+  double back_off{0.08};  ///< Retreat along -x [m].
+};
+
+struct PutConfig {
+  double carry_height{0.2875};    ///< TCP above the table while carrying [m].
+  double release_height{0.2175};  ///< TCP above the table when opening [m].
+};
+
+struct RewardConfig {
+  std::array<double, 4> stage{60.0, 70.0, 80.0, 100.0};  ///< Paid once, when a stage is first reached.
+  double invalid{-2.0};    ///< A step that reaches no new stage.
+  double collision{-8.0};  ///< A step with a collision (replaces `invalid`).
+};
+
+struct EnvConfig {
+  int max_steps{10};  ///< Skill calls per episode; in [1, 1000].
+  RewardConfig rewards;
+};
+
+struct TaskConfig {
+  std::string source;  ///< The file this came from.
+  world::SceneConfig scene;
+  planning::PlannerConfig planner;
+  planning::IkConfig ik;
+  planning::CollisionConfig collision;
+  planning::CartesianConfig cartesian;
+  MotionConfig motion;
+  PullConfig pull;
+  GraspConfig grasp;
+  PushConfig push;
+  PutConfig put;
+  std::array<ParamBounds, kNumSkills> bounds;  ///< Indexed by SkillId.
+  EnvConfig env;
+
+  const ParamBounds& boundsOf(SkillId skill) const { return bounds[static_cast<std::size_t>(skill)]; }
+
+  /// Reads a task file (its `scene:` path is relative to the file). @throws ConfigError.
+  static TaskConfig load(const std::string& path);
+  /// Reads the sections of `map` over the defaults; `dir` resolves relative paths.
+  static TaskConfig read(ConfigMap& map, const std::string& dir);
+};
+
+/// $SKILLSEQ_DATA/task.yaml (or the source tree's data/task.yaml).
+std::string defaultTaskPath();
+
+}  // namespace skillseq::skills
