@@ -125,9 +125,13 @@ void MotionExecutor::syncScene() {
 void MotionExecutor::allow(const std::vector<ContactAllowance>& allowed,
                            const std::vector<ContactAllowance>& planner_only) {
   allowed_ = allowed;
+  setPlannerAllowance(planner_only);
+}
+
+void MotionExecutor::setPlannerAllowance(const std::vector<ContactAllowance>& extra) {
   std::vector<planning::AllowedContact> fcl;
-  std::vector<ContactAllowance> all = allowed;
-  all.insert(all.end(), planner_only.begin(), planner_only.end());
+  std::vector<ContactAllowance> all = allowed_;
+  all.insert(all.end(), extra.begin(), extra.end());
   for (const ContactAllowance& a : all) {
     planning::AllowedContact c;
     for (int link : a.links) c.links.push_back(world_.robot().link(link).name);
@@ -136,6 +140,7 @@ void MotionExecutor::allow(const std::vector<ContactAllowance>& allowed,
     fcl.push_back(std::move(c));
   }
   collision_.setAllowedContacts(std::move(fcl));
+  planner_extra_ = extra;
 }
 
 SkillOutcome MotionExecutor::finish() {
@@ -265,10 +270,14 @@ bool MotionExecutor::moveToPose(const Eigen::Isometry3d& X_WT, const std::string
   return moveTo(q, phase);
 }
 
-bool MotionExecutor::lineFeasible(const Vector7d& q, const Eigen::Isometry3d& X_WT, Vector7d* q_end) {
+bool MotionExecutor::lineFeasible(const Vector7d& q, const Eigen::Isometry3d& X_WT, Vector7d* q_end,
+                                  const std::vector<ContactAllowance>& planner_only) {
+  const std::vector<ContactAllowance> before = planner_extra_;
+  if (!planner_only.empty()) setPlannerAllowance(planner_only);
   Rng rng = rng_.fork("line check");  // lines draw nothing; keep rng_ untouched anyway
   const planning::CartesianPath line = planning::planCartesianLine(
       *kinematics_, q, X_WT, config_.cartesian, config_.ik, rng, [this](const Vector7d& c) { return valid(c); });
+  if (!planner_only.empty()) setPlannerAllowance(before);
   if (line.ok() && q_end) *q_end = line.waypoints.back();
   return line.ok();
 }

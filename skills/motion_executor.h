@@ -61,8 +61,10 @@ class MotionExecutor {
   /// and accepted by `accept` if given), then moveTo.
   bool moveToPose(const Eigen::Isometry3d& X_WT, const std::string& phase, const Acceptor& accept = {});
   /// Whether a straight tool line from posture q to X_WT is feasible (no
-  /// motion); `q_end` (if given) receives the posture at its end.
-  bool lineFeasible(const Vector7d& q, const Eigen::Isometry3d& X_WT, Vector7d* q_end = nullptr);
+  /// motion); `q_end` (if given) receives the posture at its end. With
+  /// `planner_only`, those contacts are also allowed for this check.
+  bool lineFeasible(const Vector7d& q, const Eigen::Isometry3d& X_WT, Vector7d* q_end = nullptr,
+                    const std::vector<ContactAllowance>& planner_only = {});
   /// Straight tool line from the current pose to X_WT at `speed` [m/s].
   bool moveLine(const Eigen::Isometry3d& X_WT, double speed, LineMode mode, const std::string& phase);
   /// Opens or closes the fingers and waits (arm holding still).
@@ -108,7 +110,9 @@ class MotionExecutor {
   Rng rng_{0};
   SkillOutcome outcome_;
   bool failed_{false};
+  void setPlannerAllowance(const std::vector<ContactAllowance>& extra);
   std::vector<ContactAllowance> allowed_;
+  std::vector<ContactAllowance> planner_extra_;
   std::vector<char> robot_part_;  // per world part: robot link?
   mutable Vector7d last_invalid_{Vector7d::Zero()};  // for failure reasons
   Vector7d hold_q_{Vector7d::Zero()};

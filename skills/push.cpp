@@ -18,15 +18,19 @@ void runPush(MotionExecutor& ex, double x, double y) {
   // the planner ignores it for the whole arm; the physics judges what touches it.
   std::vector<int> arm;
   for (std::size_t i = 0; i < w.robot().links().size(); ++i) arm.push_back(static_cast<int>(i));
-  ex.allow({{gripper, w.partIds().handle}, {gripper, w.partIds().drawer}},
-           {{arm, w.partIds().handle}, {arm, w.partIds().drawer}, {arm, w.partIds().block}});
+  const std::vector<ContactAllowance> touch = {{gripper, w.partIds().handle}, {gripper, w.partIds().drawer}};
+  const std::vector<ContactAllowance> stale = {
+      {arm, w.partIds().handle}, {arm, w.partIds().drawer}, {arm, w.partIds().block}};
+  ex.allow(touch);
   // Closed fingers make a compact pusher; the pads' ends press the handle or front.
   ex.gripper(true, "close");
   ex.moveToPose(pose(x - k.approach), "pre-push",
-                [&](const Vector7d& q) { return ex.lineFeasible(q, pose(x + k.stroke)); });
+                [&](const Vector7d& q) { return ex.lineFeasible(q, pose(x + k.stroke), nullptr, stale); });
+  ex.allow(touch, stale);
   // Guarded: when the drawer reaches its closed stop the arm stalls and the stroke ends.
   ex.moveLine(pose(x + k.stroke), c.motion.contact_speed, LineMode::kGuarded, "push");
   ex.syncScene();
+  ex.allow(touch);
   Eigen::Isometry3d back = ex.toolPose();
   back.translation().x() -= k.back_off;
   ex.moveLine(back, c.motion.line_speed, LineMode::kContact, "back off");

@@ -17,8 +17,11 @@ void runPut(MotionExecutor& ex, double x, double y) {
   auto pose = [&](double h) { return planning::topDownToolPose(Eigen::Vector3d(x, y, t + h), yaw); };
   // The held block is meant to go into the drawer.
   ex.allow({{fingerLinks(w), w.partIds().block}}, {{{}, w.partIds().drawer, true}});
-  ex.moveToPose(pose(k.carry_height), "carry",
-                [&](const Vector7d& q) { return ex.lineFeasible(q, pose(k.release_height)); });
+  // A carry posture from which lowering and the retreat back up are straight lines.
+  ex.moveToPose(pose(k.carry_height), "carry", [&](const Vector7d& q) {
+    Vector7d low;
+    return ex.lineFeasible(q, pose(k.release_height), &low) && ex.lineFeasible(low, pose(k.carry_height));
+  });
   ex.moveLine(pose(k.release_height), c.motion.line_speed, LineMode::kContact, "lower");
   ex.gripper(false, "release");
   ex.syncScene();
