@@ -16,6 +16,7 @@
 #include "skills/oracle.h"
 #include "skills/task_env.h"
 #include "world/error.h"
+#include "world/rng.h"
 
 namespace skillseq::bench {
 namespace {
@@ -108,6 +109,75 @@ void runOracle(const OracleOptions& o) {
   for (const auto& [k, n] : failures) std::printf("  failure  %4d x  %s\n", n, k.c_str());
 }
 
+struct ToleranceOptions {
+  std::string task = skills::defaultTaskPath();
+  std::string skill = "grasp";
+  int episodes = 50;
+  std::uint64_t seed = 1;
+  std::vector<double> distances{0.0, 0.005, 0.01, 0.015, 0.02, 0.03, 0.04, 0.06, 0.08};
+  bool json = false;
+};
+
+// The stage at which the oracle's plan calls `skill` (its index in the plan).
+int stageBefore(SkillId skill) {
+  switch (skill) {
+    case SkillId::kPull: return 0;
+    case SkillId::kGrasp: return 1;
+    case SkillId::kPut: return 2;
+    case SkillId::kPush: return 3;
+  }
+  return 0;
+}
+
+// Success rate of `skill` against the distance of its parameter from the
+// oracle's, in a seeded random direction, from the oracle's state before it.
+void runTolerance(const ToleranceOptions& o) {
+  planning::silenceOmplLogs();
+  const skills::TaskConfig config = skills::TaskConfig::load(o.task);
+  const SkillId skill = skills::skillFromString(o.skill);
+  skills::TaskEnv env(config);
+  const int before = stageBefore(skill);
+  std::vector<int> successes(o.distances.size(), 0), trials(o.distances.size(), 0);
+  for (int e = 0; e < o.episodes; ++e) {
+    const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(e);
+    Rng dir_rng = Rng(seed).fork("tolerance");
+    const double angle = dir_rng.uniform(0.0, 2.0 * M_PI);
+    for (std::size_t d = 0; d < o.distances.size(); ++d) {
+      env.reset(seed);
+      while (!env.done() && env.stage() < before) {
+        const skills::Action a = skills::oracleAction(env);
+        env.step(a.skill, a.x, a.y);
+      }
+      if (env.done() || env.stage() != before) continue;  // the prefix failed: no trial
+      const skills::Action a = skills::oracleParameters(env, skill);
+      const skills::StepResult r = env.step(skill, a.x + o.distances[d] * std::cos(angle),
+                                            a.y + o.distances[d] * std::sin(angle));
+      ++trials[d];
+      successes[d] += r.new_stage > 0 ? 1 : 0;
+    }
+    std::fprintf(stderr, "\rtolerance %s: episode %d/%d", o.skill.c_str(), e + 1, o.episodes);
+  }
+  std::fprintf(stderr, "\n");
+  if (o.json) {
+    Json curve = Json::array();
+    for (std::size_t d = 0; d < o.distances.size(); ++d)
+      curve.push(Json::object()
+                     .set("distance", o.distances[d])
+                     .set("trials", trials[d])
+                     .set("success_rate", trials[d] ? static_cast<double>(successes[d]) / trials[d] : 0.0));
+    Json out = Json::object();
+    out.set("skill", o.skill).set("episodes", o.episodes).set("seed", o.seed).set("curve", curve);
+    std::printf("%s\n", out.dump().c_str());
+    return;
+  }
+  std::printf("tolerance of %s: success against |param - oracle| (%d episodes from seed %llu)\n", o.skill.c_str(),
+              o.episodes, static_cast<unsigned long long>(o.seed));
+  std::printf("  distance [m]  trials  success\n");
+  for (std::size_t d = 0; d < o.distances.size(); ++d)
+    std::printf("  %12.3f  %6d  %7.3f\n", o.distances[d], trials[d],
+                trials[d] ? static_cast<double>(successes[d]) / trials[d] : 0.0);
+}
+
 }  // namespace
 
 void addSkillCommands(CLI::App& app) {
@@ -119,6 +189,17 @@ void addSkillCommands(CLI::App& app) {
   oracle->add_flag("--json", o->json, "One JSON object on stdout");
   oracle->add_flag("-v,--verbose", o->verbose, "A line per step on stderr");
   oracle->callback([o] { runOracle(*o); });
+
+  auto t = std::make_shared<ToleranceOptions>();
+  CLI::App* tol = app.add_subcommand("tolerance", "A skill's success rate against its parameter error");
+  tol->add_option("--task", t->task, "Task config (YAML)");
+  tol->add_option("--skill", t->skill, "pull, grasp, push or put")
+      ->check(CLI::IsMember({"pull", "grasp", "push", "put"}));
+  tol->add_option("--episodes", t->episodes, "Scenes per distance")->check(CLI::PositiveNumber);
+  tol->add_option("--seed", t->seed, "First scene seed");
+  tol->add_option("--distances", t->distances, "Parameter errors to test [m]");
+  tol->add_flag("--json", t->json, "One JSON object on stdout");
+  tol->callback([t] { runTolerance(*t); });
 }
 
 }  // namespace skillseq::bench

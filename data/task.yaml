@@ -8,7 +8,7 @@ planner:                 # OMPL joint-space planning (see planning/planner_confi
   goal_bias: 0.05
   max_checks: 20000      # the budget is validity checks: deterministic
   time_limit: 0.0        # wall-clock limit, 0 = none (only on request: breaks determinism)
-  check_resolution: 0.005
+  check_resolution: 0.001  # 0.012 rad between checked states (the joint box diagonal is 12.4 rad)
   simplify: true
 
 ik:

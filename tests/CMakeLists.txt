@@ -18,3 +18,19 @@ target_link_libraries(collision_test PRIVATE skillseq::planning)
 skillseq_add_test(planner_test)
 target_link_libraries(planner_test PRIVATE skillseq::planning)
 add_dependencies(determinism_test skillseq)
+
+# bench: episode recording and the replay viewer
+skillseq_add_test(recording_test ${PROJECT_SOURCE_DIR}/bench/episode_recorder.cpp
+                  ${PROJECT_SOURCE_DIR}/bench/json_writer.cpp ${PROJECT_SOURCE_DIR}/bench/sweep_script.cpp)
+if(TARGET skillseq)
+  # Headless Chromium render of a recorded episode; exits 77 (skipped) without
+  # chromium, python3 or the viewer bundle.
+  add_test(NAME viewer_render_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_render_test.sh $<TARGET_FILE:skillseq>
+                   ${SKILLSEQ_VIEWER_BUNDLE} ${CMAKE_CURRENT_BINARY_DIR}/viewer_render)
+  set_tests_properties(viewer_render_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
+# skills
+skillseq_add_test(skills_test)
+target_link_libraries(skills_test PRIVATE skillseq::skills)
