@@ -10,6 +10,13 @@ DEB_PACKAGES := cmake g++ make pkg-config \
 	libboost-test-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev \
 	gnuplot-nox ompl-demos
 
+# The replay viewer's tools, as COMMAND:DEBIAN_PACKAGE: installed only when the
+# command is missing (node and npm may come from outside Debian's packages),
+# and its npm packages, installed when node_modules is older than the lock
+# (--ignore-scripts: esbuild finds its prebuilt binary without its postinstall).
+VIEWER_COMMANDS := node:nodejs npm:npm chromium:chromium python3:python3
+VIEWER_DIR := bench/viewer
+
 .PHONY: deps build test run asan clean
 
 # Idempotent: dpkg says what is missing; apt-get runs only when something is.
@@ -17,10 +24,17 @@ deps:
 	@missing=""; for p in $(DEB_PACKAGES); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
+	for cp in $(VIEWER_COMMANDS); do \
+	  command -v $${cp%%:*} >/dev/null 2>&1 || missing="$$missing $${cp#*:}"; \
+	done; \
 	if [ -n "$$missing" ]; then \
 	  echo "installing:$$missing"; \
 	  export DEBIAN_FRONTEND=noninteractive; \
 	  apt-get update -qq && apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+	@if [ ! -d $(VIEWER_DIR)/node_modules ] || [ $(VIEWER_DIR)/package-lock.json -nt $(VIEWER_DIR)/node_modules ]; then \
+	  echo "npm ci in $(VIEWER_DIR)"; \
+	  (cd $(VIEWER_DIR) && npm ci --no-audit --no-fund --ignore-scripts) && touch $(VIEWER_DIR)/node_modules; \
 	fi
 
 build: deps

@@ -8,5 +8,7 @@ class App;
 namespace skillseq::bench {
 
 void addWorldCommands(CLI::App& app);  // scene, sim
+void addRecordCommands(CLI::App& app);  // record
+void addViewerCommands(CLI::App& app);  // viewer
 
 }  // namespace skillseq::bench

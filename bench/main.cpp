@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   CLI::App app{"skillseq: a testbed for skill-sequence-dependent policies (Baxter, ODE, OMPL)"};
   app.require_subcommand(1);
   skillseq::bench::addWorldCommands(app);
+  skillseq::bench::addRecordCommands(app);
+  skillseq::bench::addViewerCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
