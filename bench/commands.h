@@ -10,5 +10,6 @@ namespace skillseq::bench {
 void addWorldCommands(CLI::App& app);  // scene, sim
 void addRecordCommands(CLI::App& app);  // record
 void addViewerCommands(CLI::App& app);  // viewer
+void addSkillCommands(CLI::App& app);   // oracle, tolerance
 
 }  // namespace skillseq::bench

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   skillseq::bench::addWorldCommands(app);
   skillseq::bench::addRecordCommands(app);
   skillseq::bench::addViewerCommands(app);
+  skillseq::bench::addSkillCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -26,7 +26,7 @@ cartesian:
 
 motion:
   velocity_scale: 0.85
-  acceleration: 8.0
+  acceleration: 12.0
   line_speed: 0.4
   line_acceleration: 2.0
   contact_speed: 0.2
@@ -35,6 +35,7 @@ motion:
   guard_limit: 0.03
   gripper_close_time: 0.4
   gripper_open_time: 0.3
+  return_home: false     # true: Pull, Push and Put end back at the home posture
 
 pull:
   approach: 0.10

@@ -36,14 +36,20 @@ void runGrasp(MotionExecutor& ex, double x, double y) {
   const double t = c.scene.table.top_z;
   const double yaw = graspYaw(ex, x, y);
   auto pose = [&](double h) { return planning::topDownToolPose(Eigen::Vector3d(x, y, t + h), yaw); };
-  // The lifted block leaves the table: its contact with the table is not a collision.
-  ex.allow({{fingerLinks(w), w.partIds().block}}, {{{}, w.partIds().table, true}});
+  const std::vector<ContactAllowance> fingers_block = {{fingerLinks(w), w.partIds().block}};
+  // The open fingers straddle the block closer than the planner's padding, and
+  // the lifted block leaves the table: neither is a collision.
+  const std::vector<ContactAllowance> lifting = {{fingerLinks(w), w.partIds().block},
+                                                 {{}, w.partIds().table, true}};
+  ex.allow(fingers_block);
   if (ex.world().state().finger_left < 0.9 * ex.world().fingerTravel()) ex.gripper(false, "open");
   // A pre-grasp posture from which the descent and the lift are both straight lines.
   ex.moveToPose(pose(k.pregrasp_height), "pre-grasp", [&](const Vector7d& q) {
     Vector7d at_block;
-    return ex.lineFeasible(q, pose(k.grasp_height), &at_block) && ex.lineFeasible(at_block, pose(k.lift_height));
+    return ex.lineFeasible(q, pose(k.grasp_height), lifting, &at_block) &&
+           ex.lineFeasible(at_block, pose(k.lift_height), lifting);
   });
+  ex.plannerAllow(lifting);
   // Guarded: a finger landing on the block stops the descent instead of crushing it.
   ex.moveLine(pose(k.grasp_height), c.motion.line_speed, LineMode::kGuarded, "descend");
   ex.gripper(true, "close");

@@ -90,6 +90,7 @@ void MotionExecutor::begin(Rng rng) {
   outcome_ = SkillOutcome{};
   failed_ = false;
   allowed_.clear();
+  planner_allowed_.clear();
   const auto t0 = Clock::now();
   collision_.syncScene(world_);
   collision_.clearAllowedContacts();
@@ -122,17 +123,11 @@ void MotionExecutor::syncScene() {
   outcome_.plan_ms += msSince(t0);
 }
 
-void MotionExecutor::allow(const std::vector<ContactAllowance>& allowed,
-                           const std::vector<ContactAllowance>& planner_only) {
-  allowed_ = allowed;
-  setPlannerAllowance(planner_only);
-}
+void MotionExecutor::allow(const std::vector<ContactAllowance>& allowed) { allowed_ = allowed; }
 
-void MotionExecutor::setPlannerAllowance(const std::vector<ContactAllowance>& extra) {
+void MotionExecutor::plannerAllow(const std::vector<ContactAllowance>& allowed) {
   std::vector<planning::AllowedContact> fcl;
-  std::vector<ContactAllowance> all = allowed_;
-  all.insert(all.end(), extra.begin(), extra.end());
-  for (const ContactAllowance& a : all) {
+  for (const ContactAllowance& a : allowed) {
     planning::AllowedContact c;
     for (int link : a.links) c.links.push_back(world_.robot().link(link).name);
     if (a.attached) c.links.emplace_back(planning::kAttachedName);
@@ -140,7 +135,7 @@ void MotionExecutor::setPlannerAllowance(const std::vector<ContactAllowance>& ex
     fcl.push_back(std::move(c));
   }
   collision_.setAllowedContacts(std::move(fcl));
-  planner_extra_ = extra;
+  planner_allowed_ = allowed;
 }
 
 SkillOutcome MotionExecutor::finish() {
@@ -210,7 +205,7 @@ bool MotionExecutor::trackImpl(const std::vector<double>& t, const std::vector<V
     checkContacts();
     if (world_.diverged()) {
       outcome_.physics_ms += msSince(t0);
-      return fail(SkillStatus::kPhysicsDiverged, phase + ": physics diverged");
+      return fail(SkillStatus::kPhysicsDiverged, phase + ": physics diverged (" + world_.divergence() + ")");
     }
     if (outcome_.collision && mode != LineMode::kContact && mode != LineMode::kGuarded) {
       outcome_.physics_ms += msSince(t0);
@@ -270,14 +265,14 @@ bool MotionExecutor::moveToPose(const Eigen::Isometry3d& X_WT, const std::string
   return moveTo(q, phase);
 }
 
-bool MotionExecutor::lineFeasible(const Vector7d& q, const Eigen::Isometry3d& X_WT, Vector7d* q_end,
-                                  const std::vector<ContactAllowance>& planner_only) {
-  const std::vector<ContactAllowance> before = planner_extra_;
-  if (!planner_only.empty()) setPlannerAllowance(planner_only);
+bool MotionExecutor::lineFeasible(const Vector7d& q, const Eigen::Isometry3d& X_WT,
+                                  const std::vector<ContactAllowance>& allowed, Vector7d* q_end) {
+  const std::vector<ContactAllowance> before = planner_allowed_;
+  plannerAllow(allowed);
   Rng rng = rng_.fork("line check");  // lines draw nothing; keep rng_ untouched anyway
   const planning::CartesianPath line = planning::planCartesianLine(
       *kinematics_, q, X_WT, config_.cartesian, config_.ik, rng, [this](const Vector7d& c) { return valid(c); });
-  if (!planner_only.empty()) setPlannerAllowance(before);
+  plannerAllow(before);
   if (line.ok() && q_end) *q_end = line.waypoints.back();
   return line.ok();
 }
@@ -380,7 +375,7 @@ bool MotionExecutor::gripper(bool close, const std::string& phase) {
   hold(close ? config_.motion.gripper_close_time : config_.motion.gripper_open_time);
   finger_q_ = world_.state().finger_left;
   syncScene();  // what the fingers hold (or dropped) has changed
-  if (world_.diverged()) return fail(SkillStatus::kPhysicsDiverged, phase + ": physics diverged");
+  if (world_.diverged()) return fail(SkillStatus::kPhysicsDiverged, phase + ": physics diverged (" + world_.divergence() + ")");
   return true;
 }
 

@@ -43,11 +43,12 @@ class MotionExecutor {
   /// Starts a skill: fresh outcome, scene synced into the collision model, a
   /// held block attached to the tool, `rng` for IK restarts and planner seeds.
   void begin(Rng rng);
-  /// Contacts that are not collisions for the rest of this skill; they are
-  /// also allowed in the planner's checks, together with `planner_only`
-  /// (contacts with parts the skill itself moves, whose synced pose goes stale).
-  void allow(const std::vector<ContactAllowance>& allowed,
-             const std::vector<ContactAllowance>& planner_only = {});
+  /// Contacts that are not collisions (for the contact monitor) from now on.
+  void allow(const std::vector<ContactAllowance>& allowed);
+  /// Contacts the planner and the line checks ignore from now on: the phase's
+  /// intended contacts, and parts the phase itself moves (their synced pose
+  /// goes stale). Empty for free moves.
+  void plannerAllow(const std::vector<ContactAllowance>& allowed);
   /// Ends the skill and returns what happened.
   SkillOutcome finish();
 
@@ -61,10 +62,10 @@ class MotionExecutor {
   /// and accepted by `accept` if given), then moveTo.
   bool moveToPose(const Eigen::Isometry3d& X_WT, const std::string& phase, const Acceptor& accept = {});
   /// Whether a straight tool line from posture q to X_WT is feasible (no
-  /// motion); `q_end` (if given) receives the posture at its end. With
-  /// `planner_only`, those contacts are also allowed for this check.
-  bool lineFeasible(const Vector7d& q, const Eigen::Isometry3d& X_WT, Vector7d* q_end = nullptr,
-                    const std::vector<ContactAllowance>& planner_only = {});
+  /// motion) with the planner ignoring `allowed`; `q_end` (if given) receives
+  /// the posture at its end.
+  bool lineFeasible(const Vector7d& q, const Eigen::Isometry3d& X_WT,
+                    const std::vector<ContactAllowance>& allowed, Vector7d* q_end = nullptr);
   /// Straight tool line from the current pose to X_WT at `speed` [m/s].
   bool moveLine(const Eigen::Isometry3d& X_WT, double speed, LineMode mode, const std::string& phase);
   /// Opens or closes the fingers and waits (arm holding still).
@@ -110,9 +111,8 @@ class MotionExecutor {
   Rng rng_{0};
   SkillOutcome outcome_;
   bool failed_{false};
-  void setPlannerAllowance(const std::vector<ContactAllowance>& extra);
   std::vector<ContactAllowance> allowed_;
-  std::vector<ContactAllowance> planner_extra_;
+  std::vector<ContactAllowance> planner_allowed_;
   std::vector<char> robot_part_;  // per world part: robot link?
   mutable Vector7d last_invalid_{Vector7d::Zero()};  // for failure reasons
   Vector7d hold_q_{Vector7d::Zero()};

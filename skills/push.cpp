@@ -25,16 +25,16 @@ void runPush(MotionExecutor& ex, double x, double y) {
   // Closed fingers make a compact pusher; the pads' ends press the handle or front.
   ex.gripper(true, "close");
   ex.moveToPose(pose(x - k.approach), "pre-push",
-                [&](const Vector7d& q) { return ex.lineFeasible(q, pose(x + k.stroke), nullptr, stale); });
-  ex.allow(touch, stale);
+                [&](const Vector7d& q) { return ex.lineFeasible(q, pose(x + k.stroke), stale); });
+  ex.plannerAllow(stale);
   // Guarded: when the drawer reaches its closed stop the arm stalls and the stroke ends.
   ex.moveLine(pose(x + k.stroke), c.motion.contact_speed, LineMode::kGuarded, "push");
   ex.syncScene();
-  ex.allow(touch);
+  ex.plannerAllow(touch);
   Eigen::Isometry3d back = ex.toolPose();
   back.translation().x() -= k.back_off;
   ex.moveLine(back, c.motion.line_speed, LineMode::kContact, "back off");
-  ex.moveTo(ex.home(), "home");
+  if (c.motion.return_home) ex.moveTo(ex.home(), "home");
 }
 
 }  // namespace skillseq::skills::detail

@@ -15,18 +15,24 @@ void runPut(MotionExecutor& ex, double x, double y) {
   const Eigen::Matrix3d R = ex.toolPose().linear();
   const double yaw = std::atan2(R(1, 0), R(0, 0));
   auto pose = [&](double h) { return planning::topDownToolPose(Eigen::Vector3d(x, y, t + h), yaw); };
-  // The held block is meant to go into the drawer.
-  ex.allow({{fingerLinks(w), w.partIds().block}}, {{{}, w.partIds().drawer, true}});
+  // The fingers hold the block throughout; the held block is meant to go into
+  // the drawer, and the opened fingers leave it just below them.
+  const std::vector<ContactAllowance> fingers_block = {{fingerLinks(w), w.partIds().block}};
+  const std::vector<ContactAllowance> lowering = {{fingerLinks(w), w.partIds().block},
+                                                  {{}, w.partIds().drawer, true}};
+  ex.allow(fingers_block);
   // A carry posture from which lowering and the retreat back up are straight lines.
   ex.moveToPose(pose(k.carry_height), "carry", [&](const Vector7d& q) {
     Vector7d low;
-    return ex.lineFeasible(q, pose(k.release_height), &low) && ex.lineFeasible(low, pose(k.carry_height));
+    return ex.lineFeasible(q, pose(k.release_height), lowering, &low) &&
+           ex.lineFeasible(low, pose(k.carry_height), fingers_block);
   });
+  ex.plannerAllow(lowering);
   ex.moveLine(pose(k.release_height), c.motion.line_speed, LineMode::kContact, "lower");
-  ex.gripper(false, "release");
-  ex.syncScene();
+  ex.gripper(false, "release");  // also re-reads the scene and drops the attachment
+  ex.plannerAllow(fingers_block);
   ex.moveLine(pose(k.carry_height), c.motion.line_speed, LineMode::kContact, "retreat");
-  ex.moveTo(ex.home(), "home");
+  if (c.motion.return_home) ex.moveTo(ex.home(), "home");
 }
 
 }  // namespace skillseq::skills::detail

@@ -32,6 +32,10 @@ struct MotionConfig {
   double guard_limit{0.03};         ///< Tracking error that ends a guarded push stroke [rad].
   double gripper_close_time{0.5};   ///< [s]
   double gripper_open_time{0.35};   ///< [s]
+  /// Pull, Push and Put end with a planned move back to the home posture
+  /// (slower; every skill then starts from the same posture). Off: each skill
+  /// ends at its retreat pose and the next one plans from there.
+  bool return_home{false};
 };
 
 struct PullConfig {

@@ -159,7 +159,7 @@ BOOST_AUTO_TEST_CASE(a_disallowed_contact_is_reported_as_a_collision) {
   ex.begin(skillseq::Rng(1));
   std::vector<int> all;
   for (std::size_t i = 0; i < env.world().robot().links().size(); ++i) all.push_back(static_cast<int>(i));
-  ex.allow({}, {{all, env.world().partIds().table}});
+  ex.plannerAllow({{all, env.world().partIds().table}});
   Eigen::Isometry3d down = ex.toolPose();
   down.translation() = Eigen::Vector3d(0.55, -0.40, config.scene.table.top_z - 0.01);
   ex.moveToPose(ex.toolPose(), "stay");

@@ -78,6 +78,7 @@ SceneConfig SceneConfig::read(ConfigMap& top) {
   physics.read("gravity", c.physics.gravity, -100.0, 0.0);
   physics.read("arm_gravity_compensation", c.physics.arm_gravity_compensation);
   readPositive(physics, "max_speed", c.physics.max_speed, 1e4);
+  physics.read("max_solver_messages", c.physics.max_solver_messages, 1, 1000000);
 
   ConfigMap control = top.section("control");
   readPositive(control, "arm_gain", c.control.arm_gain, 1000.0);

@@ -79,6 +79,10 @@ struct PhysicsConfig {
   /// it; fingers, block and drawer stay under gravity.
   bool arm_gravity_compensation{true};
   double max_speed{20.0};           ///< Above this any body counts as diverged [m/s].
+  /// ODE solver messages (Dantzig's "LCP internal error" on a degenerate
+  /// pivot) tolerated per episode before it counts as diverged. A lone one with
+  /// s ~ -1e-17 is round-off; a stream of them means an ill-posed problem.
+  int max_solver_messages{20};
 };
 
 /// Joint servos: velocity motors toward targets, force-limited by the URDF.

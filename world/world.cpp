@@ -20,8 +20,14 @@ constexpr double kPi = 3.14159265358979323846;
 // ODE's handlers are process-wide; messages (such as Dantzig's "LCP internal
 // error") are counted and turn the episode into a diverged one.
 int g_ode_messages = 0;
+std::string g_ode_last_message;
 
-void odeMessage(int, const char*, va_list) { ++g_ode_messages; }
+void odeMessage(int num, const char* msg, va_list ap) {
+  ++g_ode_messages;
+  char text[256];
+  std::vsnprintf(text, sizeof text, msg, ap);
+  g_ode_last_message = "ODE message " + std::to_string(num) + ": " + text;
+}
 
 [[noreturn]] void odeFatal(int num, const char* msg, va_list ap) {
   char text[512];
@@ -482,6 +488,8 @@ struct World::Impl {
     dJointAddSliderForce(drawer_slider, -config.drawer.damping * dJointGetSliderPositionRate(drawer_slider));
   }
 
+  std::string divergence;  // why the world diverged, empty if it did not
+
   bool bodiesFinite() const {
     auto ok = [&](dBodyID b) {
       const dReal* p = dBodyGetPosition(b);
@@ -512,7 +520,13 @@ struct World::Impl {
     dJointGroupEmpty(contact_group);
     messages += g_ode_messages - before;
     ++step_count;
-    if (g_ode_messages != before || !bodiesFinite()) diverged = true;
+    if (g_ode_messages != before && messages >= config.physics.max_solver_messages) {
+      diverged = true;
+      divergence = g_ode_last_message + " at step " + std::to_string(step_count);
+    } else if (!bodiesFinite()) {
+      diverged = true;
+      divergence = "a body's state is not finite or exceeds physics.max_speed at step " + std::to_string(step_count);
+    }
   }
 
   void build(const SceneLayout& new_layout, std::uint64_t new_seed, const Vector7d& q0) {
@@ -522,6 +536,7 @@ struct World::Impl {
     seed = new_seed;
     step_count = 0;
     diverged = false;
+    divergence.clear();
     messages = 0;
     touching.clear();
     log.clear();
@@ -692,6 +707,7 @@ bool World::isRobotPart(int part) const { return impl_->isRobot(part); }
 const std::vector<std::pair<int, int>>& World::touching() const { return impl_->touching; }
 
 bool World::diverged() const { return impl_->diverged; }
+const std::string& World::divergence() const { return impl_->divergence; }
 
 Vector7d World::jointPositions() const {
   Vector7d q;

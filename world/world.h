@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -76,6 +77,7 @@ class World {
   /// Part pairs touching in the last step (a < b, sorted); cheaper than state().
   const std::vector<std::pair<int, int>>& touching() const;
   bool diverged() const;  ///< Cheaper than state().diverged.
+  const std::string& divergence() const;  ///< Why it diverged (empty if it did not).
   /// Arm joint positions now (cheaper than state()).
   Vector7d jointPositions() const;
 

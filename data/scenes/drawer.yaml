@@ -59,6 +59,7 @@ physics:
   gravity: -9.81
   arm_gravity_compensation: true
   max_speed: 20.0
+  max_solver_messages: 20  # ODE LCP messages tolerated per episode before it counts as diverged
 
 control:
   arm_gain: 20.0
