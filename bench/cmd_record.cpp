@@ -14,6 +14,9 @@
 #include "bench/episode_recorder.h"
 #include "bench/json_writer.h"
 #include "bench/sweep_script.h"
+#include "planning/motion_planner.h"
+#include "skills/oracle.h"
+#include "skills/task_env.h"
 #include "world/error.h"
 #include "world/world.h"
 
@@ -24,6 +27,7 @@ using world::Vector7d;
 
 struct RecordOptions {
   std::string scene_path = world::defaultScenePath();
+  std::string task_path = skills::defaultTaskPath();  ///< For task policies (oracle, trained runs).
   std::uint64_t seed = 1;
   int steps = 5000;  ///< Physics steps; the sim policy's budget (the same default as `sim`).
   std::string policy = "sim";
@@ -89,11 +93,44 @@ void runSweep(world::World& w, EpisodeRecorder& rec, const RecordOptions& o) {
   end();
 }
 
-// The registry of policies: `oracle` and RESULTS_DIR arrive with the skills
-// and learning libraries; each is one more branch here.
+/// Picks a task action for the env's current state.
+using TaskPolicy = std::function<skills::Action(const skills::TaskEnv& env)>;
+
+// One task episode (TaskEnv: skills planned and executed in the world), each
+// skill call a segment with its (x, y), reward, stage and failure reason.
+void recordTaskEpisode(const RecordOptions& o, const TaskPolicy& policy) {
+  planning::silenceOmplLogs();
+  const skills::TaskConfig config = skills::TaskConfig::load(o.task_path);
+  skills::TaskEnv env(config);
+  env.reset(o.seed);
+  EpisodeRecorder rec(o.rate_hz);
+  rec.setMeta("policy", o.policy);
+  rec.setMetaInteger("seed", o.seed);
+  rec.setMeta("task", o.task_path);
+  rec.attach(env.world());
+  double total = 0.0;
+  while (!env.done()) {
+    const skills::Action a = policy(env);
+    rec.beginSkill(std::string(skills::toString(a.skill)), a.x, a.y);
+    const skills::StepResult r = env.step(a.skill, a.x, a.y);
+    total += r.reward;
+    std::string reason = r.outcome.reason;
+    if (r.collision) reason += (reason.empty() ? "" : "; ") + std::string("collision ") + r.outcome.collision_pair;
+    if (r.invalid && r.outcome.completed() && !r.collision) reason = "no stage reached";
+    rec.endSkill(r.reward, r.stage, std::string(skills::toString(r.outcome.status)), reason);
+  }
+  rec.setMetaNumber("return", total);
+  rec.detach();
+  rec.write(o.out);
+  std::printf("recorded %zu frames (%.2f s simulated, %zu skills, return %g, stage %d) to %s\n",
+              rec.frames().size(), env.world().state().time, rec.skills().size(), total, env.stage(),
+              o.out.c_str());
+}
+
+// The registry of policies: each is one more branch here.
 Policy policyFor(const std::string& name) {
   if (name == "sim") return runSweep;
-  if (name == "oracle") throw Error("policy 'oracle' needs the skills library (not built yet)");
+  if (name == "oracle") return {};  // a task policy: see runRecord
   if (std::filesystem::is_directory(name))
     throw Error("policy '" + name + "' (a results directory) needs the learning library (not built yet)");
   throw Error("unknown policy '" + name +
@@ -102,6 +139,10 @@ Policy policyFor(const std::string& name) {
 
 void runRecord(const RecordOptions& o) {
   const Policy policy = policyFor(o.policy);
+  if (!policy) {
+    recordTaskEpisode(o, [](const skills::TaskEnv& env) { return skills::oracleAction(env); });
+    return;
+  }
   const world::SceneConfig config = world::SceneConfig::load(o.scene_path);
   world::World w(config);
   w.reset(o.seed);
@@ -125,7 +166,8 @@ void addRecordCommands(CLI::App& app) {
   CLI::App* record = app.add_subcommand("record", "Run a policy for one episode and write an episode file for `viewer`");
   record->add_option("--policy", o->policy, "sim (the scripted sweep of `sim`), oracle, or a results directory")
       ->capture_default_str();
-  record->add_option("--scene", o->scene_path, "Scene config (YAML)");
+  record->add_option("--scene", o->scene_path, "Scene config (YAML), policy sim");
+  record->add_option("--task", o->task_path, "Task config (YAML), task policies");
   record->add_option("--seed", o->seed, "Episode seed")->capture_default_str();
   record->add_option("--steps", o->steps, "Physics steps (policy sim)")
       ->check(CLI::PositiveNumber)

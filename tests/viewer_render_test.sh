@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end check of the replay viewer: record a sim episode, build the page,
+# End-to-end check of the replay viewer: record an oracle episode, build the page,
 # render it in headless Chromium at two times and check the pixels
 # (tests/viewer_render_check.py). Skips (exit 77) without Chromium, python3 or
 # the viewer bundle.
@@ -19,13 +19,13 @@ command -v python3 >/dev/null || skip "python3 not found"
 
 mkdir -p "$work"
 rm -f "$work"/*.png
-"$cli" record --policy sim --seed 3 --steps 3000 --out "$work/episode.json"
+"$cli" record --policy oracle --seed 3 --out "$work/episode.json"
 SKILLSEQ_VIEWER_BUNDLE=$bundle "$cli" viewer "$work/episode.json" --out "$work/episode.html"
 
 # The camera is given explicitly so the check does not depend on the viewer's default.
 cam="-0.5,-2.1,1.5,0.45,-0.42,-0.28"
-t1=1.0
-t2=4.5
+t1=0.0
+t2=11.0
 "$here/render_episode.sh" "$work/episode.html" "$work/t1.png" "t=$t1&cam=$cam" 800,600
 "$here/render_episode.sh" "$work/episode.html" "$work/t2.png" "t=$t2&cam=$cam" 800,600
 python3 "$here/viewer_render_check.py" "$work/episode.json" --cam="$cam" --fov 45 \
