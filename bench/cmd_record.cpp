@@ -46,7 +46,7 @@ using Policy = std::function<void(world::World& world, EpisodeRecorder& recorder
 void runSweep(world::World& w, EpisodeRecorder& rec, const RecordOptions& o) {
   const double dt = w.config().physics.dt;
   const Vector7d start = w.state().q;
-  const std::vector<SweepWaypoint> script = sweepScript(start);
+  const std::vector<SweepWaypoint> script = sweepScript(w);
   const world::RobotModel& robot = w.robot();
   const auto toolXy = [&](const Vector7d& q) {
     const Eigen::Vector3d p = robot.linkPoses(q, 0.0).at(static_cast<std::size_t>(robot.arm().tcp)).translation();

@@ -59,7 +59,7 @@ void runSim(const std::string& scene_path, std::uint64_t seed, int steps, bool j
   world::World w(config);
   w.reset(seed);
   const Vector7d start = w.state().q;
-  const std::vector<SweepWaypoint> script = sweepScript(start);
+  const std::vector<SweepWaypoint> script = sweepScript(w);
   const auto t_begin = std::chrono::steady_clock::now();  // measured, never decisive
   Vector7d q, qd;
   bool close = false;

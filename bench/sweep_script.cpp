@@ -2,35 +2,48 @@
 
 #include <cmath>
 
+#include "planning/ik.h"
+#include "planning/kinematics.h"
+#include "world/rng.h"
+
 namespace skillseq::bench {
 
 using world::Vector7d;
 
-namespace {
-
-Vector7d vec7(std::initializer_list<double> v) {
-  Vector7d q;
-  int i = 0;
-  for (double x : v) q[i++] = x;
-  return q;
-}
-
-}  // namespace
-
-std::vector<SweepWaypoint> sweepScript(const Vector7d& home) {
+std::vector<SweepWaypoint> sweepScript(const world::World& world) {
+  const world::WorldState s = world.state();
+  const world::SceneConfig& c = world.config();
+  const planning::Kinematics kinematics(world.robotPtr());
+  const planning::IkConfig ik;
+  Rng rng = Rng(world.seed()).fork("sweep");
+  Vector7d seed = s.q;
+  // Postures by IK, each seeded from the previous one (no collision check:
+  // the sweep is meant to touch the handle).
+  auto solve = [&](const Eigen::Isometry3d& X) {
+    const planning::IkResult r = planning::solveIk(kinematics, X, seed, ik, rng);
+    seed = r.q;
+    return r.q;
+  };
+  const double t = c.table.top_z;
+  const Eigen::Vector3d h = s.handle;
+  const Vector7d over_block = solve(planning::topDownToolPose(Eigen::Vector3d(0.56, -0.12, t + 0.15), -0.785));
+  const Vector7d over_table = solve(planning::topDownToolPose(Eigen::Vector3d(0.62, -0.35, t + 0.10), -0.785));
+  const Vector7d before_handle = solve(planning::forwardToolPose(Eigen::Vector3d(h.x() - 0.12, h.y(), h.z()), 0.0));
+  // Closed fingertips 2 cm past the bar's axis: they press on the handle.
+  const Vector7d on_handle = solve(planning::forwardToolPose(Eigen::Vector3d(h.x() + 0.02, h.y(), h.z()), 0.0));
   return {
-      {vec7({0.45, -0.90, 0.10, 1.60, -0.05, 0.90, 0.20}), 1.5, false},
-      {vec7({-0.20, -0.70, 0.00, 1.40, 0.00, 0.90, 0.00}), 1.5, true},
-      {vec7({-0.55, -0.45, 0.05, 1.20, 0.00, 0.85, -0.30}), 1.5, true},
-      {vec7({-0.65, -0.30, 0.05, 1.35, 0.05, 0.55, -0.30}), 1.5, false},
-      {vec7({-0.30, -0.60, 0.00, 1.50, 0.00, 0.70, 0.00}), 1.5, false},
-      {home, 2.0, false},
+      {over_block, 1.5, false},
+      {over_table, 1.0, true},
+      {before_handle, 1.5, true},
+      {on_handle, 1.0, true},
+      {before_handle, 1.0, true},
+      {s.q, 2.0, false},
   };
 }
 
 // Smooth (cosine) blend between waypoints; the servo tracks q and qd.
 void sweepTarget(const std::vector<SweepWaypoint>& script, const Vector7d& start, double t,
-                  Vector7d& q, Vector7d& qd, bool& close) {
+                 Vector7d& q, Vector7d& qd, bool& close) {
   Vector7d from = start;
   double t0 = 0.0;
   for (const SweepWaypoint& w : script) {

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "world/world_state.h"
+#include "world/world.h"
 
 namespace skillseq::bench {
 
@@ -14,9 +14,10 @@ struct SweepWaypoint {
   bool close_gripper;  ///< Gripper command while moving to it.
 };
 
-/// From home, out over the block region, across the table, down onto the
-/// drawer handle, and back home.
-std::vector<SweepWaypoint> sweepScript(const world::Vector7d& home);
+/// From the world's current (reset) posture: over the block region, across the
+/// table, in front of the drawer handle, pressing on it with closed fingers,
+/// and back. Postures by IK for this world's layout (seeded by its seed).
+std::vector<SweepWaypoint> sweepScript(const world::World& world);
 
 /// The servo target at time t [s] of the script started at `start`.
 void sweepTarget(const std::vector<SweepWaypoint>& script, const world::Vector7d& start, double t,

@@ -181,7 +181,7 @@ struct Fixture {
   // a recorder, each waypoint is a skill segment.
   std::uint64_t sweep(World& w, int steps, EpisodeRecorder* rec) const {
     const Vector7d start = w.state().q;
-    const auto script = skillseq::bench::sweepScript(start);
+    const auto script = skillseq::bench::sweepScript(w);
     Vector7d q, qd;
     bool close = false;
     double seg_end = script.front().duration;
