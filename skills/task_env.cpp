@@ -10,7 +10,9 @@ TaskEnv::TaskEnv(const TaskConfig& config)
     : config_(config),
       world_(config_.scene),
       kinematics_(std::make_shared<const planning::Kinematics>(world_.robotPtr())),
-      executor_(world_, config_, kinematics_) {}
+      executor_(world_, config_, kinematics_) {
+  world_.setGraspAttach(config_.grasp.mode == "attach");
+}
 
 Observation TaskEnv::observation() const {
   const world::WorldState s = world_.state();

@@ -146,6 +146,27 @@ BOOST_AUTO_TEST_CASE(unreachable_parameters_are_an_outcome_not_a_crash) {
   BOOST_TEST(pull.new_stage == 1);
 }
 
+BOOST_AUTO_TEST_CASE(attach_mode_binds_the_block_only_while_grasped) {
+  sk::TaskConfig attach = config;
+  attach.grasp.mode = "attach";
+  sk::TaskEnv e(attach);
+  e.reset(2);
+  auto step = [&](SkillId s) {
+    const sk::Action a = sk::oracleParameters(e, s);
+    return e.step(s, a.x, a.y);
+  };
+  BOOST_TEST(step(SkillId::kPull).new_stage == 1);
+  BOOST_TEST(!e.world().graspAttached());
+  BOOST_TEST(step(SkillId::kGrasp).new_stage == 2);
+  BOOST_TEST(e.world().graspAttached());
+  BOOST_TEST(step(SkillId::kPut).new_stage == 3);
+  BOOST_TEST(!e.world().graspAttached());
+  // Friction mode never creates the joint.
+  env.reset(2);
+  oracleTo(2);
+  BOOST_TEST(!env.world().graspAttached());
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_FIXTURE_TEST_SUITE(penalties, EnvFixture)

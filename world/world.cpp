@@ -132,6 +132,10 @@ struct World::Impl {
   bool diverged{false};
   int messages{0};
   std::function<void(const World&)> observer;
+  bool grasp_attach{false};
+  dJointID grasp_joint{nullptr};
+  int grasp_touch_steps{0};
+  bool closing{false};
   std::vector<std::pair<int, int>> touching;         // last step, sorted
   std::map<std::pair<int, int>, ContactRecord> log;  // since clearContactLog
 
@@ -490,6 +494,28 @@ struct World::Impl {
 
   std::string divergence;  // why the world diverged, empty if it did not
 
+  void updateGraspJoint() {
+    if (!grasp_attach) return;
+    if (!closing) {
+      if (grasp_joint) dJointDestroy(grasp_joint);
+      grasp_joint = nullptr;
+      grasp_touch_steps = 0;
+      return;
+    }
+    if (grasp_joint) return;
+    auto touches = [&](int finger) {
+      return std::binary_search(touching.begin(), touching.end(),
+                                std::make_pair(std::min(finger, ids.block), std::max(finger, ids.block)));
+    };
+    grasp_touch_steps = touches(ids.finger_left) && touches(ids.finger_right) ? grasp_touch_steps + 1 : 0;
+    if (grasp_touch_steps >= 3) {
+      const int hand = link_body[static_cast<std::size_t>(robot->link(ids.finger_left).parent)];
+      grasp_joint = dJointCreateFixed(world, nullptr);
+      dJointAttach(grasp_joint, block, bodies[static_cast<std::size_t>(hand)].id);
+      dJointSetFixed(grasp_joint);
+    }
+  }
+
   bool bodiesFinite() const {
     auto ok = [&](dBodyID b) {
       const dReal* p = dBodyGetPosition(b);
@@ -520,6 +546,7 @@ struct World::Impl {
     dJointGroupEmpty(contact_group);
     messages += g_ode_messages - before;
     ++step_count;
+    updateGraspJoint();
     if (g_ode_messages != before && messages >= config.physics.max_solver_messages) {
       diverged = true;
       divergence = g_ode_last_message + " at step " + std::to_string(step_count);
@@ -537,6 +564,9 @@ struct World::Impl {
     step_count = 0;
     diverged = false;
     divergence.clear();
+    grasp_joint = nullptr;  // destroyed with the old world
+    grasp_touch_steps = 0;
+    closing = false;
     messages = 0;
     touching.clear();
     log.clear();
@@ -638,10 +668,13 @@ void World::setArmTarget(const Vector7d& q, const Vector7d& qd) {
 void World::setGripperTarget(double finger_q) {
   const double inset = impl_->config.control.finger_inset;
   impl_->finger_ref = std::clamp(finger_q, inset, impl_->finger_travel - inset);
+  impl_->closing = impl_->finger_ref < impl_->finger_travel / 2;
 }
 
 void World::openGripper() { setGripperTarget(impl_->finger_travel); }
 void World::closeGripper() { setGripperTarget(0.0); }
+void World::setGraspAttach(bool enabled) { impl_->grasp_attach = enabled; }
+bool World::graspAttached() const { return impl_->grasp_joint != nullptr; }
 double World::fingerTravel() const { return impl_->finger_travel; }
 
 void World::applyForce(int part, const Eigen::Vector3d& force) {

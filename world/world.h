@@ -47,6 +47,11 @@ class World {
   void openGripper();
   void closeGripper();
   double fingerTravel() const;  ///< Each finger's joint range [m].
+  /// Grasp assist: while closing, once both fingers have touched the block for
+  /// 3 consecutive steps, a fixed joint binds the block to the hand; opening
+  /// removes it. Off by default (friction alone holds the block). Survives reset().
+  void setGraspAttach(bool enabled);
+  bool graspAttached() const;  ///< The assist joint exists now.
 
   /// Adds a force [N] at the centre of mass of the block or drawer part for
   /// the next step only: a perturbation hook for tests and disturbance studies.
