@@ -6,9 +6,10 @@ add_executable(skillseq
   episode_recorder.cpp
   cmd_record.cpp
   cmd_viewer.cpp
+  cmd_learning.cpp
   cmd_skills.cpp
 )
-target_link_libraries(skillseq PRIVATE skillseq::skills skillseq::world CLI11::CLI11)
+target_link_libraries(skillseq PRIVATE skillseq::learning skillseq::skills skillseq::world CLI11::CLI11)
 
 # The replay viewer's JavaScript bundle (three.js + bench/viewer/src, by esbuild
 # from npm). Optional: the program builds without it, and `skillseq viewer`

@@ -11,5 +11,6 @@ void addWorldCommands(CLI::App& app);  // scene, sim
 void addRecordCommands(CLI::App& app);  // record
 void addViewerCommands(CLI::App& app);  // viewer
 void addSkillCommands(CLI::App& app);   // oracle, tolerance
+void addLearningCommands(CLI::App& app);  // train, eval, inspect
 
 }  // namespace skillseq::bench

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   skillseq::bench::addRecordCommands(app);
   skillseq::bench::addViewerCommands(app);
   skillseq::bench::addSkillCommands(app);
+  skillseq::bench::addLearningCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

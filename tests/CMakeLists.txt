@@ -35,3 +35,12 @@ endif()
 # skills
 skillseq_add_test(skills_test)
 target_link_libraries(skills_test PRIVATE skillseq::skills)
+
+# learning: unit tests and toy-env runs (fast), then the real-env runs
+skillseq_add_test(learning_test)
+target_link_libraries(learning_test PRIVATE skillseq::learning)
+target_compile_definitions(learning_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
+add_dependencies(learning_test skillseq)
+skillseq_add_test(learning_real_test)
+target_link_libraries(learning_real_test PRIVATE skillseq::learning)
+set_tests_properties(learning_real_test PROPERTIES TIMEOUT 600)

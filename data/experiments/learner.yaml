@@ -1,0 +1,42 @@
+# The paper's learner (Li et al., §III and §IV-B). Every key is optional and shown
+# with its default; `skillseq train --config FILE` reads one like this, and each
+# run writes its resolved copy to RUN/config.yaml. Checked on load: an unknown
+# key or a bad value stops with file:line.
+method: improved            # traditional | improved | improved-literal | random (--method overrides)
+
+environment:
+  kind: task                # task: the ODE/OMPL drawer task; toy: the 2-D stand-in (tests)
+  task: ../task.yaml        # task file, relative to this file
+  toy:                      # only for kind: toy
+    tolerance: 0.05
+    travel: 0.2
+    max_steps: 10
+    rewards: {stage: [60, 70, 80, 100], invalid: -2, collision: -8}
+
+high_level:                 # Q-learning over skill histories, eq. (1)
+  epsilon: 0.15             # paper §IV-B
+  learning_rate: 0.1        # lr of eq. (1) (the paper gives no value)
+  gamma: 0.9                # (the paper gives no value)
+  history: 0                # n of h_x(n, t); 0 = the whole episode so far
+  terminal: bootstrap       # bootstrap: eq. (1) as written at the last step too; zero: no max term there
+
+low_level:                  # the parameter MLP, eq. (2)
+  epsilon: 0.15             # P(theta uniform in the skill's bounds)
+  hidden: [32, 64, 32]      # paper §IV-B
+  activation: relu
+  shared: true              # one network with a skill one-hot; false: one per skill (ablation)
+  adam: {learning_rate: 1.0e-4, beta1: 0.9, beta2: 0.999, epsilon: 1.0e-8}   # lr: paper §IV-B
+  batch_size: 32
+  epochs: 20                # passes over the (under-sampled) data after each episode
+  undersample: true         # random under-sampling, §III-D (false: the ablation)
+
+eval:
+  every: 500                # env steps between greedy evaluations (0: only at the end)
+  episodes: 10              # scenes
+  seed_base: 1000000000     # scene seeds seed_base, seed_base+1, ... (training seeds have bit 63 set)
+
+checkpoint:
+  every: 10                 # episodes
+
+progress:
+  every: 10                 # episodes per progress line on stderr

@@ -1,0 +1,33 @@
+# skillseq::learning: the paper's learner (skill-history Q-learning, MLP
+# parameter policy, random under-sampling, exploration schemes), the
+# environment interface with its TaskEnv adapter and a toy env, the trainer.
+set(_rev_header ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.h)
+add_custom_target(skillseq_learning_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${_rev_header}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/git_revision.cmake
+  BYPRODUCTS ${_rev_header}
+  COMMENT "Reading the git revision"
+  VERBATIM)
+
+add_library(skillseq_learning
+  task_environment.cpp
+  toy_env.cpp
+  history.cpp
+  q_table.cpp
+  mlp.cpp
+  adam.cpp
+  dataset.cpp
+  parameter_policy.cpp
+  learner_config.cpp
+  checkpoint.cpp
+  agent.cpp
+  skill_seq_agent.cpp
+  random_agent.cpp
+  evaluation.cpp
+  trainer.cpp
+  revision.cpp
+)
+add_library(skillseq::learning ALIAS skillseq_learning)
+add_dependencies(skillseq_learning skillseq_learning_revision)
+target_include_directories(skillseq_learning PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(skillseq_learning PUBLIC skillseq::skills skillseq::world Eigen3::Eigen)

@@ -1,0 +1,50 @@
+#include "learning/dataset.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "world/error.h"
+
+namespace skillseq::learning {
+
+void Dataset::add(Sample s) {
+  SKILLSEQ_DEMAND(s.stage >= 1 && s.stage <= kNumStages);
+  ++counts_[static_cast<std::size_t>(s.stage - 1)];
+  samples_.push_back(std::move(s));
+}
+
+void Dataset::clear() {
+  samples_.clear();
+  counts_ = {};
+}
+
+std::vector<std::size_t> undersample(const Dataset& data, Rng& rng) {
+  std::array<std::vector<std::size_t>, kNumStages> classes;
+  for (std::size_t i = 0; i < data.size(); ++i)
+    classes[static_cast<std::size_t>(data.samples()[i].stage - 1)].push_back(i);
+  std::size_t m = std::numeric_limits<std::size_t>::max();
+  for (const auto& c : classes)
+    if (!c.empty()) m = std::min(m, c.size());
+  std::vector<std::size_t> out;
+  for (auto& c : classes) {
+    if (c.empty()) continue;
+    if (c.size() > m) {
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::size_t j = k + static_cast<std::size_t>(rng.below(c.size() - k));
+        std::swap(c[k], c[j]);
+      }
+      c.resize(m);
+    }
+    out.insert(out.end(), c.begin(), c.end());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::size_t> allIndices(const Dataset& data) {
+  std::vector<std::size_t> out(data.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = i;
+  return out;
+}
+
+}  // namespace skillseq::learning

@@ -1,0 +1,50 @@
+// The low-level policy's training data, (T_i, o, theta_i) per success, and the
+// paper's random under-sampling (§III-D).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "learning/environment.h"
+#include "world/rng.h"
+
+namespace skillseq::learning {
+
+/// One positive sample: a step that finished meta-task `stage`.
+struct Sample {
+  int stage{1};               ///< The meta-task T_i it finished, 1..kNumStages (its class).
+  SkillId skill{SkillId::kPull};
+  Observation observation;    ///< o: what the parameters were chosen from (before the step).
+  double x{0.0}, y{0.0};      ///< theta_i [env units].
+  std::uint64_t episode{0};   ///< Training episode it came from (1-based).
+};
+
+/// Every positive sample ever saved, in arrival order (never thinned).
+class Dataset {
+ public:
+  void add(Sample s);
+  const std::vector<Sample>& samples() const { return samples_; }
+  std::size_t size() const { return samples_.size(); }
+  /// Samples per class (index 0 = stage 1).
+  const std::array<std::uint64_t, kNumStages>& counts() const { return counts_; }
+  void clear();
+
+ private:
+  std::vector<Sample> samples_;
+  std::array<std::uint64_t, kNumStages> counts_{};
+};
+
+/// Random under-sampling: every non-empty class is cut to m, the size of the
+/// smallest non-empty class, by drawing m of its samples uniformly without
+/// replacement (a partial Fisher-Yates over the class's indices in arrival
+/// order, one rng.below() per kept sample, classes in stage order); classes of
+/// size m are kept whole and draw nothing. As each stage can only be finished
+/// after the earlier ones, m is the newest meta-task's count: the older ones
+/// are reduced to it. Returns indices into data.samples(), ascending.
+std::vector<std::size_t> undersample(const Dataset& data, Rng& rng);
+
+/// 0 .. data.size()-1 (the `undersample: false` ablation).
+std::vector<std::size_t> allIndices(const Dataset& data);
+
+}  // namespace skillseq::learning

@@ -1,0 +1,33 @@
+#include "learning/history.h"
+
+#include "world/error.h"
+
+namespace skillseq::learning {
+
+History extendHistory(const History& h, SkillId skill, int n) {
+  History out = h;
+  out.push_back(static_cast<char>('0' + skillIndex(skill)));
+  if (n > 0 && static_cast<int>(out.size()) > n) out.erase(0, out.size() - static_cast<std::size_t>(n));
+  return out;
+}
+
+std::string describeHistory(const History& h) {
+  if (h.empty()) return "<start>";
+  std::string out;
+  for (char c : h) {
+    if (!out.empty()) out += '>';
+    out += skills::toString(skillAt(c - '0'));
+  }
+  return out;
+}
+
+History parseHistory(std::string_view text) {
+  if (text == "-") return {};
+  for (char c : text)
+    if (c < '0' || c >= '0' + kNumSkills) throw Error("bad history token '" + std::string(text) + "'");
+  return History(text);
+}
+
+std::string historyToken(const History& h) { return h.empty() ? "-" : h; }
+
+}  // namespace skillseq::learning

@@ -1,0 +1,190 @@
+#include "learning/learner_config.h"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "skills/task_config.h"
+#include "world/error.h"
+#include "world/scene_config.h"
+
+namespace skillseq::learning {
+namespace {
+
+std::string resolve(const std::string& dir, const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.is_relative()) p = std::filesystem::absolute(std::filesystem::path(dir) / p);
+  return p.lexically_normal().string();
+}
+
+/// A YAML double-quoted scalar.
+std::string quote(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string formatNumber(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::string defaultLearnerConfigPath() { return world::dataDir() + "/experiments/learner.yaml"; }
+
+std::string LearnerConfig::taskPath() const {
+  return environment.task.empty() ? skills::defaultTaskPath() : environment.task;
+}
+
+void LearnerConfig::validate() const {
+  requireThat(!method.empty(), "method", method, "must not be empty");
+  requireThat(environment.kind == "task" || environment.kind == "toy", "environment.kind", environment.kind,
+              "must be task or toy");
+  environment.toy.validate();
+  const HighLevelConfig& h = high_level;
+  requireThat(h.epsilon >= 0.0 && h.epsilon <= 1.0, "high_level.epsilon", h.epsilon, "must be in [0, 1]");
+  requireThat(h.learning_rate > 0.0 && h.learning_rate <= 1.0, "high_level.learning_rate", h.learning_rate,
+              "must be in (0, 1]");
+  requireThat(h.gamma >= 0.0 && h.gamma <= 1.0, "high_level.gamma", h.gamma, "must be in [0, 1]");
+  requireThat(h.history >= 0 && h.history <= 1000, "high_level.history", h.history, "must be in [0, 1000]");
+  requireThat(h.terminal == "bootstrap" || h.terminal == "zero", "high_level.terminal", h.terminal,
+              "must be bootstrap or zero");
+  const LowLevelConfig& l = low_level;
+  requireThat(l.epsilon >= 0.0 && l.epsilon <= 1.0, "low_level.epsilon", l.epsilon, "must be in [0, 1]");
+  for (int w : l.hidden) requireThat(w >= 1 && w <= 4096, "low_level.hidden", w, "entries must be in [1, 4096]");
+  requireThat(l.activation == "relu" || l.activation == "tanh", "low_level.activation", l.activation,
+              "must be relu or tanh");
+  l.adam.validate();
+  requireThat(l.batch_size >= 1 && l.batch_size <= 100000, "low_level.batch_size", l.batch_size,
+              "must be in [1, 100000]");
+  requireThat(l.epochs >= 0 && l.epochs <= 100000, "low_level.epochs", l.epochs, "must be in [0, 100000]");
+  requireThat(eval.episodes >= 1 && eval.episodes <= 100000, "eval.episodes", eval.episodes, "must be in [1, 100000]");
+  requireThat(eval.seed_base < (1ULL << 63) - static_cast<std::uint64_t>(eval.episodes), "eval.seed_base",
+              eval.seed_base, "must be below 2^63 - eval.episodes (training seeds use bit 63)");
+  requireThat(checkpoint_every >= 1 && checkpoint_every <= 1000000, "checkpoint.every", checkpoint_every,
+              "must be in [1, 1000000]");
+  requireThat(progress_every >= 1 && progress_every <= 1000000, "progress.every", progress_every,
+              "must be in [1, 1000000]");
+}
+
+LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const std::vector<std::string>& methods) {
+  LearnerConfig c;
+  if (methods.empty()) top.read("method", c.method);
+  else top.readChoice("method", c.method, methods);
+
+  ConfigMap env = top.section("environment");
+  env.readChoice("kind", c.environment.kind, {"task", "toy"});
+  env.read("task", c.environment.task);
+  if (!c.environment.task.empty()) c.environment.task = resolve(dir, c.environment.task);
+  ConfigMap toy = env.section("toy");
+  c.environment.toy = ToyConfig::read(toy);
+
+  ConfigMap h = top.section("high_level");
+  h.read("epsilon", c.high_level.epsilon, 0.0, 1.0);
+  h.read("learning_rate", c.high_level.learning_rate, 1e-12, 1.0);
+  h.read("gamma", c.high_level.gamma, 0.0, 1.0);
+  h.read("history", c.high_level.history, 0, 1000);
+  h.readChoice("terminal", c.high_level.terminal, {"bootstrap", "zero"});
+
+  ConfigMap l = top.section("low_level");
+  l.read("epsilon", c.low_level.epsilon, 0.0, 1.0);
+  if (l.has("hidden")) {
+    std::vector<double> widths;
+    l.read("hidden", widths);
+    c.low_level.hidden.clear();
+    for (double w : widths) {
+      if (w != std::floor(w) || w < 1 || w > 4096) l.fail("hidden", "expected a list of integers in [1, 4096]");
+      c.low_level.hidden.push_back(static_cast<int>(w));
+    }
+  }
+  l.readChoice("activation", c.low_level.activation, {"relu", "tanh"});
+  l.read("shared", c.low_level.shared);
+  ConfigMap adam = l.section("adam");
+  adam.read("learning_rate", c.low_level.adam.learning_rate, 1e-12, 1.0);
+  adam.read("beta1", c.low_level.adam.beta1, 0.0, 0.999999999);
+  adam.read("beta2", c.low_level.adam.beta2, 0.0, 0.999999999);
+  adam.read("epsilon", c.low_level.adam.epsilon, 1e-300, 1.0);
+  l.read("batch_size", c.low_level.batch_size, 1, 100000);
+  l.read("epochs", c.low_level.epochs, 0, 100000);
+  l.read("undersample", c.low_level.undersample);
+
+  ConfigMap e = top.section("eval");
+  e.read("every", c.eval.every);
+  e.read("episodes", c.eval.episodes, 1, 100000);
+  e.read("seed_base", c.eval.seed_base);
+  if (c.eval.seed_base >= (1ULL << 63) - static_cast<std::uint64_t>(c.eval.episodes))
+    e.fail("seed_base", "must be below 2^63 - eval.episodes (training scene seeds have bit 63 set)");
+
+  ConfigMap ck = top.section("checkpoint");
+  ck.read("every", c.checkpoint_every, 1, 1000000);
+  ConfigMap pr = top.section("progress");
+  pr.read("every", c.progress_every, 1, 1000000);
+  c.validate();
+  return c;
+}
+
+LearnerConfig LearnerConfig::load(const std::string& path, const std::vector<std::string>& methods) {
+  ConfigMap map = ConfigMap::loadFile(path);
+  LearnerConfig c = read(map, std::filesystem::path(path).parent_path().string(), methods);
+  map.finish();
+  c.source = path;
+  return c;
+}
+
+std::string LearnerConfig::toYaml() const {
+  std::ostringstream o;
+  const auto num = [](double v) { return formatNumber(v); };
+  const auto flag = [](bool b) { return b ? "true" : "false"; };
+  o << "method: " << method << "\n";
+  o << "environment:\n";
+  o << "  kind: " << environment.kind << "\n";
+  o << "  task: " << quote(environment.kind == "task" ? taskPath() : environment.task) << "\n";
+  o << "  toy:\n";
+  o << "    tolerance: " << num(environment.toy.tolerance) << "\n";
+  o << "    travel: " << num(environment.toy.travel) << "\n";
+  o << "    max_steps: " << environment.toy.max_steps << "\n";
+  o << "    rewards:\n";
+  const auto& r = environment.toy.rewards;
+  o << "      stage: [" << num(r.stage[0]) << ", " << num(r.stage[1]) << ", " << num(r.stage[2]) << ", "
+    << num(r.stage[3]) << "]\n";
+  o << "      invalid: " << num(r.invalid) << "\n";
+  o << "      collision: " << num(r.collision) << "\n";
+  o << "high_level:\n";
+  o << "  epsilon: " << num(high_level.epsilon) << "\n";
+  o << "  learning_rate: " << num(high_level.learning_rate) << "\n";
+  o << "  gamma: " << num(high_level.gamma) << "\n";
+  o << "  history: " << high_level.history << "\n";
+  o << "  terminal: " << high_level.terminal << "\n";
+  o << "low_level:\n";
+  o << "  epsilon: " << num(low_level.epsilon) << "\n";
+  o << "  hidden: [";
+  for (std::size_t i = 0; i < low_level.hidden.size(); ++i) o << (i ? ", " : "") << low_level.hidden[i];
+  o << "]\n";
+  o << "  activation: " << low_level.activation << "\n";
+  o << "  shared: " << flag(low_level.shared) << "\n";
+  o << "  adam:\n";
+  o << "    learning_rate: " << num(low_level.adam.learning_rate) << "\n";
+  o << "    beta1: " << num(low_level.adam.beta1) << "\n";
+  o << "    beta2: " << num(low_level.adam.beta2) << "\n";
+  o << "    epsilon: " << num(low_level.adam.epsilon) << "\n";
+  o << "  batch_size: " << low_level.batch_size << "\n";
+  o << "  epochs: " << low_level.epochs << "\n";
+  o << "  undersample: " << flag(low_level.undersample) << "\n";
+  o << "eval:\n";
+  o << "  every: " << eval.every << "\n";
+  o << "  episodes: " << eval.episodes << "\n";
+  o << "  seed_base: " << eval.seed_base << "\n";
+  o << "checkpoint:\n";
+  o << "  every: " << checkpoint_every << "\n";
+  o << "progress:\n";
+  o << "  every: " << progress_every << "\n";
+  return o.str();
+}
+
+}  // namespace skillseq::learning

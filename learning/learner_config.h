@@ -1,0 +1,81 @@
+// Configuration of a learning run; field names are the keys of
+// data/experiments/learner.yaml (every key optional, defaults below).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "learning/adam.h"
+#include "learning/toy_env.h"
+#include "world/config_reader.h"
+
+namespace skillseq::learning {
+
+/// `environment:` which task the agent learns.
+struct EnvironmentConfig {
+  std::string kind{"task"};  ///< "task" (skills::TaskEnv, ODE/OMPL) or "toy" (ToyEnv).
+  std::string task;          ///< Task file for kind "task"; relative to the config file; "" = data/task.yaml.
+  ToyConfig toy;             ///< `toy:` settings for kind "toy".
+};
+
+/// `high_level:` tabular Q-learning over skill histories (paper §III-B, eq. 1).
+struct HighLevelConfig {
+  double epsilon{0.15};        ///< Exploration rate of epsilon-greedy; in [0, 1] (paper §IV-B: 0.15).
+  double learning_rate{0.1};   ///< lr of eq. 1; in (0, 1].
+  double gamma{0.9};           ///< Discount of eq. 1; in [0, 1].
+  int history{0};              ///< n of h_x(n, t): skills remembered; 0 = the whole episode; in [0, 1000].
+  /// "bootstrap": eq. 1 as written, also after the last step of an episode;
+  /// "zero": the max term is dropped when the episode ended by itself (not on a budget cut).
+  std::string terminal{"bootstrap"};
+};
+
+/// `low_level:` the parameter network (paper §III-B eq. 2, §IV-B).
+struct LowLevelConfig {
+  double epsilon{0.15};             ///< P(theta uniform in the skill's bounds); in [0, 1].
+  std::vector<int> hidden{32, 64, 32};  ///< Hidden layer widths; each in [1, 4096].
+  std::string activation{"relu"};   ///< "relu" or "tanh" (hidden layers; the output is linear).
+  bool shared{true};                ///< One network with a skill one-hot input; false: one per skill.
+  AdamConfig adam;                  ///< `adam:` optimizer (learning_rate 1e-4 as the paper).
+  int batch_size{32};               ///< Minibatch size; in [1, 100000].
+  int epochs{20};                   ///< Passes over the training set per update; in [0, 100000].
+  bool undersample{true};           ///< Random under-sampling of older meta-tasks (§III-D).
+};
+
+/// `eval:` periodic greedy evaluation on fixed scenes.
+struct EvalConfig {
+  std::uint64_t every{500};              ///< Env steps between evaluations; 0 = only at the end.
+  int episodes{10};                      ///< Scenes M; in [1, 100000].
+  std::uint64_t seed_base{1000000000};   ///< Scene seeds seed_base .. seed_base+M-1 (< 2^63; training seeds have bit 63 set).
+};
+
+struct LearnerConfig {
+  std::string source;              ///< The file this came from ("" for defaults).
+  std::string method{"improved"};  ///< Agent name: traditional, improved, improved-literal, random (+ registered baselines).
+  EnvironmentConfig environment;
+  HighLevelConfig high_level;
+  LowLevelConfig low_level;
+  EvalConfig eval;
+  int checkpoint_every{10};  ///< `checkpoint.every`: episodes between checkpoints; in [1, 1000000].
+  int progress_every{10};    ///< `progress.every`: episodes per stderr progress line; in [1, 1000000].
+
+  /// @throws ConfigError naming the first bad field and its value.
+  void validate() const;
+  /// Reads the keys of `map` over the defaults; `dir` resolves environment.task;
+  /// `methods` (if not empty) are the accepted method names.
+  static LearnerConfig read(ConfigMap& map, const std::string& dir, const std::vector<std::string>& methods = {});
+  /// Reads a file and rejects unknown keys. @throws ConfigError "file:line:col: key: ...".
+  static LearnerConfig load(const std::string& path, const std::vector<std::string>& methods = {});
+  /// Every key with its resolved value (environment.task absolute), readable by read().
+  std::string toYaml() const;
+  /// The task file environment.task resolves to.
+  std::string taskPath() const;
+};
+
+/// $SKILLSEQ_DATA/experiments/learner.yaml (or the source tree's).
+std::string defaultLearnerConfigPath();
+
+/// Shortest decimal text that reads back to exactly `v` (std::to_chars).
+std::string formatNumber(double v);
+
+}  // namespace skillseq::learning

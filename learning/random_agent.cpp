@@ -1,0 +1,63 @@
+#include "learning/random_agent.h"
+
+namespace skillseq::learning {
+namespace {
+
+std::string sampleKey(int stage_index) {
+  std::string key = "samples_";
+  key += std::to_string(stage_index + 1);
+  return key;
+}
+
+class RandomPolicy final : public Policy {
+ public:
+  explicit RandomPolicy(const EnvSpec& spec) : spec_(spec) {}
+  void beginEpisode() override {}
+  Action act(const Observation&, Rng& rng) override { return RandomAgent::randomAction(spec_, rng); }
+  void observe(const Action&, const EnvStep&) override {}
+
+ private:
+  const EnvSpec& spec_;
+};
+
+}  // namespace
+
+RandomAgent::RandomAgent(const LearnerConfig&, const EnvSpec& spec, Rng rng)
+    : spec_(spec), explore_(rng.fork("explore")) {}
+
+Action RandomAgent::randomAction(const EnvSpec& spec, Rng& rng) {
+  const SkillId s = skillAt(static_cast<int>(rng.below(kNumSkills)));
+  const ParamBounds& b = spec.boundsOf(s);
+  const double x = rng.uniform(b.x[0], b.x[1]);
+  const double y = rng.uniform(b.y[0], b.y[1]);
+  return {s, x, y};
+}
+
+Decision RandomAgent::act(const Observation&) { return {randomAction(spec_, explore_), true, true}; }
+
+void RandomAgent::observe(const Observation&, const Decision&, const EnvStep& step) {
+  if (step.reward > 0.0 && step.new_stage > 0) ++counts_[static_cast<std::size_t>(step.new_stage - 1)];
+}
+
+std::unique_ptr<Policy> RandomAgent::greedyPolicy() const { return std::make_unique<RandomPolicy>(spec_); }
+
+void RandomAgent::describe(std::ostream& out) const {
+  out << "agent: random (uniform skills and parameters; nothing learned)\n";
+  out << "positive samples per stage: " << counts_[0] << ' ' << counts_[1] << ' ' << counts_[2] << ' ' << counts_[3]
+      << "\n";
+}
+
+void RandomAgent::save(CheckpointWriter& w) const {
+  w.token("agent", method_);
+  w.u64("rng_explore", explore_.state());
+  for (int s = 0; s < kNumStages; ++s) w.u64(sampleKey(s), counts_[static_cast<std::size_t>(s)]);
+}
+
+void RandomAgent::load(CheckpointReader& r) {
+  const std::string m = r.token("agent");
+  if (m != method_) r.fail("checkpoint is of method '" + m + "', not '" + method_ + "'");
+  explore_.setState(r.u64("rng_explore"));
+  for (int s = 0; s < kNumStages; ++s) counts_[static_cast<std::size_t>(s)] = r.u64(sampleKey(s));
+}
+
+}  // namespace skillseq::learning

@@ -1,0 +1,34 @@
+// Environment adapter over skills::TaskEnv (the ODE/OMPL drawer task).
+#pragma once
+
+#include <memory>
+
+#include "learning/environment.h"
+#include "skills/task_env.h"
+
+namespace skillseq::learning {
+
+/// Observation = skills::Observation (block xyz, handle xyz) [m]; normalization
+/// bounds are the workspace: the table's x and y extents, z from the table top
+/// to 0.5 m above it.
+class TaskEnvironment final : public Environment {
+ public:
+  explicit TaskEnvironment(const skills::TaskConfig& config);
+  const EnvSpec& spec() const override { return spec_; }
+  Observation reset(std::uint64_t seed) override;
+  EnvStep step(SkillId skill, double x, double y) override;
+  std::optional<Action> expertParameters(SkillId skill) const override;
+  std::optional<Action> expertAction() const override;
+  int stage() const override { return env_->stage(); }
+
+  skills::TaskEnv& taskEnv() { return *env_; }
+  /// Wall time of the last step's skill execution [ms] (measured, never decisive).
+  double lastSkillMs() const { return last_ms_; }
+
+ private:
+  std::unique_ptr<skills::TaskEnv> env_;
+  EnvSpec spec_;
+  double last_ms_{0.0};
+};
+
+}  // namespace skillseq::learning

@@ -1,0 +1,202 @@
+// skillseq::learning on the real task (ODE physics, OMPL planning; ~0.15 s per
+// skill execution), kept to a few hundred skill executions: resuming equals an
+// uninterrupted run, and a short run of the paper's agent reaches stage 2
+// against golden values in data/golden/learning_stage2.json (regenerated only
+// with SKILLSEQ_UPDATE_GOLDEN=1).
+#define BOOST_TEST_MODULE learning_real_test
+#include <boost/test/unit_test.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "learning/agent.h"
+#include "learning/task_environment.h"
+#include "learning/trainer.h"
+#include "planning/motion_planner.h"
+#include "skills/task_config.h"
+#include "world/config_reader.h"
+#include "world/fnv_hash.h"
+#include "world/scene_config.h"
+
+namespace sl = skillseq::learning;
+namespace fs = std::filesystem;
+using skillseq::skills::SkillId;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "skillseq_learning_real_test" / name;
+  fs::remove_all(d);
+  fs::create_directories(d.parent_path());
+  return d;
+}
+
+sl::AgentRegistry registry() {
+  sl::AgentRegistry r;
+  sl::addDefaultAgents(r);
+  return r;
+}
+
+/// The main task (data/task.yaml, so the test follows every change to the skills'
+/// settings) narrowed so that the first two stages are found within a few hundred
+/// skill executions:
+/// - the cabinet and the block vary by +-5 mm instead of +-3 / +-9 cm, yaw by
+///   +-0.2 rad: the parameters that work barely depend on the scene, so a few
+///   successes teach the network what to output;
+/// - Pull explores x in [0.67, 0.75], y in [-0.58, -0.46]: the handle sits at
+///   x ~0.695, and a pull works for x - handle_x in [0, 0.04] and |dy| < 0.06
+///   (measured), so about half of the uniform draws open the drawer;
+/// - Grasp explores a 6 x 6 cm square around the block: a grasp works within
+///   ~2 cm (measured), so about one uniform draw in five lifts the block;
+/// - four skill calls per episode: the two right ones leave two to spare.
+skillseq::skills::TaskConfig stage2Task() {
+  skillseq::skills::TaskConfig t = skillseq::skills::TaskConfig::load(skillseq::skills::defaultTaskPath());
+  auto& r = t.scene.randomization;
+  r.cabinet_front_x = {0.765, 0.775};
+  r.cabinet_y = {-0.525, -0.515};
+  r.block_x = {0.555, 0.565};
+  r.block_y = {-0.125, -0.115};
+  r.block_yaw = {-0.2, 0.2};
+  t.bounds[static_cast<std::size_t>(SkillId::kPull)] = {{0.67, 0.75}, {-0.58, -0.46}};
+  t.bounds[static_cast<std::size_t>(SkillId::kGrasp)] = {{0.53, 0.59}, {-0.15, -0.09}};
+  t.env.max_steps = 4;
+  return t;
+}
+
+std::string experiment(const std::string& name) { return skillseq::world::dataDir() + "/experiments/" + name; }
+
+void expectSameFiles(const fs::path& a, const fs::path& b) {
+  for (const char* f : {"config.yaml", "episodes.csv", "eval.csv", "checkpoint.txt"}) {
+    BOOST_TEST_INFO("file " << f);
+    BOOST_TEST(fs::exists(a / f));
+    BOOST_TEST((slurp(a / f) == slurp(b / f)));
+  }
+}
+
+struct Fixture {
+  Fixture() { skillseq::planning::silenceOmplLogs(); }
+};
+
+}  // namespace
+
+BOOST_FIXTURE_TEST_SUITE(real_env, Fixture)
+
+BOOST_AUTO_TEST_CASE(a_resumed_real_run_equals_an_uninterrupted_one) {
+  // 40 skill executions, checkpoints every 3 episodes; killed after 5 episodes
+  // (rows past the checkpoint at 3 are dropped on resume).
+  sl::LearnerConfig c = sl::LearnerConfig::load(experiment("stage2_test.yaml"), registry().names());
+  c.checkpoint_every = 3;
+  c.eval.every = 20;
+  c.eval.episodes = 2;
+  sl::TaskEnvironment env(stage2Task());
+  sl::TrainOptions o;
+  o.seed = 5;
+  o.steps = 40;
+  const fs::path full = freshDir("full");
+  o.out_dir = full.string();
+  const sl::TrainResult a = sl::train(c, o, env, registry());
+  BOOST_TEST(a.finished);
+
+  o.out_dir = freshDir("resumed").string();
+  o.stop_after_episodes = 5;
+  BOOST_TEST(!sl::train(c, o, env, registry()).finished);
+  o.resume = true;
+  o.stop_after_episodes = 0;
+  // A fresh environment object, as a new process would have.
+  sl::TaskEnvironment env2(stage2Task());
+  const sl::TrainResult b = sl::train(c, o, env2, registry());
+  BOOST_TEST(b.finished);
+  BOOST_TEST(b.episodes == a.episodes);
+  expectSameFiles(full, o.out_dir);
+}
+
+BOOST_AUTO_TEST_CASE(a_short_run_reaches_stage_2_and_matches_the_golden_values) {
+  // Why it can pass in 300 steps (~75 episodes of 4 skill calls): in the narrowed
+  // task above random parameters succeed at Pull about half the time and at
+  // Grasp about one time in five; the high level's zero-initialized Q table
+  // prefers untried skills over failed ones (a failure costs -2), so it tries
+  // Pull and then Grasp within the first few dozen episodes; each success is
+  // saved and the network (Adam 1e-3 here) moves toward the parameters that
+  // worked, which in this scene range work again. The greedy policy on 4
+  // evaluation scenes then opens the drawer and lifts the block.
+  const sl::LearnerConfig c = sl::LearnerConfig::load(experiment("stage2_test.yaml"), registry().names());
+  sl::TaskEnvironment env(stage2Task());
+  sl::TrainOptions o;
+  o.seed = 1;
+  o.steps = 300;
+  o.out_dir = freshDir("stage2").string();
+  const sl::TrainResult r = sl::train(c, o, env, registry());
+  BOOST_REQUIRE(r.last_eval.has_value());
+  const sl::EvalResult& e = *r.last_eval;
+  const auto samples = [&] {
+    std::istringstream rows(slurp(fs::path(o.out_dir) / "episodes.csv"));
+    std::string line, last;
+    while (std::getline(rows, line)) last = line;
+    return last;
+  }();
+  skillseq::FnvHash h;
+  h.add(slurp(fs::path(o.out_dir) / "episodes.csv"));
+  h.add(slurp(fs::path(o.out_dir) / "eval.csv"));
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(h.value()));
+  BOOST_TEST_MESSAGE("stage-2 run: " << r.episodes << " episodes, eval " << e.stage_success[0] << ' '
+                                     << e.stage_success[1] << ' ' << e.stage_success[2] << ' ' << e.stage_success[3]
+                                     << ", return " << e.mean_return << ", last row " << samples << ", hash " << hash);
+
+  BOOST_TEST(e.stage_success[0] > 0.0);
+  BOOST_TEST(e.stage_success[1] > 0.0);
+
+  const std::string golden = skillseq::world::dataDir() + "/golden/learning_stage2.json";
+  const char* update = std::getenv("SKILLSEQ_UPDATE_GOLDEN");
+  if (update && std::string(update) == "1") {
+    std::ofstream out(golden);
+    out << "{\n"
+        << "  \"about\": \"tests/learning_real_test.cpp: improved, seed 1, 300 steps on the narrowed task; "
+           "regenerate with SKILLSEQ_UPDATE_GOLDEN=1\",\n"
+        << "  \"episodes\": " << r.episodes << ",\n"
+        << "  \"steps\": " << r.steps << ",\n"
+        << "  \"stage_success\": [" << sl::formatNumber(e.stage_success[0]) << ", "
+        << sl::formatNumber(e.stage_success[1]) << ", " << sl::formatNumber(e.stage_success[2]) << ", "
+        << sl::formatNumber(e.stage_success[3]) << "],\n"
+        << "  \"mean_return\": " << sl::formatNumber(e.mean_return) << ",\n"
+        << "  \"last_episode_row\": \"" << samples << "\",\n"
+        << "  \"outputs_fnv\": \"" << hash << "\"\n"
+        << "}\n";
+    BOOST_TEST_MESSAGE("wrote " << golden);
+    return;
+  }
+  BOOST_REQUIRE_MESSAGE(fs::exists(golden), golden << " missing; run with SKILLSEQ_UPDATE_GOLDEN=1");
+  skillseq::ConfigMap g = skillseq::ConfigMap::loadFile(golden);
+  std::string about, row, fnv;
+  std::uint64_t episodes = 0, steps = 0;
+  std::vector<double> success;
+  double mean_return = 0;
+  g.read("about", about);
+  g.read("episodes", episodes);
+  g.read("steps", steps);
+  g.read("stage_success", success);
+  g.read("mean_return", mean_return);
+  g.read("last_episode_row", row);
+  g.read("outputs_fnv", fnv);
+  g.finish();
+  // Rates and returns are sums of exact rewards over 4 scenes: 1e-9 only absorbs
+  // decimal printing. The episode row and the hash are exact: any change to the
+  // physics, planning, skills or learner shows here first; if it is intended,
+  // regenerate with SKILLSEQ_UPDATE_GOLDEN=1 and say why in the commit.
+  BOOST_TEST(r.episodes == episodes);
+  BOOST_TEST(r.steps == steps);
+  BOOST_REQUIRE(success.size() == 4u);
+  for (int k = 0; k < 4; ++k) BOOST_TEST(std::abs(e.stage_success[static_cast<std::size_t>(k)] - success[static_cast<std::size_t>(k)]) < 1e-9);
+  BOOST_TEST(std::abs(e.mean_return - mean_return) < 1e-9);
+  BOOST_TEST(samples == row);
+  BOOST_TEST(std::string(hash) == fnv);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

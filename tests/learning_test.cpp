@@ -1,0 +1,730 @@
+// skillseq::learning on its own and on the toy environment (fast): eq. (1), the
+// MLP's gradients and fit, Adam, under-sampling, epsilon-greedy rates, the
+// exploration schemes, configs, checkpoints, determinism and resuming.
+#define BOOST_TEST_MODULE learning_test
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <sys/wait.h>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "learning/adam.h"
+#include "learning/agent.h"
+#include "learning/dataset.h"
+#include "learning/evaluation.h"
+#include "learning/history.h"
+#include "learning/learner_config.h"
+#include "learning/mlp.h"
+#include "learning/parameter_policy.h"
+#include "learning/q_table.h"
+#include "learning/random_agent.h"
+#include "learning/skill_seq_agent.h"
+#include "learning/toy_env.h"
+#include "learning/trainer.h"
+#include "world/config_reader.h"
+#include "world/error.h"
+
+namespace sl = skillseq::learning;
+namespace fs = std::filesystem;
+using skillseq::Rng;
+using sl::SkillId;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "skillseq_learning_test" / name;
+  fs::remove_all(d);
+  fs::create_directories(d.parent_path());
+  return d;
+}
+
+sl::AgentRegistry registry() {
+  sl::AgentRegistry r;
+  sl::addDefaultAgents(r);
+  return r;
+}
+
+/// A toy config that trains fast and checkpoints and evaluates often.
+sl::LearnerConfig toyConfig(const std::string& method) {
+  sl::LearnerConfig c;
+  c.method = method;
+  c.environment.kind = "toy";
+  c.low_level.adam.learning_rate = 1e-3;
+  c.low_level.epochs = 5;
+  c.eval.every = 400;
+  c.eval.episodes = 8;
+  c.checkpoint_every = 7;
+  return c;
+}
+
+void expectSameFiles(const fs::path& a, const fs::path& b) {
+  for (const char* f : {"config.yaml", "episodes.csv", "eval.csv", "checkpoint.txt"}) {
+    BOOST_TEST_INFO("file " << f);
+    BOOST_TEST(fs::exists(a / f));
+    BOOST_TEST((slurp(a / f) == slurp(b / f)));
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- high level
+
+BOOST_AUTO_TEST_CASE(q_update_is_equation_1_on_a_hand_worked_case) {
+  // Q(h,a) = 2, r = 60, lr = 0.5, gamma = 0.9, Q(h',.) = (1, 5, -3, 0):
+  // 2 + 0.5 * (60 + 0.9 * 5 - 2) = 33.25; without the max term 2 + 0.5 * 58 = 31.
+  sl::QTable q;
+  const sl::History h = sl::extendHistory({}, SkillId::kPull, 0);
+  const sl::History next = sl::extendHistory(h, SkillId::kGrasp, 0);
+  q.set(h, SkillId::kGrasp, 2.0);
+  q.set(next, SkillId::kPull, 1.0);
+  q.set(next, SkillId::kGrasp, 5.0);
+  q.set(next, SkillId::kPush, -3.0);
+  BOOST_TEST(q.update(h, SkillId::kGrasp, 60.0, next, 0.5, 0.9) == 33.25);
+  BOOST_TEST(q.value(h, SkillId::kGrasp) == 33.25);
+  BOOST_TEST(q.value(h, SkillId::kPull) == 0.0);  // other entries untouched
+  q.set(h, SkillId::kGrasp, 2.0);
+  BOOST_TEST(q.update(h, SkillId::kGrasp, 60.0, next, 0.5, 0.9, false) == 31.0);
+  // An unseen next history counts as all zeros: 0 + 0.1 * (-2 + 0.9 * 0 - 0) = -0.2.
+  BOOST_TEST(q.update("3", SkillId::kPut, -2.0, "33", 0.1, 0.9) == -0.2);
+}
+
+BOOST_AUTO_TEST_CASE(histories_keep_the_last_n_skills_and_start_empty) {
+  sl::History h;
+  BOOST_TEST(sl::describeHistory(h) == "<start>");
+  h = sl::extendHistory(h, SkillId::kPull, 2);
+  h = sl::extendHistory(h, SkillId::kGrasp, 2);
+  h = sl::extendHistory(h, SkillId::kPut, 2);
+  BOOST_TEST(sl::describeHistory(h) == "grasp>put");
+  sl::History all;
+  for (SkillId s : {SkillId::kPull, SkillId::kGrasp, SkillId::kPut, SkillId::kPush}) all = sl::extendHistory(all, s, 0);
+  BOOST_TEST(sl::describeHistory(all) == "pull>grasp>put>push");
+  BOOST_TEST(sl::parseHistory(sl::historyToken({})).empty());
+  BOOST_TEST(sl::parseHistory(sl::historyToken(all)) == all);
+  BOOST_CHECK_THROW(sl::parseHistory("04"), skillseq::Error);
+}
+
+BOOST_AUTO_TEST_CASE(epsilon_greedy_rates_hold) {
+  // 200000 draws at epsilon 0.15 with a unique best skill: P(explore) = 0.15 and
+  // P(non-greedy skill) = 0.15 * 3/4 = 0.1125; the binomial standard deviations
+  // are 8e-4 and 7e-4, the tolerance 0.004 is about 5 of them.
+  sl::QTable q;
+  q.set({}, SkillId::kPut, 1.0);
+  Rng rng(11);
+  const int n = 200000;
+  int explored = 0, non_greedy = 0;
+  std::array<int, 4> counts{};
+  for (int i = 0; i < n; ++i) {
+    bool e = false;
+    const SkillId s = q.epsilonGreedy({}, 0.15, rng, &e);
+    explored += e;
+    non_greedy += s != SkillId::kPut;
+    ++counts[static_cast<std::size_t>(s)];
+  }
+  BOOST_TEST(std::abs(explored / double(n) - 0.15) < 0.004);
+  BOOST_TEST(std::abs(non_greedy / double(n) - 0.1125) < 0.004);
+  for (int k : {0, 1, 2}) BOOST_TEST(std::abs(counts[static_cast<std::size_t>(k)] / double(n) - 0.0375) < 0.003);
+
+  // Greedy ties are broken uniformly (4-way tie at an unseen history).
+  std::array<int, 4> ties{};
+  for (int i = 0; i < 40000; ++i) ++ties[static_cast<std::size_t>(q.greedy("0", rng))];
+  for (int k : ties) BOOST_TEST(std::abs(k / 40000.0 - 0.25) < 0.015);
+
+  // The low level: P(uniform theta) = epsilon, uniform draws inside the bounds.
+  sl::ToyEnv env;
+  sl::LowLevelConfig lc;
+  Rng init(3);
+  sl::ParameterPolicy low(lc, env.spec(), init);
+  const sl::Observation obs = env.reset(1);
+  const auto greedy = low.predict(obs, SkillId::kGrasp);
+  const auto& b = env.spec().boundsOf(SkillId::kGrasp);
+  int low_explored = 0;
+  double mean_x = 0;
+  for (int i = 0; i < n; ++i) {
+    bool e = false;
+    const auto p = low.sample(obs, SkillId::kGrasp, 0.15, rng, &e);
+    if (e) {
+      ++low_explored;
+      mean_x += p[0];
+      BOOST_TEST((p[0] >= b.x[0] && p[0] < b.x[1] && p[1] >= b.y[0] && p[1] < b.y[1]));
+    } else {
+      BOOST_TEST((p == greedy));
+    }
+  }
+  BOOST_TEST(std::abs(low_explored / double(n) - 0.15) < 0.004);
+  BOOST_TEST(std::abs(mean_x / low_explored - 0.5 * (b.x[0] + b.x[1])) < 0.003);
+}
+
+// ---------------------------------------------------------------- MLP and Adam
+
+BOOST_AUTO_TEST_CASE(mlp_backprop_equals_finite_differences_in_every_layer) {
+  for (sl::Activation act : {sl::Activation::kTanh, sl::Activation::kRelu}) {
+    sl::Mlp net(10, {32, 64, 32}, 2, act);
+    Rng rng(5);
+    net.initialize(rng);
+    for (Eigen::Index i = 0; i < net.numParameters(); ++i) net.parameters()[i] += 0.05 * (rng.uniform01() - 0.5);
+    Eigen::MatrixXd x(10, 6), y(2, 6);
+    for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = rng.uniform(-1, 1);
+    for (Eigen::Index i = 0; i < y.size(); ++i) y.data()[i] = rng.uniform(-1, 1);
+    Eigen::VectorXd grad;
+    net.lossAndGradient(x, y, grad);
+    Eigen::VectorXd numeric(net.numParameters());
+    const double h = 1e-6;
+    for (Eigen::Index i = 0; i < net.numParameters(); ++i) {
+      const double p = net.parameters()[i];
+      net.parameters()[i] = p + h;
+      const double up = net.loss(x, y);
+      net.parameters()[i] = p - h;
+      const double down = net.loss(x, y);
+      net.parameters()[i] = p;
+      numeric[i] = (up - down) / (2 * h);
+    }
+    for (int l = 0; l < net.numLayers(); ++l) {
+      const Eigen::Index begin = net.layerOffset(l);
+      const Eigen::Index end = l + 1 < net.numLayers() ? net.layerOffset(l + 1) : net.numParameters();
+      const Eigen::VectorXd a = grad.segment(begin, end - begin), n = numeric.segment(begin, end - begin);
+      const double rel = (a - n).norm() / std::max(1e-300, a.norm() + n.norm());
+      BOOST_TEST_INFO(sl::toString(act) << " layer " << l << " |grad| " << a.norm());
+      BOOST_TEST(rel < 1e-6);
+      BOOST_TEST(a.norm() > 0.0);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(mlp_fits_a_known_nonlinear_map) {
+  // y = (sin(pi x1) x2, x1^2 - x2) on [-1, 1]^2 (target variance ~0.4); the
+  // 32-64-32 ReLU net with Adam (lr 3e-3) gets the mean squared error (summed
+  // over both outputs) below 0.01 on held-out points.
+  const auto f = [](Eigen::MatrixXd& out, int i, double a, double b) {
+    out(0, i) = std::sin(M_PI * a) * b;
+    out(1, i) = a * a - b;
+  };
+  Rng rng(21);
+  const int n = 512;
+  Eigen::MatrixXd x(2, n), y(2, n), xt(2, 256), yt(2, 256);
+  for (int i = 0; i < n; ++i) {
+    x(0, i) = rng.uniform(-1, 1);
+    x(1, i) = rng.uniform(-1, 1);
+    f(y, i, x(0, i), x(1, i));
+  }
+  for (int i = 0; i < 256; ++i) {
+    xt(0, i) = rng.uniform(-1, 1);
+    xt(1, i) = rng.uniform(-1, 1);
+    f(yt, i, xt(0, i), xt(1, i));
+  }
+  sl::Mlp net(2, {32, 64, 32}, 2, sl::Activation::kRelu);
+  net.initialize(rng);
+  const double before = net.loss(xt, yt);
+  sl::AdamConfig ac;
+  ac.learning_rate = 3e-3;
+  sl::Adam adam(ac, net.numParameters());
+  Eigen::VectorXd grad;
+  Eigen::MatrixXd bx(2, 64), by(2, 64);
+  for (int step = 0; step < 3000; ++step) {
+    for (int j = 0; j < 64; ++j) {
+      const auto k = static_cast<Eigen::Index>(rng.below(n));
+      bx.col(j) = x.col(k);
+      by.col(j) = y.col(k);
+    }
+    net.lossAndGradient(bx, by, grad);
+    adam.step(net.parameters(), grad);
+  }
+  const double after = net.loss(xt, yt);
+  BOOST_TEST_MESSAGE("fit: held-out MSE " << before << " -> " << after);
+  BOOST_TEST(after < 0.01);
+}
+
+BOOST_AUTO_TEST_CASE(adam_steps_match_a_hand_computation) {
+  // lr 0.1, betas 0.9 / 0.999, eps 1e-8; p = (1, -2).
+  // Step 1, g = (0.5, -1): m = 0.1 g, v = 0.001 g^2, bias-corrected m/v = g, g^2,
+  //   p -= 0.1 * g / (|g| + 1e-8) = (0.900000002, -1.900000001).
+  // Step 2, g = (0.1, 0.2): m = (0.055, -0.07), v = (2.5975e-4, 1.039e-3),
+  //   m/(1-0.81) = (0.289473684, -0.368421053), v/(1-0.998001) = (0.129939970, 0.519759880),
+  //   p -= 0.1 * (0.80304096, -0.51102606) -> (0.81969590638, -1.84889739399).
+  sl::AdamConfig c;
+  c.learning_rate = 0.1;
+  sl::Adam adam(c, 2);
+  Eigen::VectorXd p(2), g(2);
+  p << 1.0, -2.0;
+  g << 0.5, -1.0;
+  adam.step(p, g);
+  BOOST_TEST(std::abs(p[0] - 0.900000002) < 1e-12);
+  BOOST_TEST(std::abs(p[1] + 1.900000001) < 1e-12);
+  g << 0.1, 0.2;
+  adam.step(p, g);
+  BOOST_TEST(std::abs(adam.firstMoment()[0] - 0.055) < 1e-15);
+  BOOST_TEST(std::abs(adam.secondMoment()[1] - 1.039e-3) < 1e-15);
+  BOOST_TEST(std::abs(p[0] - 0.8196959063846518) < 1e-10);
+  BOOST_TEST(std::abs(p[1] + 1.8488973939904947) < 1e-10);
+  BOOST_TEST(adam.steps() == 2u);
+}
+
+BOOST_AUTO_TEST_CASE(parameter_policy_normalizes_and_clips) {
+  sl::ToyEnv env;
+  sl::LowLevelConfig lc;
+  Rng init(1);
+  sl::ParameterPolicy low(lc, env.spec(), init);
+  const sl::Observation obs{0.0, 0.5, 1.0, 0.25, 0.75, 0.5};
+  const Eigen::VectorXd in = low.input(obs, SkillId::kPut);
+  BOOST_TEST(in.size() == 10);
+  BOOST_TEST(in[0] == -1.0);
+  BOOST_TEST(in[1] == 0.0);
+  BOOST_TEST(in[2] == 1.0);
+  BOOST_TEST(in[3] == -0.5);
+  BOOST_TEST((in.tail(4) == Eigen::Vector4d(0, 0, 0, 1)));  // one-hot of put (SkillId 3)
+  const auto& b = env.spec().boundsOf(SkillId::kPut);
+  const Eigen::Vector2d t = low.normalizeTheta(SkillId::kPut, b.x[1], b.y[0]);
+  BOOST_TEST(t[0] == 1.0);
+  BOOST_TEST(t[1] == -1.0);
+  // Huge output weights: predictions stay inside the bounds.
+  low.network(0).parameters().setConstant(50.0);
+  const auto p = low.predict(obs, SkillId::kPut);
+  BOOST_TEST((p[0] == b.x[1] && p[1] == b.y[1]));
+  // Per-skill networks: four of them, the observation alone as input.
+  lc.shared = false;
+  sl::ParameterPolicy per(lc, env.spec(), init);
+  BOOST_TEST(per.numNetworks() == 4);
+  BOOST_TEST(per.input(obs, SkillId::kPull).size() == 6);
+}
+
+BOOST_AUTO_TEST_CASE(parameter_policy_learns_the_toy_targets) {
+  // Supervised fit of the toy pull and grasp targets (theta = handle, block):
+  // after training on 200 expert samples the mean error is well inside the
+  // toy's 0.05 tolerance.
+  sl::ToyEnv env;
+  sl::LowLevelConfig lc;
+  lc.adam.learning_rate = 3e-3;
+  lc.epochs = 150;
+  Rng init(2), train(3);
+  sl::ParameterPolicy low(lc, env.spec(), init);
+  sl::Dataset data;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    const sl::Observation o = env.reset(seed);
+    for (SkillId s : {SkillId::kPull, SkillId::kGrasp}) {
+      const auto a = *env.expertParameters(s);
+      data.add({s == SkillId::kPull ? 1 : 2, s, o, a.x, a.y, seed});
+    }
+  }
+  low.train(data, sl::allIndices(data), train);
+  double err = 0;
+  int n = 0;
+  for (std::uint64_t seed = 1000; seed < 1050; ++seed) {
+    const sl::Observation o = env.reset(seed);
+    for (SkillId s : {SkillId::kPull, SkillId::kGrasp}) {
+      const auto a = *env.expertParameters(s);
+      const auto p = low.predict(o, s);
+      err += std::max(std::abs(p[0] - a.x), std::abs(p[1] - a.y));
+      ++n;
+    }
+  }
+  BOOST_TEST_MESSAGE("toy targets: mean inf-norm error " << err / n);
+  BOOST_TEST(err / n < 0.02);
+}
+
+// ---------------------------------------------------------------- data
+
+BOOST_AUTO_TEST_CASE(undersampling_balances_the_classes_and_is_seeded) {
+  sl::Dataset data;
+  const std::array<int, 4> sizes{100, 20, 5, 0};
+  for (int stage = 1; stage <= 4; ++stage)
+    for (int i = 0; i < sizes[static_cast<std::size_t>(stage - 1)]; ++i)
+      data.add({stage, sl::skillAt(stage - 1), {double(i)}, 0.0, 0.0, 1});
+  BOOST_TEST(data.counts()[0] == 100u);
+  BOOST_TEST(data.counts()[3] == 0u);
+
+  Rng rng(9);
+  const std::vector<std::size_t> pick = sl::undersample(data, rng);
+  BOOST_TEST(pick.size() == 15u);
+  std::array<int, 4> per{};
+  for (std::size_t i : pick) ++per[static_cast<std::size_t>(data.samples()[i].stage - 1)];
+  BOOST_TEST((per == std::array<int, 4>{5, 5, 5, 0}));
+  BOOST_TEST(std::is_sorted(pick.begin(), pick.end()));
+  BOOST_TEST(std::set<std::size_t>(pick.begin(), pick.end()).size() == pick.size());
+  // The smallest class is kept whole: indices 120..124.
+  for (std::size_t i = 120; i < 125; ++i) BOOST_TEST(std::count(pick.begin(), pick.end(), i) == 1);
+
+  Rng a(4), b(4), c(5);
+  BOOST_TEST((sl::undersample(data, a) == sl::undersample(data, b)));
+  BOOST_TEST((sl::undersample(data, a) != sl::undersample(data, c)));
+
+  // Uniform without replacement: over 4000 draws each stage-1 sample is kept
+  // with probability 5/100 (expected 200, sd 14; tolerance 5 sd).
+  std::vector<int> kept(100, 0);
+  for (int r = 0; r < 4000; ++r)
+    for (std::size_t i : sl::undersample(data, rng))
+      if (i < 100) ++kept[i];
+  for (int k : kept) BOOST_TEST(std::abs(k - 200) < 70);
+
+  BOOST_TEST(sl::allIndices(data).size() == 125u);
+  sl::Dataset empty;
+  BOOST_TEST(sl::undersample(empty, rng).empty());
+}
+
+// ---------------------------------------------------------------- exploration schemes
+
+namespace {
+
+struct EpisodeLog {
+  std::string label;
+  bool any_skill_explored{false};
+  bool any_params_explored{false};
+  bool q_changed{false};
+  bool net_trained{false};
+  bool had_data{false};
+};
+
+std::vector<EpisodeLog> runScheme(const std::string& method, int episodes, std::uint64_t seed) {
+  sl::LearnerConfig c = toyConfig(method);
+  c.high_level.epsilon = 0.5;  // make exploration visible in every episode
+  c.low_level.epsilon = 0.5;
+  sl::ToyEnv env(c.environment.toy);
+  const sl::AgentRegistry reg = registry();
+  std::unique_ptr<sl::Agent> agent = reg.make(c, env.spec(), sl::agentStream(seed));
+  auto* a = dynamic_cast<sl::SkillSeqAgent*>(agent.get());
+  BOOST_REQUIRE(a);
+  std::vector<EpisodeLog> logs;
+  for (int e = 1; e <= episodes; ++e) {
+    EpisodeLog log;
+    sl::Observation obs = env.reset(sl::trainingSceneSeed(seed, static_cast<std::uint64_t>(e)));
+    log.label = agent->beginEpisode();
+    for (;;) {
+      const sl::Decision d = agent->act(obs);
+      log.any_skill_explored |= d.skill_explored;
+      log.any_params_explored |= d.params_explored;
+      const sl::EnvStep s = env.step(d.action.skill, d.action.x, d.action.y);
+      agent->observe(obs, d, s);
+      obs = s.observation;
+      if (s.done) break;
+    }
+    const std::map<sl::History, sl::QValues> before = a->qTable().entries();
+    const std::uint64_t adam_before = a->lowLevel().optimizer(0).steps();
+    log.had_data = a->dataset().size() > 0;
+    agent->endEpisode(false);
+    log.q_changed = a->qTable().entries() != before;
+    log.net_trained = a->lowLevel().optimizer(0).steps() > adam_before;
+    logs.push_back(log);
+  }
+  return logs;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(improved_scheme_alternates_by_a_fair_coin_and_updates_as_specified) {
+  const std::uint64_t seed = 17;
+  const std::vector<EpisodeLog> logs = runScheme("improved", 300, seed);
+  // The labels are exactly the coin stream's draws.
+  Rng coin = sl::agentStream(seed).fork("coin");
+  int low = 0;
+  for (const EpisodeLog& l : logs) {
+    BOOST_TEST(l.label == (coin.uniform01() < 0.5 ? "low" : "high"));
+    if (l.label == "low") {
+      ++low;
+      BOOST_TEST(!l.any_skill_explored);  // the high level is greedy
+      BOOST_TEST(!l.q_changed);           // only the low level is updated
+      BOOST_TEST(l.net_trained == l.had_data);
+    } else {
+      BOOST_TEST(!l.any_params_explored);  // the low level is greedy
+      BOOST_TEST(l.q_changed);             // both levels are updated
+      BOOST_TEST(l.net_trained == l.had_data);
+    }
+  }
+  BOOST_TEST(std::abs(low / 300.0 - 0.5) < 0.1);
+  int with_data = 0;
+  for (const EpisodeLog& l : logs) with_data += l.had_data;
+  BOOST_TEST(with_data > 100);  // the network really trained in most episodes
+}
+
+BOOST_AUTO_TEST_CASE(improved_literal_keeps_the_high_level_exploring_in_both_branches) {
+  const std::vector<EpisodeLog> logs = runScheme("improved-literal", 200, 5);
+  int both = 0, both_explored_skill = 0;
+  for (const EpisodeLog& l : logs) {
+    if (l.label == "both") {
+      ++both;
+      both_explored_skill += l.any_skill_explored;
+      BOOST_TEST(!l.q_changed);
+    } else {
+      BOOST_TEST(l.label == "high");
+      BOOST_TEST(!l.any_params_explored);
+      BOOST_TEST(l.q_changed);
+    }
+  }
+  BOOST_TEST(both > 60);
+  BOOST_TEST(both_explored_skill > both / 2);  // 10 steps at epsilon 0.5
+}
+
+BOOST_AUTO_TEST_CASE(traditional_scheme_explores_and_updates_both_levels_every_episode) {
+  const std::vector<EpisodeLog> logs = runScheme("traditional", 100, 5);
+  int skill = 0, params = 0;
+  for (const EpisodeLog& l : logs) {
+    BOOST_TEST(l.label == "both");
+    BOOST_TEST(l.q_changed);
+    BOOST_TEST(l.net_trained == l.had_data);
+    skill += l.any_skill_explored;
+    params += l.any_params_explored;
+  }
+  BOOST_TEST(skill > 90);
+  BOOST_TEST(params > 90);
+}
+
+BOOST_AUTO_TEST_CASE(positive_steps_save_the_pre_step_observation_and_parameters) {
+  // Drive the agent's observe() with a hand-made successful step.
+  sl::LearnerConfig c = toyConfig("improved");
+  sl::ToyEnv env;
+  sl::SkillSeqAgent agent(c, env.spec(), sl::ExplorationScheme::kImproved, Rng(1));
+  agent.beginEpisode();
+  const sl::Observation before{1, 2, 3, 4, 5, 6};
+  sl::Decision d{{SkillId::kPull, 0.7, 0.3}, false, false};
+  sl::EnvStep win;
+  win.reward = 60;
+  win.new_stage = 1;
+  win.stage = 1;
+  win.observation = {9, 9, 9, 9, 9, 9};
+  agent.observe(before, d, win);
+  sl::EnvStep lose;
+  lose.reward = -2;
+  lose.invalid = true;
+  agent.observe(win.observation, d, lose);
+  BOOST_REQUIRE(agent.dataset().size() == 1u);
+  const sl::Sample& s = agent.dataset().samples()[0];
+  BOOST_TEST(s.stage == 1);
+  BOOST_TEST((s.observation == before));
+  BOOST_TEST(s.x == 0.7);
+  BOOST_TEST(s.y == 0.3);
+  BOOST_TEST(agent.history() == "00");
+}
+
+// ---------------------------------------------------------------- config
+
+BOOST_AUTO_TEST_CASE(learner_yaml_loads_and_round_trips) {
+  const sl::LearnerConfig c = sl::LearnerConfig::load(sl::defaultLearnerConfigPath(), registry().names());
+  BOOST_TEST(c.method == "improved");
+  BOOST_TEST(c.high_level.epsilon == 0.15);
+  BOOST_TEST(c.low_level.adam.learning_rate == 1e-4);
+  BOOST_TEST((c.low_level.hidden == std::vector<int>{32, 64, 32}));
+  BOOST_TEST(fs::exists(c.taskPath()));
+  // toYaml() reads back to the same config.
+  skillseq::ConfigMap map = skillseq::ConfigMap::fromString(c.toYaml(), "roundtrip");
+  const sl::LearnerConfig back = sl::LearnerConfig::read(map, "/");
+  map.finish();
+  BOOST_TEST(back.toYaml() == c.toYaml());
+  const sl::LearnerConfig toy = sl::LearnerConfig::load(sl::defaultLearnerConfigPath().substr(
+      0, sl::defaultLearnerConfigPath().size() - std::string("learner.yaml").size()) + "toy.yaml");
+  BOOST_TEST(toy.environment.kind == "toy");
+}
+
+BOOST_AUTO_TEST_CASE(bad_learner_keys_and_values_name_file_line_and_key) {
+  const auto expect = [](const std::string& text, const std::vector<std::string>& parts) {
+    const fs::path d = freshDir("config");
+    fs::create_directories(d);
+    const std::string path = (d / "bad.yaml").string();
+    std::ofstream(path) << text;
+    try {
+      sl::LearnerConfig::load(path, registry().names());
+      BOOST_ERROR("no error for: " << text);
+    } catch (const skillseq::ConfigError& e) {
+      const std::string what = e.what();
+      for (const auto& p : parts) BOOST_TEST(what.find(p) != std::string::npos, "'" << what << "' lacks '" << p << "'");
+    }
+  };
+  expect("high_level:\n  epsilon: 1.5\n", {"bad.yaml:2:", "high_level.epsilon"});
+  expect("low_level:\n  hiden: [3]\n", {"bad.yaml:2:", "low_level.hiden", "unknown"});
+  expect("method: ppo2\n", {"bad.yaml:1:", "method", "improved-literal"});
+  expect("low_level:\n  hidden: [32, 0.5]\n", {"bad.yaml:2:", "low_level.hidden"});
+  expect("eval:\n  seed_base: 9300000000000000000\n", {"bad.yaml:2:", "eval.seed_base", "2^63"});
+  expect("environment:\n  kind: mujoco\n", {"bad.yaml:2:", "environment.kind"});
+  expect("low_level:\n  adam:\n    beta1: 1.0\n", {"bad.yaml:3:", "low_level.adam.beta1"});
+}
+
+BOOST_AUTO_TEST_CASE(registry_names_methods_and_rejects_unknown_ones) {
+  const sl::AgentRegistry r = registry();
+  BOOST_TEST((r.names() == std::vector<std::string>{"improved", "improved-literal", "random", "traditional"}));
+  try {
+    r.require("ppo");
+    BOOST_ERROR("no error");
+  } catch (const skillseq::ConfigError& e) {
+    BOOST_TEST(std::string(e.what()) == "unknown method 'ppo'; known: improved, improved-literal, random, traditional");
+  }
+}
+
+// ---------------------------------------------------------------- runs on the toy env
+
+BOOST_AUTO_TEST_CASE(agent_checkpoints_round_trip_exactly) {
+  for (const std::string method : {"improved", "random"}) {
+    const fs::path d = freshDir("ckpt_" + method);
+    sl::LearnerConfig c = toyConfig(method);
+    sl::ToyEnv env;
+    sl::TrainOptions o;
+    o.out_dir = d.string();
+    o.steps = 600;
+    sl::train(c, o, env, registry());
+    const sl::LoadedRun run = sl::loadRun(d.string(), env.spec(), registry());
+    BOOST_TEST(run.steps == 600u);
+    std::ostringstream again;
+    sl::CheckpointWriter w(again);
+    run.agent->save(w);
+    const std::string file = slurp(d / "checkpoint.txt");
+    BOOST_TEST(file.find(again.str()) != std::string::npos);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(same_seed_gives_byte_identical_outputs) {
+  const auto run = [](const std::string& name, std::uint64_t seed) {
+    const fs::path d = freshDir(name);
+    sl::ToyEnv env;
+    sl::TrainOptions o;
+    o.out_dir = d.string();
+    o.seed = seed;
+    o.steps = 2000;
+    sl::train(toyConfig("improved"), o, env, registry());
+    return d;
+  };
+  const fs::path a = run("det_a", 3), b = run("det_b", 3), c = run("det_c", 4);
+  expectSameFiles(a, b);
+  BOOST_TEST((slurp(a / "episodes.csv") != slurp(c / "episodes.csv")));
+  BOOST_TEST((slurp(a / "eval.csv") != slurp(c / "eval.csv")));
+  // Row counts: every episode and one eval per 400 steps (the last one at the end).
+  std::istringstream ev(slurp(a / "eval.csv"));
+  int rows = -1;
+  for (std::string line; std::getline(ev, line);) ++rows;
+  BOOST_TEST(rows == 5);
+}
+
+BOOST_AUTO_TEST_CASE(resumed_runs_equal_uninterrupted_ones_for_every_method) {
+  for (const std::string method : {"improved", "traditional", "improved-literal", "random"}) {
+    BOOST_TEST_CONTEXT("method " << method) {
+      const sl::LearnerConfig c = toyConfig(method);
+      sl::ToyEnv env;
+      sl::TrainOptions o;
+      o.seed = 8;
+      o.steps = 2500;
+      const fs::path full_dir = freshDir("full_" + method);
+      o.out_dir = full_dir.string();
+      const sl::TrainResult full = sl::train(c, o, env, registry());
+      BOOST_TEST(full.finished);
+
+      // Killed three times: before the first checkpoint, between checkpoints
+      // (rows past the checkpoint to be dropped), and again after resuming.
+      o.out_dir = freshDir("resumed_" + method).string();
+      o.stop_after_episodes = 3;
+      BOOST_TEST(!sl::train(c, o, env, registry()).finished);
+      BOOST_TEST(!fs::exists(sl::checkpointPath(o.out_dir)));
+      o.resume = true;
+      o.stop_after_episodes = 45;
+      BOOST_TEST(!sl::train(c, o, env, registry()).finished);
+      o.stop_after_episodes = 61;
+      BOOST_TEST(!sl::train(c, o, env, registry()).finished);
+      o.stop_after_episodes = 0;
+      const sl::TrainResult resumed = sl::train(c, o, env, registry());
+      BOOST_TEST(resumed.finished);
+      BOOST_TEST(resumed.episodes == full.episodes);
+      expectSameFiles(full_dir, o.out_dir);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(an_existing_run_is_not_overwritten_by_accident) {
+  const fs::path d = freshDir("exists");
+  sl::ToyEnv env;
+  sl::TrainOptions o;
+  o.out_dir = d.string();
+  o.steps = 100;
+  sl::train(toyConfig("improved"), o, env, registry());
+  BOOST_CHECK_THROW(sl::train(toyConfig("improved"), o, env, registry()), skillseq::Error);
+  o.overwrite = true;
+  BOOST_CHECK_NO_THROW(sl::train(toyConfig("improved"), o, env, registry()));
+  o.overwrite = false;
+  o.resume = true;
+  o.seed = 99;  // a resume must match the run
+  BOOST_CHECK_THROW(sl::train(toyConfig("improved"), o, env, registry()), skillseq::Error);
+}
+
+BOOST_AUTO_TEST_CASE(training_and_eval_seeds_are_disjoint_and_eval_is_reproducible) {
+  for (std::uint64_t e = 1; e < 1000; ++e) BOOST_TEST(sl::trainingSceneSeed(1, e) >= (1ULL << 63));
+  BOOST_TEST(sl::trainingSceneSeed(1, 1) != sl::trainingSceneSeed(2, 1));
+  // `eval` on the run's seeds reproduces the last eval.csv row (same policy, same scenes).
+  const fs::path d = freshDir("evalrepro");
+  sl::ToyEnv env;
+  sl::TrainOptions o;
+  o.out_dir = d.string();
+  o.steps = 1200;
+  const sl::TrainResult r = sl::train(toyConfig("improved"), o, env, registry());
+  const sl::LoadedRun run = sl::loadRun(d.string(), env.spec(), registry());
+  const auto policy = run.agent->greedyPolicy();
+  const sl::EvalResult e = sl::evaluate(*policy, env, sl::evalSeeds(1000000000, 8));
+  BOOST_REQUIRE(r.last_eval.has_value());
+  BOOST_TEST((e.stage_success == r.last_eval->stage_success));
+  BOOST_TEST(e.mean_return == r.last_eval->mean_return);
+}
+
+BOOST_AUTO_TEST_CASE(the_paper_agent_learns_the_toy_task_and_beats_random) {
+  // Seeded smoke test with loose thresholds: after 8000 toy steps the improved
+  // scheme's greedy policy opens the drawer in 40+% of 50 scenes (0.58 at the
+  // time of writing; seeds 2 and 3 give 0.38 and 0.50: the low level learns
+  // slowly from its own successes) and its return is well above random's.
+  const auto final_eval = [](const std::string& method) {
+    sl::LearnerConfig c = toyConfig(method);
+    c.eval.episodes = 50;
+    c.eval.every = 0;
+    c.low_level.epochs = 20;
+    sl::ToyEnv env;
+    sl::TrainOptions o;
+    o.out_dir = freshDir("learns_" + method).string();
+    o.seed = 1;
+    o.steps = 8000;
+    return *sl::train(c, o, env, registry()).last_eval;
+  };
+  const sl::EvalResult improved = final_eval("improved");
+  const sl::EvalResult random = final_eval("random");
+  BOOST_TEST_MESSAGE("toy improved: " << improved.stage_success[0] << ' ' << improved.stage_success[1] << ' '
+                                      << improved.stage_success[2] << ' ' << improved.stage_success[3]
+                                      << " return " << improved.mean_return << "; random return "
+                                      << random.mean_return);
+  BOOST_TEST(improved.stage_success[0] > 0.4);
+  BOOST_TEST(improved.mean_return > random.mean_return + 30);
+}
+
+// ---------------------------------------------------------------- the command line
+
+#ifdef SKILLSEQ_CLI
+BOOST_AUTO_TEST_CASE(cli_train_resume_eval_and_inspect_on_the_toy_env) {
+  const std::string cli = SKILLSEQ_CLI;
+  const std::string toy = sl::defaultLearnerConfigPath().substr(
+                              0, sl::defaultLearnerConfigPath().size() - std::string("learner.yaml").size()) +
+                          "toy.yaml";
+  const fs::path a = freshDir("cli_a"), b = freshDir("cli_b");
+  const auto sh = [](const std::string& cmd) {
+    const int status = std::system((cmd + " > /dev/null 2>&1").c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  BOOST_TEST(sh(cli + " train -q --config " + toy + " --seed 4 --steps 1500 --out " + a.string()) == 0);
+  BOOST_TEST(sh(cli + " train -q --config " + toy + " --seed 4 --steps 1500 --out " + b.string() +
+                " --stop-after-episodes 60") == 0);
+  BOOST_TEST(sh(cli + " train -q --resume --out " + b.string()) == 0);
+  expectSameFiles(a, b);
+  BOOST_TEST(sh(cli + " train -q --resume --seed 5 --out " + b.string()) == 2);  // must match the run
+
+  const std::string json = (freshDir("cli_json").parent_path() / "cli_eval.json").string();
+  BOOST_TEST(sh(cli + " eval " + a.string() + " --episodes 5 --seed-base 77 --json > " + json + " 2>/dev/null; test -s " + json) == 0);
+  skillseq::ConfigMap m = skillseq::ConfigMap::loadFile(json);
+  int episodes = 0;
+  std::vector<double> success;
+  double mean_return = 1e9;
+  m.read("episodes", episodes);
+  m.read("stage_success", success);
+  m.read("mean_return", mean_return);
+  BOOST_TEST(episodes == 5);
+  BOOST_TEST(success.size() == 4u);
+  BOOST_TEST(mean_return < 1e9);
+  BOOST_TEST(sh(cli + " inspect " + a.string() + " --episodes 2") == 0);
+  BOOST_TEST(sh(cli + " train -q --method nonsense --out " + freshDir("cli_bad").string()) == 2);
+}
+#endif
