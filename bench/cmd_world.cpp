@@ -10,6 +10,7 @@
 #include "bench/commands.h"
 #include "bench/json_writer.h"
 #include "bench/sweep_script.h"
+#include "planning/reachability.h"
 #include "world/world.h"
 
 namespace skillseq::bench {
@@ -29,9 +30,17 @@ void runScene(const std::string& scene_path, std::uint64_t seed, bool json) {
   const world::SceneConfig config = world::SceneConfig::load(scene_path);
   world::World w(config);
   w.reset(seed);
+  const planning::Kinematics kinematics(w.robotPtr());
+  const planning::SceneReachability reach = planning::checkReachability(w, kinematics, planning::IkConfig{});
   const world::WorldState s = w.state();
   const world::SceneLayout& l = w.layout();
   if (json) {
+    Json r = Json::object();
+    r.set("handle_closed", reach.handle_closed)
+        .set("handle_open", reach.handle_open)
+        .set("block", reach.block)
+        .set("put", reach.put)
+        .set("all", reach.all());
     Json out = Json::object();
     out.set("seed", seed)
         .set("cabinet", isometryJson(s.X_WCabinet))
@@ -39,7 +48,8 @@ void runScene(const std::string& scene_path, std::uint64_t seed, bool json) {
         .set("handle", std::vector<double>{s.handle.x(), s.handle.y(), s.handle.z()})
         .set("block", isometryJson(s.X_WBlock))
         .set("block_yaw", l.block_yaw)
-        .set("tcp", isometryJson(s.X_WT));
+        .set("tcp", isometryJson(s.X_WT))
+        .set("reachable", r);
     std::printf("%s\n", out.dump().c_str());
     return;
   }
@@ -52,6 +62,9 @@ void runScene(const std::string& scene_path, std::uint64_t seed, bool json) {
               s.X_WBlock.translation().y(), s.X_WBlock.translation().z(), l.block_yaw);
   std::printf("  tool at home     (%.4f, %.4f, %.4f)\n", s.X_WT.translation().x(),
               s.X_WT.translation().y(), s.X_WT.translation().z());
+  auto yes = [](bool b) { return b ? "reachable" : "NOT reachable"; };
+  std::printf("  handle closed %s, handle open %s, block %s, put over drawer %s\n", yes(reach.handle_closed),
+              yes(reach.handle_open), yes(reach.block), yes(reach.put));
 }
 
 void runSim(const std::string& scene_path, std::uint64_t seed, int steps, bool json) {

@@ -7,6 +7,7 @@ add_library(skillseq_planning
   planner_registry.cpp
   motion_planner.cpp
   trajectory.cpp
+  reachability.cpp
 )
 add_library(skillseq::planning ALIAS skillseq_planning)
 # OMPL types appear in the public registry header, so OMPL is PUBLIC.

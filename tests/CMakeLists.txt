@@ -17,6 +17,8 @@ skillseq_add_test(collision_test)
 target_link_libraries(collision_test PRIVATE skillseq::planning)
 skillseq_add_test(planner_test)
 target_link_libraries(planner_test PRIVATE skillseq::planning)
+skillseq_add_test(reachability_test)
+target_link_libraries(reachability_test PRIVATE skillseq::planning)
 add_dependencies(determinism_test skillseq)
 
 # bench: episode recording and the replay viewer
