@@ -31,7 +31,7 @@ if(TARGET skillseq)
   add_test(NAME viewer_render_test
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_render_test.sh $<TARGET_FILE:skillseq>
                    ${SKILLSEQ_VIEWER_BUNDLE} ${CMAKE_CURRENT_BINARY_DIR}/viewer_render)
-  set_tests_properties(viewer_render_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  set_tests_properties(viewer_render_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS heavy)
 endif()
 
 # skills
@@ -43,6 +43,9 @@ skillseq_add_test(learning_test)
 target_link_libraries(learning_test PRIVATE skillseq::learning)
 target_compile_definitions(learning_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
 add_dependencies(learning_test skillseq)
+# "heavy": end-to-end runs on the real environment; the sanitizer build skips them
+# (`make asan` runs ctest -LE heavy) to keep CI within its time budget.
+set_tests_properties(learning_test PROPERTIES LABELS heavy)
 skillseq_add_test(learning_real_test)
 target_link_libraries(learning_real_test PRIVATE skillseq::learning)
 set_tests_properties(learning_real_test PROPERTIES TIMEOUT 600)
