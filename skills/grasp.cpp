@@ -14,7 +14,7 @@ constexpr double kPi = 3.14159265358979323846;
 // the home tool yaw so the wrist turns least.
 double graspYaw(const MotionExecutor& ex, double x, double y) {
   const double home_yaw = -kPi / 4;  // tool x at home, modulo pi
-  const world::WorldState s = const_cast<MotionExecutor&>(ex).world().state();
+  const world::WorldState s = ex.world().state();
   const Eigen::Vector3d b = s.X_WBlock.translation();
   double yaw = home_yaw;
   if (std::hypot(b.x() - x, b.y() - y) <= ex.config().grasp.yaw_search_radius) {

@@ -85,6 +85,7 @@ class MotionExecutor {
   void syncScene();
 
   world::World& world() { return world_; }
+  const world::World& world() const { return world_; }
   const planning::Kinematics& kinematics() const { return *kinematics_; }
   const TaskConfig& config() const { return config_; }
   Eigen::Isometry3d toolPose() const;
