@@ -23,6 +23,8 @@ add_library(skillseq_learning
   agent.cpp
   skill_seq_agent.cpp
   random_agent.cpp
+  ppo.cpp
+  task_schema.cpp
   evaluation.cpp
   trainer.cpp
   revision.cpp

@@ -1,7 +1,9 @@
 #include "learning/agent.h"
 
+#include "learning/ppo.h"
 #include "learning/random_agent.h"
 #include "learning/skill_seq_agent.h"
+#include "learning/task_schema.h"
 #include "world/error.h"
 
 namespace skillseq::learning {
@@ -40,6 +42,13 @@ void addDefaultAgents(AgentRegistry& registry) {
   }
   registry.add("random", [](const LearnerConfig& c, const EnvSpec& spec, Rng rng) {
     return std::unique_ptr<Agent>(std::make_unique<RandomAgent>(c, spec, rng));
+  });
+  // Baselines of §IV-C (ppo.h, task_schema.h).
+  registry.add("ppo", [](const LearnerConfig& c, const EnvSpec& spec, Rng rng) {
+    return std::unique_ptr<Agent>(std::make_unique<HybridPpoAgent>(c, spec, /*schema=*/false, rng));
+  });
+  registry.add("schema", [](const LearnerConfig& c, const EnvSpec& spec, Rng rng) {
+    return makeTaskSchemaAgent(c, spec, rng);
   });
 }
 

@@ -82,7 +82,8 @@ class AgentRegistry {
   std::map<std::string, AgentFactory> factories_;
 };
 
-/// traditional, improved, improved-literal (the paper's agent) and random.
+/// traditional, improved, improved-literal (the paper's agent), random, and the
+/// baselines ppo and schema.
 void addDefaultAgents(AgentRegistry& registry);
 
 }  // namespace skillseq::learning

@@ -67,6 +67,7 @@ void LearnerConfig::validate() const {
   requireThat(eval.episodes >= 1 && eval.episodes <= 100000, "eval.episodes", eval.episodes, "must be in [1, 100000]");
   requireThat(eval.seed_base < (1ULL << 63) - static_cast<std::uint64_t>(eval.episodes), "eval.seed_base",
               eval.seed_base, "must be below 2^63 - eval.episodes (training seeds use bit 63)");
+  ppo.validate();
   requireThat(checkpoint_every >= 1 && checkpoint_every <= 1000000, "checkpoint.every", checkpoint_every,
               "must be in [1, 1000000]");
   requireThat(progress_every >= 1 && progress_every <= 1000000, "progress.every", progress_every,
@@ -120,6 +121,41 @@ LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const 
   e.read("seed_base", c.eval.seed_base);
   if (c.eval.seed_base >= (1ULL << 63) - static_cast<std::uint64_t>(c.eval.episodes))
     e.fail("seed_base", "must be below 2^63 - eval.episodes (training scene seeds have bit 63 set)");
+
+  ConfigMap p = top.section("ppo");
+  PpoConfig& pc = c.ppo;
+  p.read("rollout_steps", pc.rollout_steps, 1, 1000000);
+  p.read("minibatch_size", pc.minibatch_size, 1, 1000000);
+  p.read("epochs", pc.epochs, 1, 1000);
+  p.read("gamma", pc.gamma, 0.0, 1.0);
+  p.read("gae_lambda", pc.gae_lambda, 0.0, 1.0);
+  p.read("clip", pc.clip, 1e-12, 1.0);
+  p.read("entropy_coef", pc.entropy_coef, 0.0, 1e6);
+  p.read("value_coef", pc.value_coef, 0.0, 1e6);
+  p.read("max_grad_norm", pc.max_grad_norm, 1e-12, 1e12);
+  p.read("normalize_advantages", pc.normalize_advantages);
+  p.read("normalize_observations", pc.normalize_observations);
+  p.read("clip_observations", pc.clip_observations, 1e-12, 1e12);
+  p.read("normalize_rewards", pc.normalize_rewards);
+  p.read("clip_rewards", pc.clip_rewards, 1e-12, 1e12);
+  p.read("log_std_init", pc.log_std_init, -10.0, 2.0);
+  if (p.has("hidden")) {
+    std::vector<double> widths;
+    p.read("hidden", widths);
+    pc.hidden.clear();
+    for (double w : widths) {
+      if (w != std::floor(w) || w < 1 || w > 4096) p.fail("hidden", "expected a list of integers in [1, 4096]");
+      pc.hidden.push_back(static_cast<int>(w));
+    }
+    if (pc.hidden.empty()) p.fail("hidden", "expected at least one layer");
+  }
+  p.readChoice("activation", pc.activation, {"relu", "tanh"});
+  ConfigMap pa = p.section("adam");
+  pa.read("learning_rate", pc.adam.learning_rate, 1e-12, 1.0);
+  pa.read("beta1", pc.adam.beta1, 0.0, 0.999999999);
+  pa.read("beta2", pc.adam.beta2, 0.0, 0.999999999);
+  pa.read("epsilon", pc.adam.epsilon, 1e-300, 1.0);
+  p.read("schema_learning_rate", pc.schema_learning_rate, 1e-12, 1.0);
 
   ConfigMap ck = top.section("checkpoint");
   ck.read("every", c.checkpoint_every, 1, 1000000);
@@ -180,6 +216,33 @@ std::string LearnerConfig::toYaml() const {
   o << "  every: " << eval.every << "\n";
   o << "  episodes: " << eval.episodes << "\n";
   o << "  seed_base: " << eval.seed_base << "\n";
+  const PpoConfig& pc = ppo;
+  o << "ppo:\n";
+  o << "  rollout_steps: " << pc.rollout_steps << "\n";
+  o << "  minibatch_size: " << pc.minibatch_size << "\n";
+  o << "  epochs: " << pc.epochs << "\n";
+  o << "  gamma: " << num(pc.gamma) << "\n";
+  o << "  gae_lambda: " << num(pc.gae_lambda) << "\n";
+  o << "  clip: " << num(pc.clip) << "\n";
+  o << "  entropy_coef: " << num(pc.entropy_coef) << "\n";
+  o << "  value_coef: " << num(pc.value_coef) << "\n";
+  o << "  max_grad_norm: " << num(pc.max_grad_norm) << "\n";
+  o << "  normalize_advantages: " << flag(pc.normalize_advantages) << "\n";
+  o << "  normalize_observations: " << flag(pc.normalize_observations) << "\n";
+  o << "  clip_observations: " << num(pc.clip_observations) << "\n";
+  o << "  normalize_rewards: " << flag(pc.normalize_rewards) << "\n";
+  o << "  clip_rewards: " << num(pc.clip_rewards) << "\n";
+  o << "  log_std_init: " << num(pc.log_std_init) << "\n";
+  o << "  hidden: [";
+  for (std::size_t i = 0; i < pc.hidden.size(); ++i) o << (i ? ", " : "") << pc.hidden[i];
+  o << "]\n";
+  o << "  activation: " << pc.activation << "\n";
+  o << "  adam:\n";
+  o << "    learning_rate: " << num(pc.adam.learning_rate) << "\n";
+  o << "    beta1: " << num(pc.adam.beta1) << "\n";
+  o << "    beta2: " << num(pc.adam.beta2) << "\n";
+  o << "    epsilon: " << num(pc.adam.epsilon) << "\n";
+  o << "  schema_learning_rate: " << num(pc.schema_learning_rate) << "\n";
   o << "checkpoint:\n";
   o << "  every: " << checkpoint_every << "\n";
   o << "progress:\n";

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "learning/adam.h"
+#include "learning/ppo_config.h"
 #include "learning/toy_env.h"
 #include "world/config_reader.h"
 
@@ -51,11 +52,12 @@ struct EvalConfig {
 
 struct LearnerConfig {
   std::string source;              ///< The file this came from ("" for defaults).
-  std::string method{"improved"};  ///< Agent name: traditional, improved, improved-literal, random (+ registered baselines).
+  std::string method{"improved"};  ///< Agent name: traditional, improved, improved-literal, random, ppo, schema.
   EnvironmentConfig environment;
   HighLevelConfig high_level;
   LowLevelConfig low_level;
   EvalConfig eval;
+  PpoConfig ppo;             ///< `ppo:` the baselines ppo and schema.
   int checkpoint_every{10};  ///< `checkpoint.every`: episodes between checkpoints; in [1, 1000000].
   int progress_every{10};    ///< `progress.every`: episodes per stderr progress line; in [1, 1000000].
 

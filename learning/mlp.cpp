@@ -114,4 +114,29 @@ double Mlp::lossAndGradient(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, 
   return j;
 }
 
+void Mlp::backward(const Eigen::MatrixXd& x, const Eigen::MatrixXd& output_grad, Eigen::VectorXd& grad) const {
+  SKILLSEQ_DEMAND(x.rows() == inputs() && output_grad.rows() == outputs() && x.cols() == output_grad.cols());
+  std::vector<Eigen::MatrixXd> acts;  // acts[l] = input of layer l
+  acts.reserve(static_cast<std::size_t>(numLayers()));
+  acts.push_back(x);
+  for (int l = 0; l + 1 < numLayers(); ++l) {
+    Eigen::MatrixXd z = weights(l) * acts.back();
+    z.colwise() += bias(l);
+    activate(activation_, z);
+    acts.push_back(std::move(z));
+  }
+  grad.setZero(params_.size());
+  Eigen::MatrixXd delta = output_grad;  // dL/dz of the output layer (linear)
+  for (int l = numLayers() - 1; l >= 0; --l) {
+    const Eigen::Index off = offsets_[static_cast<std::size_t>(l)];
+    Eigen::Map<Eigen::MatrixXd> gw(grad.data() + off, sizes_[l + 1], sizes_[l]);
+    Eigen::Map<Eigen::VectorXd> gb(grad.data() + off + static_cast<Eigen::Index>(sizes_[l + 1]) * sizes_[l],
+                                   sizes_[l + 1]);
+    const Eigen::MatrixXd& input = acts[static_cast<std::size_t>(l)];
+    gw.noalias() = delta * input.transpose();
+    gb = delta.rowwise().sum();
+    if (l > 0) delta = (weights(l).transpose() * delta).cwiseProduct(derivative(activation_, input));
+  }
+}
+
 }  // namespace skillseq::learning

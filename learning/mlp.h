@@ -48,6 +48,10 @@ class Mlp {
   /// sample, averaged); writes dJ/dparameters into `grad`.
   double lossAndGradient(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, Eigen::VectorXd& grad) const;
   double loss(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) const;
+  /// Backprop of an arbitrary output gradient: writes into `grad` dL/dparameters
+  /// for L = sum_ij output_grad(i, j) * net(x)(i, j) (one column per sample; used
+  /// by the PPO baselines, whose loss is not a squared error).
+  void backward(const Eigen::MatrixXd& x, const Eigen::MatrixXd& output_grad, Eigen::VectorXd& grad) const;
 
  private:
   Eigen::Map<const Eigen::MatrixXd> weights(int l) const;

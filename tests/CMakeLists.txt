@@ -49,3 +49,8 @@ set_tests_properties(learning_test PROPERTIES LABELS heavy)
 skillseq_add_test(learning_real_test)
 target_link_libraries(learning_real_test PRIVATE skillseq::learning)
 set_tests_properties(learning_real_test PROPERTIES TIMEOUT 600)
+
+# learning baselines (PPO, task schema): toy-env and bandit runs, ~50 real-env skill calls
+skillseq_add_test(baselines_test)
+target_link_libraries(baselines_test PRIVATE skillseq::learning)
+set_tests_properties(baselines_test PROPERTIES TIMEOUT 300)

@@ -2,7 +2,7 @@
 # with its default; `skillseq train --config FILE` reads one like this, and each
 # run writes its resolved copy to RUN/config.yaml. Checked on load: an unknown
 # key or a bad value stops with file:line.
-method: improved            # traditional | improved | improved-literal | random (--method overrides)
+method: improved            # traditional | improved | improved-literal | random | ppo | schema (--method overrides)
 
 environment:
   kind: task                # task: the ODE/OMPL drawer task; toy: the 2-D stand-in (tests)
@@ -34,6 +34,27 @@ eval:
   every: 500                # env steps between greedy evaluations (0: only at the end)
   episodes: 10              # scenes
   seed_base: 1000000000     # scene seeds seed_base, seed_base+1, ... (training seeds have bit 63 set)
+
+ppo:                        # the baselines ppo (H-PPO) and schema (task schema); README "Baselines"
+  rollout_steps: 128        # CleanRL/SB3: 2048; a run is 10 000 skill calls, so 128 (78 updates, not 4)
+  minibatch_size: 64        # SB3 batch_size (2 minibatches per rollout)
+  epochs: 10                # CleanRL update_epochs / SB3 n_epochs
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip: 0.2
+  entropy_coef: 0.01        # CleanRL (discrete) ent_coef
+  value_coef: 0.5
+  max_grad_norm: 0.5
+  normalize_advantages: true
+  normalize_observations: true   # running mean/std (gym NormalizeObservation), then clipped
+  clip_observations: 10
+  normalize_rewards: true        # / running std of the discounted return (gym NormalizeReward), then clipped
+  clip_rewards: 10
+  log_std_init: 0           # std 1 in the skill's box mapped to [-1, 1] (CleanRL actor_logstd 0)
+  hidden: [32, 64, 32]      # the paper's MLP, shared trunk
+  activation: tanh          # CleanRL's PPO networks
+  adam: {learning_rate: 3.0e-4, beta1: 0.9, beta2: 0.999, epsilon: 1.0e-5}   # CleanRL
+  schema_learning_rate: 1.0e-2   # schema logits only: at 3e-4 Adam moves a free logit < 1 per 10 000 steps
 
 checkpoint:
   every: 10                 # episodes
