@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "world/error.h"
 
@@ -433,7 +434,8 @@ void HybridPpoAgent::describe(std::ostream& out) const {
   out << " (" << toString(model_.net().activation()) << "), " << model_.numParameters() << " parameters\n";
   out << "updates: " << updates_ << " (rollout " << ppo_.rollout_steps << " steps, buffered " << buffer_.size()
       << "); last loss " << last_loss_.total << " (policy " << last_loss_.policy << ", value " << last_loss_.value
-      << ", entropy " << last_loss_.entropy << ", approx_kl " << last_loss_.approx_kl << ")\n";
+      << ", entropy " << last_loss_.entropy << ", approx_kl " << last_loss_.approx_kl << ", clip fraction "
+      << last_loss_.clip_fraction << ")\n";
   out << "log std (x, y) per skill:";
   for (int k = 0; k < kNumSkills; ++k)
     out << ' ' << skills::toString(skillAt(k)) << " (" << model_.logStd()[2 * k] << ", " << model_.logStd()[2 * k + 1]
@@ -471,6 +473,11 @@ void HybridPpoAgent::save(CheckpointWriter& w) const {
   w.vec("ret_mean", ret_rms_.mean);
   w.vec("ret_var", ret_rms_.var);
   w.f64("ret_count", ret_rms_.count);
+  for (const auto& [key, v] : {std::pair<const char*, double>{"loss_total", last_loss_.total},
+                               {"loss_policy", last_loss_.policy}, {"loss_value", last_loss_.value},
+                               {"loss_entropy", last_loss_.entropy}, {"loss_approx_kl", last_loss_.approx_kl},
+                               {"loss_clip_fraction", last_loss_.clip_fraction}})
+    w.f64(key, v);
   w.u64("buffer", buffer_.size());
   for (const Sample& s : buffer_) {
     std::vector<double> row(s.obs.data(), s.obs.data() + s.obs.size());
@@ -514,6 +521,12 @@ void HybridPpoAgent::load(CheckpointReader& r) {
   ret_rms_.mean = sized(r.vec("ret_mean"), 1, "ret_mean");
   ret_rms_.var = sized(r.vec("ret_var"), 1, "ret_var");
   ret_rms_.count = r.f64("ret_count");
+  last_loss_.total = r.f64("loss_total");
+  last_loss_.policy = r.f64("loss_policy");
+  last_loss_.value = r.f64("loss_value");
+  last_loss_.entropy = r.f64("loss_entropy");
+  last_loss_.approx_kl = r.f64("loss_approx_kl");
+  last_loss_.clip_fraction = r.f64("loss_clip_fraction");
   const std::uint64_t n = r.u64("buffer");
   buffer_.clear();
   for (std::uint64_t i = 0; i < n; ++i) {
