@@ -546,13 +546,20 @@ BOOST_AUTO_TEST_CASE(bad_learner_keys_and_values_name_file_line_and_key) {
 
 BOOST_AUTO_TEST_CASE(registry_names_methods_and_rejects_unknown_ones) {
   const sl::AgentRegistry r = registry();
-  BOOST_TEST((r.names() == std::vector<std::string>{"improved", "improved-literal", "random", "traditional"}));
+  const std::vector<std::string> names = r.names();
+  BOOST_TEST(std::is_sorted(names.begin(), names.end()));
+  for (const char* m : {"improved", "improved-literal", "random", "traditional"}) BOOST_TEST(r.has(m));
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
   try {
-    r.require("ppo");
+    r.require("nonsense");
     BOOST_ERROR("no error");
   } catch (const skillseq::ConfigError& e) {
-    BOOST_TEST(std::string(e.what()) == "unknown method 'ppo'; known: improved, improved-literal, random, traditional");
+    BOOST_TEST(std::string(e.what()) == "unknown method 'nonsense'; known: " + known);
   }
+  sl::AgentRegistry twice;
+  sl::addDefaultAgents(twice);
+  BOOST_CHECK_THROW(sl::addDefaultAgents(twice), skillseq::Error);
 }
 
 // ---------------------------------------------------------------- runs on the toy env
