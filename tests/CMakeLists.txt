@@ -43,12 +43,12 @@ skillseq_add_test(learning_test)
 target_link_libraries(learning_test PRIVATE skillseq::learning)
 target_compile_definitions(learning_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
 add_dependencies(learning_test skillseq)
-# "heavy": end-to-end runs on the real environment; the sanitizer build skips them
-# (`make asan` runs ctest -LE heavy) to keep CI within its time budget.
-set_tests_properties(learning_test PROPERTIES LABELS heavy)
 skillseq_add_test(learning_real_test)
 target_link_libraries(learning_real_test PRIVATE skillseq::learning)
-set_tests_properties(learning_real_test PROPERTIES TIMEOUT 600)
+# "heavy": end-to-end runs on the real environment; the sanitizer build skips them
+# (`make asan` runs ctest -LE heavy) to keep CI within its time budget.
+# learning_test only runs the toy environment (~10 s) and stays in.
+set_tests_properties(learning_real_test PROPERTIES TIMEOUT 600 LABELS heavy)
 
 # learning baselines (PPO, task schema): toy-env and bandit runs, ~50 real-env skill calls
 skillseq_add_test(baselines_test)
