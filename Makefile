@@ -44,9 +44,12 @@ build: deps
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# The quick comparison (data/experiments/quick.yaml: 3 methods x 3 seeds, -j 2);
+# resumable: rerunning skips finished runs and resumes unfinished ones.
 run: build
-	./$(BUILD_DIR)/bin/skillseq scene --seed 1
-	./$(BUILD_DIR)/bin/skillseq sim --seed 1 --steps 5000
+	./$(BUILD_DIR)/bin/skillseq compare --config $(CONFIG) -j $(JOBS) --out results/quick
+	@echo "figures: results/quick/figures/ (fig4.png fig5.png fig6.png, .svg, .gp, .csv)"
+	@echo "summary: results/quick/summary.md and results/quick/summary.csv"
 
 asan: deps
 	cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKILLSEQ_SANITIZE=ON

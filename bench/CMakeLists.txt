@@ -8,8 +8,13 @@ add_executable(skillseq
   cmd_viewer.cpp
   cmd_learning.cpp
   cmd_skills.cpp
+  aggregate.cpp
+  plots.cpp
+  cmd_compare.cpp
+  cmd_perf.cpp
 )
 target_link_libraries(skillseq PRIVATE skillseq::learning skillseq::skills skillseq::world CLI11::CLI11)
+target_link_libraries(skillseq PRIVATE yaml-cpp)  # compare: experiment configs
 
 # The replay viewer's JavaScript bundle (three.js + bench/viewer/src, by esbuild
 # from npm). Optional: the program builds without it, and `skillseq viewer`

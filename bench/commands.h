@@ -12,5 +12,7 @@ void addRecordCommands(CLI::App& app);  // record
 void addViewerCommands(CLI::App& app);  // viewer
 void addSkillCommands(CLI::App& app);   // oracle, tolerance
 void addLearningCommands(CLI::App& app);  // train, eval, inspect
+void addCompareCommands(CLI::App& app);   // compare, sweep, aggregate
+void addPerfCommands(CLI::App& app);      // perf
 
 }  // namespace skillseq::bench

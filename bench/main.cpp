@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   skillseq::bench::addViewerCommands(app);
   skillseq::bench::addSkillCommands(app);
   skillseq::bench::addLearningCommands(app);
+  skillseq::bench::addCompareCommands(app);
+  skillseq::bench::addPerfCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -54,3 +54,12 @@ set_tests_properties(learning_real_test PROPERTIES TIMEOUT 600 LABELS heavy)
 skillseq_add_test(baselines_test)
 target_link_libraries(baselines_test PRIVATE skillseq::learning)
 set_tests_properties(baselines_test PROPERTIES TIMEOUT 300)
+
+# bench: experiment aggregation and statistics, and `skillseq compare` on
+# data/experiments/smoke.yaml (-j 1 vs -j 2, kill + resume, config errors)
+skillseq_add_test(bench_test ${PROJECT_SOURCE_DIR}/bench/aggregate.cpp ${PROJECT_SOURCE_DIR}/bench/plots.cpp)
+target_link_libraries(bench_test PRIVATE yaml-cpp)
+target_compile_definitions(bench_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>"
+                           SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bench_test skillseq)
+set_tests_properties(bench_test PROPERTIES TIMEOUT 400 LABELS heavy)

@@ -1,0 +1,535 @@
+// `skillseq compare`, `skillseq sweep` and `skillseq aggregate`: experiments of
+// methods x seeds, one `skillseq train` child process per run.
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "bench/aggregate.h"
+#include "bench/commands.h"
+#include "learning/agent.h"
+#include "learning/learner_config.h"
+#include "planning/planner_registry.h"
+#include "skills/task_config.h"
+#include "world/error.h"
+
+namespace fs = std::filesystem;
+
+namespace skillseq::bench {
+namespace {
+
+// ---- experiment config ------------------------------------------------------
+
+struct Variant {
+  std::string name;     ///< Directory name under runs/ and the label in figures.
+  std::string method;   ///< Agent registry name.
+  YAML::Node learner;   ///< Overrides of the base learner config (deep-merged).
+  std::string planner;  ///< Overrides the task file's planner.planner ("" = keep).
+};
+
+struct Experiment {
+  std::string path;
+  std::string learner;  ///< Base learner config (absolute).
+  std::uint64_t steps{10000};
+  std::vector<std::uint64_t> seeds;
+  YAML::Node eval;      ///< Overrides of the learner's eval: section.
+  int jobs{1};
+  std::vector<Variant> variants;
+  ExperimentIndex index;
+};
+
+[[noreturn]] void failAt(const std::string& file, const YAML::Node& n, const std::string& msg) {
+  const YAML::Mark m = n.Mark();
+  throw ConfigError(file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": " + msg);
+}
+
+void checkKeys(const std::string& file, const YAML::Node& map, const std::string& where,
+               const std::set<std::string>& known) {
+  if (!map.IsMap()) failAt(file, map, where + ": expected a mapping");
+  for (const auto& kv : map) {
+    const std::string k = kv.first.as<std::string>();
+    if (!known.count(k)) {
+      std::string list;
+      for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;
+      failAt(file, kv.first, "unknown key '" + (where.empty() ? "" : where + ".") + k + "'; known: " + list);
+    }
+  }
+}
+
+template <typename T>
+T scalar(const std::string& file, const YAML::Node& n, const std::string& key) {
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    failAt(file, n, key + ": bad value '" + (n.IsScalar() ? n.Scalar() : std::string("(not a scalar)")) + "'");
+  }
+}
+
+bool validName(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) return false;
+  return true;
+}
+
+Experiment loadExperiment(const std::string& path, const learning::AgentRegistry& agents) {
+  Experiment x;
+  x.path = fs::absolute(path).lexically_normal().string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(path + ": cannot open");
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  checkKeys(path, root, "", {"learner", "steps", "seeds", "eval", "methods", "figures", "jobs"});
+  const fs::path dir = fs::path(x.path).parent_path();
+  x.learner = root["learner"] ? (dir / scalar<std::string>(path, root["learner"], "learner")).lexically_normal().string()
+                              : learning::defaultLearnerConfigPath();
+  if (root["steps"]) {
+    const auto s = scalar<long long>(path, root["steps"], "steps");
+    if (s <= 0) failAt(path, root["steps"], "steps: must be > 0 (got " + std::to_string(s) + ")");
+    x.steps = static_cast<std::uint64_t>(s);
+  }
+  if (!root["seeds"]) failAt(path, root, "seeds: missing (a list of run seeds)");
+  if (!root["seeds"].IsSequence() || root["seeds"].size() == 0) failAt(path, root["seeds"], "seeds: expected a non-empty list");
+  for (const auto& s : root["seeds"]) {
+    const auto v = scalar<long long>(path, s, "seeds");
+    if (v < 0) failAt(path, s, "seeds: must be >= 0");
+    if (std::find(x.seeds.begin(), x.seeds.end(), static_cast<std::uint64_t>(v)) != x.seeds.end())
+      failAt(path, s, "seeds: duplicate " + std::to_string(v));
+    x.seeds.push_back(static_cast<std::uint64_t>(v));
+  }
+  if (root["eval"]) {
+    checkKeys(path, root["eval"], "eval", {"every", "episodes", "seed_base"});
+    x.eval = root["eval"];
+  }
+  if (root["jobs"]) {
+    x.jobs = scalar<int>(path, root["jobs"], "jobs");
+    if (x.jobs < 1) failAt(path, root["jobs"], "jobs: must be >= 1");
+  }
+  if (!root["methods"] || !root["methods"].IsSequence() || root["methods"].size() == 0)
+    failAt(path, root["methods"] ? root["methods"] : root, "methods: expected a non-empty list");
+  planning::PlannerRegistry planners;
+  planning::addDefaultPlanners(planners);
+  for (const auto& m : root["methods"]) {
+    Variant v;
+    if (m.IsScalar()) {
+      v.name = v.method = m.as<std::string>();
+    } else {
+      checkKeys(path, m, "methods[]", {"name", "method", "learner", "planner"});
+      if (!m["name"] && !m["method"]) failAt(path, m, "methods[]: needs name or method");
+      v.method = scalar<std::string>(path, m["method"] ? m["method"] : m["name"], "method");
+      v.name = m["name"] ? scalar<std::string>(path, m["name"], "name") : v.method;
+      if (m["learner"]) {
+        if (!m["learner"].IsMap()) failAt(path, m["learner"], "learner: expected a mapping of learner-config overrides");
+        if (m["learner"]["method"]) failAt(path, m["learner"]["method"], "learner.method: use the variant's method: key");
+        v.learner = m["learner"];
+      }
+      if (m["planner"]) {
+        v.planner = scalar<std::string>(path, m["planner"], "planner");
+        if (!planners.contains(v.planner)) {
+          std::string list;
+          for (const auto& n : planners.names()) list += (list.empty() ? "" : ", ") + n;
+          failAt(path, m["planner"], "unknown planner '" + v.planner + "'; known: " + list);
+        }
+      }
+    }
+    const YAML::Node at = m.IsMap() && m["method"] ? m["method"] : (m.IsMap() && m["name"] ? m["name"] : m);
+    if (!agents.has(v.method)) {
+      std::string list;
+      for (const auto& n : agents.names()) list += (list.empty() ? "" : ", ") + n;
+      failAt(path, at, "unknown method '" + v.method + "'; known: " + list);
+    }
+    if (!validName(v.name)) failAt(path, at, "name '" + v.name + "': use letters, digits, '-', '_', '.'");
+    for (const auto& o : x.variants)
+      if (o.name == v.name) failAt(path, at, "duplicate variant name '" + v.name + "'");
+    x.variants.push_back(v);
+    x.index.variants.emplace_back(v.name, v.method);
+  }
+  if (root["figures"]) {
+    checkKeys(path, root["figures"], "figures", {"samples", "undersampling", "planner"});
+    for (const auto& kv : root["figures"]) {
+      std::vector<std::string> names;
+      if (!kv.second.IsSequence()) failAt(path, kv.second, "figures." + kv.first.as<std::string>() + ": expected a list of variant names");
+      for (const auto& n : kv.second) {
+        const std::string s = scalar<std::string>(path, n, "figures");
+        if (std::none_of(x.variants.begin(), x.variants.end(), [&](const Variant& v) { return v.name == s; }))
+          failAt(path, n, "figures: unknown variant '" + s + "'");
+        names.push_back(s);
+      }
+      x.index.figures.emplace_back(kv.first.as<std::string>(), names);
+    }
+  }
+  x.index.steps = x.steps;
+  // The base learner config must load on its own.
+  learning::LearnerConfig::load(x.learner, agents.names());
+  return x;
+}
+
+void merge(YAML::Node dst, const YAML::Node& src) {
+  for (const auto& kv : src) {
+    const std::string k = kv.first.as<std::string>();
+    if (kv.second.IsMap() && dst[k] && dst[k].IsMap()) merge(dst[k], kv.second);
+    else dst[k] = YAML::Clone(kv.second);
+  }
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  // Unchanged files are left alone (a resumed compare rewrites the same bytes).
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (in) {
+      std::stringstream ss;
+      ss << in.rdbuf();
+      if (ss.str() == text) return;
+    }
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out.flush()) throw Error(path + ": write failed");
+}
+
+/// Writes OUT/configs/VARIANT.yaml (and VARIANT.task.yaml for a planner
+/// variant), checks it loads, and returns its path.
+std::string writeVariantConfig(const Experiment& x, const Variant& v, const std::string& out,
+                               const learning::AgentRegistry& agents) {
+  const fs::path cdir = fs::path(out) / "configs";
+  fs::create_directories(cdir);
+  const learning::LearnerConfig base = learning::LearnerConfig::load(x.learner, agents.names());
+  YAML::Node y = YAML::LoadFile(x.learner);
+  if (!y || y.IsNull()) y = YAML::Node(YAML::NodeType::Map);
+  if (x.eval) {
+    if (!y["eval"]) y["eval"] = YAML::Node(YAML::NodeType::Map);
+    merge(y["eval"], x.eval);
+  }
+  if (v.learner) merge(y, v.learner);
+  y["method"] = v.method;
+  // environment.task: absolute, or a rewritten copy for a planner variant.
+  std::string task = base.taskPath();
+  if (v.learner && v.learner["environment"] && v.learner["environment"]["task"])
+    task = (fs::path(x.path).parent_path() / v.learner["environment"]["task"].as<std::string>()).lexically_normal().string();
+  if (!v.planner.empty()) {
+    YAML::Node t = YAML::LoadFile(task);
+    const std::string scene = t["scene"] ? t["scene"].as<std::string>() : "scenes/drawer.yaml";
+    t["scene"] = (fs::path(task).parent_path() / scene).lexically_normal().string();
+    if (!t["planner"]) t["planner"] = YAML::Node(YAML::NodeType::Map);
+    t["planner"]["planner"] = v.planner;
+    YAML::Emitter e;
+    e << t;
+    const std::string tpath = (cdir / (v.name + ".task.yaml")).string();
+    writeText(tpath, "# skillseq: " + task + " with planner.planner = " + v.planner + "\n" + e.c_str() + "\n");
+    skills::TaskConfig::load(tpath);
+    task = tpath;
+  }
+  if (!y["environment"]) y["environment"] = YAML::Node(YAML::NodeType::Map);
+  y["environment"]["task"] = task;
+  YAML::Emitter e;
+  e << y;
+  const std::string path = (cdir / (v.name + ".yaml")).string();
+  writeText(path, "# skillseq: variant '" + v.name + "' of " + x.path + " (base " + x.learner + ")\n" + e.c_str() + "\n");
+  try {
+    learning::LearnerConfig::load(path, agents.names());
+  } catch (const ConfigError& err) {
+    throw ConfigError(std::string(err.what()) + " (in the overrides of method '" + v.name + "' of " + x.path + ")");
+  }
+  return fs::absolute(path).string();
+}
+
+// ---- runs ---------------------------------------------------------------------
+
+struct RunSpec {
+  std::string variant, method, config;
+  std::uint64_t seed{0};
+  std::string dir, marker, log;
+};
+
+std::string selfExe() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw Error("cannot find the skillseq binary (/proc/self/exe)");
+  return p.string();
+}
+
+std::vector<RunSpec> prepare(const Experiment& x, const std::string& out, const learning::AgentRegistry& agents) {
+  fs::create_directories(out);
+  const std::string abs_out = fs::absolute(out).lexically_normal().string();
+  std::vector<std::string> configs;
+  for (const Variant& v : x.variants) configs.push_back(writeVariantConfig(x, v, abs_out, agents));
+  writeExperimentIndex(abs_out, x.index);
+  std::vector<RunSpec> runs;
+  for (std::size_t i = 0; i < x.variants.size(); ++i)
+    for (std::uint64_t seed : x.seeds) {
+      RunSpec r;
+      r.variant = x.variants[i].name;
+      r.method = x.variants[i].method;
+      r.config = configs[i];
+      r.seed = seed;
+      r.dir = abs_out + "/runs/" + r.variant + "/seed" + std::to_string(seed);
+      r.marker = r.dir + ".done";
+      r.log = abs_out + "/logs/" + r.variant + "_seed" + std::to_string(seed) + ".log";
+      runs.push_back(r);
+    }
+  fs::create_directories(abs_out + "/logs");
+  return runs;
+}
+
+std::vector<std::string> trainArgs(const std::string& exe, const RunSpec& r, std::uint64_t steps, bool resume) {
+  if (resume) return {exe, "train", "--resume", "--out", r.dir, "--quiet"};
+  return {exe, "train", "--config", r.config, "--method", r.method, "--seed", std::to_string(r.seed), "--steps",
+          std::to_string(steps), "--out", r.dir, "--quiet"};
+}
+
+bool startedRun(const RunSpec& r) { return fs::exists(r.dir + "/config.yaml"); }
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string duration(double s) {
+  if (!(s >= 0) || std::isinf(s)) return "?";
+  char buf[32];
+  const long t = std::lround(s);
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, t / 60 % 60);
+  else std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  return buf;
+}
+
+/// env_steps of the last line of RUN/episodes.csv (0 if none).
+std::uint64_t runSteps(const std::string& dir) {
+  std::ifstream in(dir + "/episodes.csv", std::ios::binary);
+  if (!in) return 0;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = std::max<std::streamoff>(0, size - 400);
+  in.seekg(from);
+  std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  while (!tail.empty() && tail.back() == '\n') tail.pop_back();
+  const std::size_t nl = tail.rfind('\n');
+  const std::string line = nl == std::string::npos ? tail : tail.substr(nl + 1);
+  const std::size_t c1 = line.find(',');
+  if (c1 == std::string::npos) return 0;
+  try {
+    return std::stoull(line.substr(c1 + 1));
+  } catch (...) {
+    return 0;
+  }
+}
+
+struct CompareCli {
+  std::string config;
+  std::string out;
+  int jobs = 0;
+  bool no_aggregate = false;
+  bool no_plots = false;
+};
+
+void runCompare(const CompareCli& c) {
+  learning::AgentRegistry agents;
+  learning::addDefaultAgents(agents);
+  const Experiment x = loadExperiment(c.config, agents);  // every config error stops here
+  const std::string out = c.out.empty() ? "results/" + fs::path(c.config).stem().string() : c.out;
+  const std::vector<RunSpec> runs = prepare(x, out, agents);
+  const int jobs = c.jobs > 0 ? c.jobs : x.jobs;
+  const std::string exe = selfExe();
+
+  std::vector<const RunSpec*> queue;
+  std::size_t done = 0;
+  for (const RunSpec& r : runs) {
+    if (fs::exists(r.marker)) ++done;
+    else queue.push_back(&r);
+  }
+  std::fprintf(stderr, "compare: %zu runs (%zu variants x %zu seeds, %llu steps each), %zu already done, %d at a time -> %s\n",
+               runs.size(), x.variants.size(), x.seeds.size(), static_cast<unsigned long long>(x.steps), done, jobs,
+               out.c_str());
+  struct Child {
+    const RunSpec* run;
+    std::chrono::steady_clock::time_point t0;
+  };
+  std::map<pid_t, Child> running;
+  std::vector<std::string> failed;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::uint64_t total_steps = x.steps * runs.size();
+  std::uint64_t base_steps = 0;  // steps already in the files at start
+  for (const RunSpec& r : runs) base_steps += fs::exists(r.marker) ? x.steps : runSteps(r.dir);
+  const bool tty = isatty(STDERR_FILENO);
+  auto last_line = t0 - std::chrono::hours(1);
+  std::size_t next = 0;
+
+  const auto progress = [&](bool final) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!final && now - last_line < std::chrono::seconds(tty ? 1 : 30)) return;
+    last_line = now;
+    std::uint64_t steps = 0;
+    for (const RunSpec& r : runs) steps += fs::exists(r.marker) ? x.steps : std::min(x.steps, runSteps(r.dir));
+    const double el = std::chrono::duration<double>(now - t0).count();
+    const double rate = el > 0 ? (steps - std::min(steps, base_steps)) / el : 0.0;
+    std::fprintf(stderr, "%scompare: %zu/%zu runs done, %zu running, %llu/%llu steps, %.1f steps/s, %s %s%s",
+                 tty ? "\r\033[K" : "", done, runs.size(), running.size(), static_cast<unsigned long long>(steps),
+                 static_cast<unsigned long long>(total_steps), rate, final ? "elapsed" : "ETA",
+                 duration(final ? el : (rate > 0 ? (total_steps - steps) / rate : -1)).c_str(),
+                 tty && !final ? "" : "\n");
+    std::fflush(stderr);
+  };
+
+  while (next < queue.size() || !running.empty()) {
+    while (static_cast<int>(running.size()) < jobs && next < queue.size()) {
+      const RunSpec* r = queue[next++];
+      const std::vector<std::string> args = trainArgs(exe, *r, x.steps, startedRun(*r));
+      fs::create_directories(fs::path(r->dir).parent_path());
+      std::fflush(nullptr);
+      const pid_t pid = fork();
+      if (pid < 0) throw Error(std::string("fork failed: ") + std::strerror(errno));
+      if (pid == 0) {
+        const int fd = ::open(r->log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+        if (fd >= 0) {
+          dup2(fd, STDOUT_FILENO);
+          dup2(fd, STDERR_FILENO);
+          ::close(fd);
+        }
+        std::vector<char*> argv;
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(exe.c_str(), argv.data());
+        std::fprintf(stderr, "exec %s failed: %s\n", exe.c_str(), std::strerror(errno));
+        _exit(127);
+      }
+      running[pid] = {r, std::chrono::steady_clock::now()};
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid > 0) {
+      const auto it = running.find(pid);
+      if (it == running.end()) continue;
+      const Child ch = it->second;
+      running.erase(it);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - ch.t0).count();
+      if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+        // The marker is written last: a run is done only once it exists.
+        const std::string tmp = ch.run->marker + ".tmp";
+        {
+          std::ofstream m(tmp, std::ios::trunc);
+          m << "wall_seconds " << wall << "\nsteps " << x.steps << "\n";
+        }
+        fs::rename(tmp, ch.run->marker);
+        ++done;
+      } else {
+        failed.push_back(ch.run->variant + " seed " + std::to_string(ch.run->seed) + " (see " + ch.run->log + ")");
+        std::fprintf(stderr, "%scompare: run %s seed %llu failed (%s %d); log %s\n", tty ? "\r\033[K" : "",
+                     ch.run->variant.c_str(), static_cast<unsigned long long>(ch.run->seed),
+                     WIFEXITED(status) ? "exit" : "signal", WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status),
+                     ch.run->log.c_str());
+      }
+      continue;
+    }
+    progress(false);
+    usleep(200 * 1000);
+  }
+  progress(true);
+  if (!c.no_aggregate && done > 0) {
+    AggregateOptions o;
+    o.plots = !c.no_plots;
+    const int n = aggregate(out, o);
+    std::printf("compare: aggregated %d runs -> %s/summary.md, %s/summary.csv, %s/figures/\n", n, out.c_str(),
+                out.c_str(), out.c_str());
+  }
+  if (!failed.empty()) {
+    std::string list;
+    for (const auto& f : failed) list += "\n  " + f;
+    throw Error(std::to_string(failed.size()) + " run(s) failed (rerun compare to retry them):" + list);
+  }
+}
+
+struct SweepCli {
+  std::string config;
+  std::string out;
+  std::string jobs_file;
+};
+
+void runSweep(const SweepCli& c) {
+  learning::AgentRegistry agents;
+  learning::addDefaultAgents(agents);
+  const Experiment x = loadExperiment(c.config, agents);
+  const std::string out = c.out.empty() ? "results/" + fs::path(c.config).stem().string() : c.out;
+  const std::vector<RunSpec> runs = prepare(x, out, agents);
+  const std::string exe = selfExe();
+  std::ostringstream jobs;
+  for (const RunSpec& r : runs) {
+    // Skip if done; resume if started; time it; write the marker last.
+    const auto join = [](const std::vector<std::string>& a) {
+      std::string s;
+      for (const auto& w : a) s += (s.empty() ? "" : " ") + shellQuote(w);
+      return s;
+    };
+    const std::string d = shellQuote(r.dir);
+    jobs << "test -e " << shellQuote(r.marker) << " || { mkdir -p " << shellQuote(fs::path(r.dir).parent_path().string())
+         << " && t0=$(date +%s%N) && if test -e " << shellQuote(r.dir + "/config.yaml") << "; then "
+         << join(trainArgs(exe, r, x.steps, true)) << "; else " << join(trainArgs(exe, r, x.steps, false))
+         << "; fi >> " << shellQuote(r.log) << " 2>&1 && echo \"wall_seconds $(( ($(date +%s%N) - t0) / 1000000 ))e-3\" > "
+         << shellQuote(r.marker + ".tmp") << " && mv " << shellQuote(r.marker + ".tmp") << " " << shellQuote(r.marker)
+         << "; }\n";
+    (void)d;
+  }
+  if (c.jobs_file.empty() || c.jobs_file == "-") {
+    std::fputs(jobs.str().c_str(), stdout);
+  } else {
+    writeText(c.jobs_file, jobs.str());
+    std::fprintf(stderr, "sweep: %zu jobs -> %s (e.g. `parallel -j 32 < %s`), then `%s aggregate %s`\n", runs.size(),
+                 c.jobs_file.c_str(), c.jobs_file.c_str(), exe.c_str(), fs::absolute(out).string().c_str());
+  }
+}
+
+}  // namespace
+
+void addCompareCommands(CLI::App& app) {
+  auto c = std::make_shared<CompareCli>();
+  CLI::App* cmp = app.add_subcommand("compare", "Run an experiment (methods x seeds), resumable, then aggregate it");
+  cmp->add_option("--config", c->config, "Experiment config (data/experiments/paper.yaml)")->required();
+  cmp->add_option("-j,--jobs", c->jobs, "Runs at a time (default: the config's jobs, else 1)")->check(CLI::PositiveNumber);
+  cmp->add_option("--out", c->out, "Results directory (default: results/CONFIG_STEM)");
+  cmp->add_flag("--no-aggregate", c->no_aggregate, "Only run; `skillseq aggregate DIR` later");
+  cmp->add_flag("--no-plots", c->no_plots, "Write figure data and .gp scripts but do not run gnuplot");
+  cmp->callback([c] { runCompare(*c); });
+
+  auto s = std::make_shared<SweepCli>();
+  CLI::App* sw = app.add_subcommand("sweep", "Write one shell command per run of an experiment (for parallel or Slurm)");
+  sw->add_option("--config", s->config, "Experiment config")->required();
+  sw->add_option("--out", s->out, "Results directory (default: results/CONFIG_STEM)");
+  sw->add_option("--emit-jobs", s->jobs_file, "Jobs file, one line per run ('-' = stdout)")->required();
+  sw->callback([s] { runSweep(*s); });
+
+  auto a = std::make_shared<std::pair<std::string, bool>>();
+  CLI::App* ag = app.add_subcommand("aggregate", "Figures and summary from the finished runs of a results directory");
+  ag->add_option("dir", a->first, "Results directory (holds runs/)")->required();
+  ag->add_flag("--no-plots", a->second, "Do not run gnuplot");
+  ag->callback([a] {
+    AggregateOptions o;
+    o.plots = !a->second;
+    const int n = aggregate(a->first, o);
+    std::printf("aggregate: %d runs -> %s/summary.md, %s/summary.csv, %s/figures/\n", n, a->first.c_str(),
+                a->first.c_str(), a->first.c_str());
+  });
+}
+
+}  // namespace skillseq::bench

@@ -1,0 +1,245 @@
+// `skillseq perf`: medians over repeats of the testbed's building blocks (ODE
+// step, FCL check, IK, one plan query per planner family, each skill with its
+// IK/planning/physics split, one MLP training step, one oracle episode).
+// Timings only: it never fails on a number.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "bench/commands.h"
+#include "bench/json_writer.h"
+#include "learning/adam.h"
+#include "learning/mlp.h"
+#include "planning/collision_model.h"
+#include "planning/ik.h"
+#include "planning/kinematics.h"
+#include "planning/motion_planner.h"
+#include "skills/oracle.h"
+#include "skills/task_env.h"
+#include "world/error.h"
+#include "world/rng.h"
+#include "world/world.h"
+#include "world/world_state.h"
+
+namespace skillseq::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+
+double medianOf(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Row {
+  std::string item;
+  double median_ms;
+  int repeats;
+  std::string note;
+};
+
+struct PerfCli {
+  std::string task = skills::defaultTaskPath();
+  std::string out = "results/perf.csv";
+  int repeats = 5;
+  bool json = false;
+};
+
+void runPerf(const PerfCli& c) {
+  planning::silenceOmplLogs();
+  const skills::TaskConfig config = skills::TaskConfig::load(c.task);
+  std::vector<Row> rows;
+  const auto guarded = [&](const std::string& item, const auto& fn) {
+    try {
+      fn();
+    } catch (const std::exception& e) {
+      rows.push_back({item, std::nan(""), 0, std::string("failed: ") + e.what()});
+    }
+  };
+  const int R = std::max(1, c.repeats);
+
+  skills::TaskEnv env(config);
+  env.reset(1);
+  world::World& world = env.world();
+
+  guarded("ode_step", [&] {
+    std::vector<double> t;
+    world.step(50);  // warm up
+    for (int r = 0; r < R; ++r) {
+      const auto a = Clock::now();
+      world.step(200);
+      t.push_back(ms(a, Clock::now()) / 200.0);
+    }
+    rows.push_back({"ode_step", medianOf(t), R, "one physics step of the drawer scene with the arm (batches of 200)"});
+  });
+
+  env.reset(2);
+  planning::CollisionModel collision(world.robotPtr(), config.collision);
+  collision.syncScene(world);
+  const planning::Kinematics& kin = env.kinematics();
+  const world::Vector7d home = world.jointPositions();
+  guarded("fcl_validity_check", [&] {
+    Rng rng(7);
+    std::vector<world::Vector7d> qs;
+    for (int i = 0; i < 256; ++i) {
+      world::Vector7d q;
+      for (int j = 0; j < 7; ++j) q[j] = rng.uniform(kin.lower()[j], kin.upper()[j]);
+      qs.push_back(q);
+    }
+    std::vector<double> t;
+    int valid = 0;
+    for (int r = 0; r < R; ++r) {
+      const auto a = Clock::now();
+      for (const auto& q : qs) valid += collision.isValid(q, 0.02) ? 1 : 0;
+      t.push_back(ms(a, Clock::now()) / static_cast<double>(qs.size()));
+    }
+    rows.push_back({"fcl_validity_check", medianOf(t), R,
+                    "CollisionModel::isValid on 256 uniform joint samples (" +
+                        std::to_string(valid * 100 / (R * 256)) + "% valid)"});
+  });
+  guarded("ik_top_down", [&] {
+    const world::WorldState s = world.state();
+    const Eigen::Vector3d p = s.X_WBlock.translation() + Eigen::Vector3d(0, 0, 0.10);
+    const Eigen::Isometry3d goal = planning::topDownToolPose(p, 0.0);
+    std::vector<double> t;
+    int solved = 0;
+    for (int r = 0; r < R; ++r) {
+      Rng rng(100 + static_cast<std::uint64_t>(r));
+      const auto a = Clock::now();
+      const planning::IkResult ik = planning::solveIk(kin, goal, home, config.ik, rng,
+                                                      [&](const world::Vector7d& q) { return collision.isValid(q, 0.02); });
+      t.push_back(ms(a, Clock::now()));
+      solved += ik.solved() ? 1 : 0;
+    }
+    rows.push_back({"ik_top_down", medianOf(t), R,
+                    "solveIk, top-down 10 cm above the block, collision-checked (" + std::to_string(solved) + "/" +
+                        std::to_string(R) + " solved)"});
+  });
+  guarded("plan", [&] {
+    // Goal: a collision-free top-down posture above the block.
+    const Eigen::Vector3d p = world.state().X_WBlock.translation() + Eigen::Vector3d(0, 0, 0.10);
+    Rng rng(11);
+    const planning::IkResult ik = planning::solveIk(kin, planning::topDownToolPose(p, 0.0), home, config.ik, rng,
+                                                    [&](const world::Vector7d& q) { return collision.isValid(q, 0.02); });
+    if (!ik.solved()) throw Error("no IK goal for the plan query");
+    for (const char* name : {"RRTConnect", "PRM", "KPIECE1", "BITstar", "FMT"}) {
+      guarded(std::string("plan_") + name, [&] {
+        planning::PlannerConfig pc = config.planner;
+        pc.planner = name;
+        const planning::MotionPlanner planner(kin.lower(), kin.upper(),
+                                              [&](const world::Vector7d& q) { return collision.isValid(q, 0.02); }, pc);
+        std::vector<double> t;
+        int solved = 0;
+        for (int r = 0; r < R; ++r) {
+          const auto a = Clock::now();
+          const planning::PlanResult res = planner.plan(home, ik.q, 1000 + static_cast<std::uint64_t>(r));
+          t.push_back(ms(a, Clock::now()));
+          solved += res.status == planning::PlanResult::Status::kSolved ? 1 : 0;
+        }
+        rows.push_back({std::string("plan_") + name, medianOf(t), R,
+                        "home -> top-down over the block, task check budget (" + std::to_string(solved) + "/" +
+                            std::to_string(R) + " solved)"});
+      });
+    }
+  });
+  guarded("episode", [&] {
+    std::map<std::string, std::vector<double>> total, ik, plan, phys;
+    std::vector<double> episodes;
+    for (int r = 0; r < R; ++r) {
+      env.reset(500 + static_cast<std::uint64_t>(r));
+      const auto a = Clock::now();
+      while (!env.done()) {
+        const skills::Action act = skills::oracleAction(env);
+        const skills::StepResult s = env.step(act.skill, act.x, act.y);
+        const std::string k(skills::toString(act.skill));
+        total[k].push_back(s.outcome.totalMs());
+        ik[k].push_back(s.outcome.ik_ms);
+        plan[k].push_back(s.outcome.plan_ms);
+        phys[k].push_back(s.outcome.physics_ms);
+      }
+      episodes.push_back(ms(a, Clock::now()));
+    }
+    for (const auto& [k, v] : total) {
+      char note[160];
+      std::snprintf(note, sizeof note, "oracle parameters; split ik %.1f ms, plan %.1f ms, physics %.1f ms (medians)",
+                    medianOf(ik[k]), medianOf(plan[k]), medianOf(phys[k]));
+      rows.push_back({"skill_" + k, medianOf(v), static_cast<int>(v.size()), note});
+      rows.push_back({"skill_" + k + "_ik", medianOf(ik[k]), static_cast<int>(v.size()), ""});
+      rows.push_back({"skill_" + k + "_plan", medianOf(plan[k]), static_cast<int>(v.size()), ""});
+      rows.push_back({"skill_" + k + "_physics", medianOf(phys[k]), static_cast<int>(v.size()), ""});
+    }
+    rows.push_back({"episode_oracle", medianOf(episodes), R, "one oracle episode (4 skills, reset excluded)"});
+  });
+  guarded("mlp_train_step", [&] {
+    learning::Mlp net(14, {32, 64, 32}, 2, learning::Activation::kRelu);
+    Rng rng(3);
+    net.initialize(rng);
+    learning::Adam adam(learning::AdamConfig{}, net.numParameters());
+    Eigen::MatrixXd x(14, 32), y(2, 32);
+    for (int i = 0; i < x.size(); ++i) x.data()[i] = rng.uniform(-1, 1);
+    for (int i = 0; i < y.size(); ++i) y.data()[i] = rng.uniform(-1, 1);
+    Eigen::VectorXd grad;
+    std::vector<double> t;
+    for (int r = 0; r < std::max(R, 5); ++r) {
+      const auto a = Clock::now();
+      for (int k = 0; k < 100; ++k) {
+        net.lossAndGradient(x, y, grad);
+        adam.step(net.parameters(), grad);
+      }
+      t.push_back(ms(a, Clock::now()) / 100.0);
+    }
+    rows.push_back({"mlp_train_step", medianOf(t), std::max(R, 5),
+                    "32-64-32 ReLU, 14 inputs, batch 32: loss+gradient+Adam (batches of 100)"});
+  });
+
+  std::string csv = "item,median_ms,repeats,note\n";
+  for (const Row& r : rows) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6g", r.median_ms);
+    std::string note = r.note;
+    std::replace(note.begin(), note.end(), ',', ';');
+    csv += r.item + "," + (std::isnan(r.median_ms) ? "nan" : buf) + "," + std::to_string(r.repeats) + "," + note + "\n";
+  }
+  if (!c.out.empty()) {
+    const std::filesystem::path p(c.out);
+    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+    std::ofstream(c.out, std::ios::binary | std::ios::trunc) << csv;
+  }
+  if (c.json) {
+    Json arr = Json::array();
+    for (const Row& r : rows)
+      arr.push(Json::object().set("item", r.item).set("median_ms", r.median_ms).set("repeats", r.repeats).set("note", r.note));
+    std::printf("%s\n", arr.dump().c_str());
+    return;
+  }
+  std::printf("%-26s %12s %8s  %s\n", "item", "median [ms]", "repeats", "note");
+  for (const Row& r : rows) std::printf("%-26s %12.4f %8d  %s\n", r.item.c_str(), r.median_ms, r.repeats, r.note.c_str());
+  if (!c.out.empty()) std::printf("-> %s\n", c.out.c_str());
+}
+
+}  // namespace
+
+void addPerfCommands(CLI::App& app) {
+  auto c = std::make_shared<PerfCli>();
+  CLI::App* perf = app.add_subcommand("perf", "Timing medians of the testbed's building blocks (table and CSV)");
+  perf->add_option("--task", c->task, "Task file");
+  perf->add_option("--repeats", c->repeats, "Repeats per item")->check(CLI::PositiveNumber);
+  perf->add_option("--out", c->out, "CSV file ('' = none)");
+  perf->add_flag("--json", c->json, "A JSON array on stdout instead of the table");
+  perf->callback([c] { runPerf(*c); });
+}
+
+}  // namespace skillseq::bench

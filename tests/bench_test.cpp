@@ -1,0 +1,302 @@
+// bench: aggregation of experiment runs (curves on common grids, means, std
+// bands, t-intervals, steps to thresholds), the t distribution and Welch's
+// test against known values, and `skillseq compare` end to end on
+// data/experiments/smoke.yaml (-j 1 vs -j 2, kill and resume, config errors).
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#define BOOST_TEST_MODULE bench_test
+#include <boost/test/unit_test.hpp>
+
+#include "bench/aggregate.h"
+
+namespace fs = std::filesystem;
+using namespace skillseq::bench;
+
+namespace {
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void writeFile(const fs::path& p, const std::string& s) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << s;
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("skillseq_bench_test_" + std::to_string(getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// A synthetic run: budget 100, eval every 50 (evals at 52 and 100), three episodes.
+void synthRun(const fs::path& dir, int seed, const std::string& method, double s4_mid, double s4_end,
+              double samples1_at_60) {
+  writeFile(dir / "config.yaml", "run:\n  seed: " + std::to_string(seed) + "\n  steps: 100\nmethod: " + method +
+                                     "\neval:\n  every: 50\n");
+  std::ostringstream e;
+  e << "env_steps,episode,success_1,success_2,success_3,success_4,mean_return,mean_steps\n";
+  e << "52,6,1,0.5,0.5," << s4_mid << ",100,10\n";
+  e << "100,10,1,1,1," << s4_end << ",200,10\n";
+  writeFile(dir / "eval.csv", e.str());
+  std::ostringstream p;
+  p << "episode,env_steps,return,stage,explored,steps,invalid,collisions,end_reason,samples_1,samples_2,samples_3,"
+       "samples_4\n";
+  p << "1,30,10,1,high,30,0,0,step_limit,1,0,0,0\n";
+  p << "2,60,20,1,high,30,0,0,step_limit," << samples1_at_60 << ",0,0,0\n";
+  p << "3,100,30,1,high,40,0,0,budget,9,1,0,0\n";
+  writeFile(dir / "episodes.csv", p.str());
+}
+
+std::vector<std::string> csvLine(const std::string& text, int index) {
+  std::stringstream ss(text);
+  std::string line;
+  for (int i = 0; i <= index; ++i) std::getline(ss, line);
+  std::vector<std::string> f;
+  std::stringstream ls(line);
+  std::string c;
+  while (std::getline(ls, c, ',')) f.push_back(c);
+  return f;
+}
+
+int run(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+const std::string kCli = SKILLSEQ_CLI;
+const std::string kSmoke = std::string(SKILLSEQ_SOURCE_DIR) + "/data/experiments/smoke.yaml";
+
+// The deterministic outputs of an aggregation: every CSV except walltime.csv.
+std::vector<std::pair<std::string, std::string>> aggregatedCsvs(const fs::path& dir) {
+  std::vector<std::pair<std::string, std::string>> out;
+  out.emplace_back("summary.csv", readFile(dir / "summary.csv"));
+  std::vector<fs::path> figs;
+  for (const auto& f : fs::directory_iterator(dir / "figures"))
+    if (f.path().extension() == ".csv") figs.push_back(f.path());
+  std::sort(figs.begin(), figs.end());
+  for (const auto& f : figs) out.emplace_back(f.filename().string(), readFile(f));
+  return out;
+}
+
+void requireSameCsvs(const fs::path& a, const fs::path& b) {
+  const auto x = aggregatedCsvs(a), y = aggregatedCsvs(b);
+  BOOST_REQUIRE_EQUAL(x.size(), y.size());
+  BOOST_REQUIRE_GE(x.size(), 4u);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    BOOST_TEST_CONTEXT(x[i].first) {
+      BOOST_TEST(x[i].first == y[i].first);
+      BOOST_TEST(x[i].second == y[i].second);
+    }
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(statistics)
+
+BOOST_AUTO_TEST_CASE(incomplete_beta_closed_forms) {
+  // I_x(2, 3) = sum_{j=2..4} C(4, j) x^j (1-x)^(4-j); at 0.4: 0.3456 + 0.1536 + 0.0256.
+  BOOST_TEST(incompleteBeta(2, 3, 0.4) == 0.5248, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(incompleteBeta(1, 1, 0.3) == 0.3, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(incompleteBeta(0.5, 0.5, 0.5) == 0.5, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(incompleteBeta(3, 2, 0.9) == 1.0 - incompleteBeta(2, 3, 0.1), boost::test_tools::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(student_t_known_values) {
+  const auto tol = boost::test_tools::tolerance(1e-9);
+  BOOST_TEST(studentTCdf(1.0, 1.0) == 0.75, tol);                            // Cauchy
+  BOOST_TEST(studentTCdf(1.0, 2.0) == 0.5 + 1.0 / (2.0 * std::sqrt(3.0)), tol);  // df 2 closed form
+  BOOST_TEST(studentTCdf(0.0, 7.0) == 0.5, tol);
+  BOOST_TEST(studentTCdf(2.228138851986, 10.0) == 0.975, tol);   // table value t_{0.975,10}
+  BOOST_TEST(studentTCdf(-2.015048372669, 5.0) == 0.05, tol);    // t_{0.95,5}
+  BOOST_TEST(studentTCdf(1.0, 3.0) == 0.8044988905221, tol);     // numerical integration of the pdf
+  BOOST_TEST(studentTQuantile(0.975, 4.0) == 2.776445105198, boost::test_tools::tolerance(1e-8));
+  BOOST_TEST(studentTQuantile(0.975, 1.0) == 12.70620473617, boost::test_tools::tolerance(1e-8));
+}
+
+BOOST_AUTO_TEST_CASE(welch_known_values) {
+  // a = 1..5, b = 2, 4, .., 10: t = -3 / sqrt(0.5 + 2), df = 6.25 / 1.0625,
+  // p = 0.10753119 (scipy.stats.ttest_ind(a, b, equal_var=False) gives the same).
+  const WelchResult w = welchTTest({1, 2, 3, 4, 5}, {2, 4, 6, 8, 10});
+  BOOST_TEST(w.t == -3.0 / std::sqrt(2.5), boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(w.df == 6.25 / 1.0625, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(w.p == 0.1075311949302, boost::test_tools::tolerance(1e-8));
+  BOOST_TEST(welchTTest({0.5, 0.5}, {0.5, 0.5}).p == 1.0);
+  BOOST_TEST(welchTTest({1, 1}, {0, 0}).p == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(moments_and_t_interval) {
+  const Moments m = moments({1, 2, 3, 4, std::nan("")});
+  BOOST_TEST(m.n == 4);
+  BOOST_TEST(m.mean == 2.5);
+  BOOST_TEST(m.std == std::sqrt(5.0 / 3.0), boost::test_tools::tolerance(1e-12));
+  // n = 2, values 0.2 and 0.6: s = 0.2 sqrt(2), half width t_{0.975,1} s / sqrt(2) = 12.7062 * 0.2.
+  const Interval ci = tInterval95({0.2, 0.6});
+  BOOST_TEST(ci.lo == 0.4 - 12.70620473617 * 0.2, boost::test_tools::tolerance(1e-8));
+  BOOST_TEST(ci.hi == 0.4 + 12.70620473617 * 0.2, boost::test_tools::tolerance(1e-8));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_CASE(curves_on_common_grids) {
+  const fs::path d = tempDir("curves");
+  synthRun(d / "r", 1, "improved", 0.25, 0.5, 4);
+  const RunData r = readRun((d / "r").string());
+  BOOST_TEST(r.finished);
+  BOOST_TEST(nominalEvalStep(52, 50, 100) == 50u);
+  BOOST_TEST(nominalEvalStep(100, 50, 100) == 100u);
+  const std::vector<std::uint64_t> g{0, 50, 99, 100};
+  const auto s4 = evalCurve(r, g, 3);
+  BOOST_TEST(std::isnan(s4[0]));
+  BOOST_TEST(s4[1] == 0.25);  // the eval at 52 was triggered by crossing 50
+  BOOST_TEST(s4[2] == 0.25);  // held
+  BOOST_TEST(s4[3] == 0.5);
+  const auto s1 = samplesCurve(r, {0, 30, 59, 60, 100}, 0);
+  BOOST_TEST(s1 == (std::vector<double>{0, 1, 1, 4, 9}), boost::test_tools::per_element());
+  const auto ret = returnCurve(r, {20, 30, 60, 100}, 2);
+  BOOST_TEST(std::isnan(ret[0]));
+  BOOST_TEST(ret[1] == 10.0);
+  BOOST_TEST(ret[2] == 15.0);
+  BOOST_TEST(ret[3] == 25.0);  // the last 2 episodes
+  BOOST_TEST(stepsToReach({50, 100}, {0.25, 0.5}, 0.5) == 100u);
+  BOOST_TEST(stepsToReach({50, 100}, {0.25, 0.5}, 0.8) == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(aggregate_synthetic_runs) {
+  const fs::path d = tempDir("aggregate");
+  // improved: final stage-4 success 0.5 and 0.7 (mid 0.25, 0.75); traditional: 0.1 and 0.3.
+  synthRun(d / "runs/improved/seed1", 1, "improved", 0.25, 0.5, 4);
+  synthRun(d / "runs/improved/seed2", 2, "improved", 0.75, 0.7, 6);
+  synthRun(d / "runs/traditional/seed1", 1, "traditional", 0.0, 0.1, 2);
+  synthRun(d / "runs/traditional/seed2", 2, "traditional", 0.0, 0.3, 2);
+  // An unfinished run is left out.
+  writeFile(d / "runs/traditional/seed3/config.yaml", "run:\n  seed: 3\n  steps: 100\nmethod: traditional\neval:\n  every: 50\n");
+  writeExperimentIndex(d.string(), {{{"improved", "improved"}, {"traditional", "traditional"}}, {}, 100});
+  AggregateOptions o;
+  o.plots = false;
+  BOOST_TEST(aggregate(d.string(), o) == 4);
+
+  // Fig. 5 data: columns step, improved_s1 (mean, std), traditional_s1, improved_s2, ...; rows 50 and 100.
+  const std::string fig5 = readFile(d / "figures/fig5.csv");
+  const auto row50 = csvLine(fig5, 1), row100 = csvLine(fig5, 2);
+  BOOST_TEST(row50[0] == "50");
+  // stage 4 of improved: columns 1 + 2*(3*2) -> index 13, 14 (0-based)
+  BOOST_TEST(std::stod(row50[13]) == 0.5, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(std::stod(row50[14]) == std::sqrt(0.125), boost::test_tools::tolerance(1e-5));
+  BOOST_TEST(std::stod(row100[13]) == 0.6, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(std::stod(row100[14]) == std::sqrt(0.02), boost::test_tools::tolerance(1e-5));
+
+  // summary.csv: success_4 mean and the t-interval 0.6 ± 12.7062 · 0.1414 / sqrt(2).
+  const std::string summary = readFile(d / "summary.csv");
+  const auto header = csvLine(summary, 0), imp = csvLine(summary, 1), trad = csvLine(summary, 2);
+  const auto col = [&](const std::string& name) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    BOOST_FAIL("no column " + name);
+    return std::size_t{0};
+  };
+  BOOST_TEST(imp[0] == "improved");
+  BOOST_TEST(imp[col("seeds")] == "2");
+  BOOST_TEST(std::stod(imp[col("success_4")]) == 0.6, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(std::stod(imp[col("success_4_ci_lo")]) == 0.6 - 12.70620473617 * 0.1, boost::test_tools::tolerance(1e-5));
+  BOOST_TEST(std::stod(imp[col("success_4_ci_hi")]) == 0.6 + 12.70620473617 * 0.1, boost::test_tools::tolerance(1e-5));
+  BOOST_TEST(imp[col("steps_to_50")] == "50");  // mean at 50 is 0.5
+  BOOST_TEST(imp[col("steps_to_80")] == "not reached");
+  BOOST_TEST(trad[col("steps_to_50")] == "not reached");
+  // positive samples of stage 1 at 2000 steps: beyond the 100-step budget -> nan
+  BOOST_TEST(imp[col("samples_1_at_2000")] == "nan");
+  // Welch on final stage 4: 0.5, 0.7 vs 0.1, 0.3: t = 0.4 / sqrt(0.01 + 0.01) = 2.828, df = 2.
+  BOOST_TEST(std::stod(trad[col("welch_t_vs_improved")]) == 0.4 / std::sqrt(0.02), boost::test_tools::tolerance(1e-5));
+  BOOST_TEST(std::stod(trad[col("welch_df")]) == 2.0, boost::test_tools::tolerance(1e-5));
+  BOOST_TEST(std::stod(trad[col("welch_p")]) == 2.0 * (1.0 - studentTCdf(0.4 / std::sqrt(0.02), 2.0)),
+             boost::test_tools::tolerance(1e-4));
+  // Fig. 6 (samples) data at x = 60: improved mean (4 + 6) / 2.
+  const std::string fig6 = readFile(d / "figures/fig6.csv");
+  BOOST_TEST(fig6.find("\n60,5,1.41421") != std::string::npos);
+  BOOST_TEST(fs::exists(d / "figures/fig4.gp"));
+  BOOST_TEST(fs::exists(d / "summary.md"));
+}
+
+BOOST_AUTO_TEST_CASE(config_errors_stop_before_any_run) {
+  const fs::path d = tempDir("errors");
+  const std::string learner = std::string(SKILLSEQ_SOURCE_DIR) + "/data/experiments/learner.yaml";
+  const struct {
+    const char* name;
+    std::string text;
+    const char* expect;
+  } cases[] = {
+      {"method", "learner: " + learner + "\nseeds: [1]\nmethods:\n  - improved\n  - nosuchmethod\n", "bad.yaml:5:5: unknown method 'nosuchmethod'"},
+      {"key", "learner: " + learner + "\nseeds: [1]\nstepz: 10\nmethods: [improved]\n", "bad.yaml:3:1: unknown key 'stepz'"},
+      {"override", "learner: " + learner + "\nseeds: [1]\nmethods:\n  - {name: x, method: improved, learner: {low_level: {undersampel: false}}}\n",
+       "undersampel"},
+      {"planner", "learner: " + learner + "\nseeds: [1]\nmethods:\n  - {name: x, method: improved, planner: RRTConect}\n",
+       "unknown planner 'RRTConect'"},
+  };
+  for (const auto& c : cases) {
+    BOOST_TEST_CONTEXT(c.name) {
+      const fs::path dir = d / c.name;
+      writeFile(dir / "bad.yaml", c.text);
+      const int rc = run(kCli + " compare --config " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string() +
+                         " > " + (dir / "log").string() + " 2>&1");
+      BOOST_TEST(rc == 2);
+      const std::string log = readFile(dir / "log");
+      BOOST_TEST(log.find(c.expect) != std::string::npos, log);
+      BOOST_TEST(!fs::exists(dir / "out/runs"));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(compare_is_independent_of_jobs_and_resumes_after_a_kill) {
+  const fs::path d = tempDir("compare");
+  const std::string base = kCli + " compare --config " + kSmoke + " --no-plots";
+  BOOST_REQUIRE_EQUAL(run(base + " -j 1 --out " + (d / "j1").string() + " > " + (d / "j1.log").string() + " 2>&1"), 0);
+  BOOST_REQUIRE_EQUAL(run(base + " -j 2 --out " + (d / "j2").string() + " > " + (d / "j2.log").string() + " 2>&1"), 0);
+  requireSameCsvs(d / "j1", d / "j2");
+  BOOST_TEST(readFile(d / "j1/summary.csv").find("improved,improved,2,") != std::string::npos);
+
+  // Kill the whole process group once the first run is done, then restart.
+  const fs::path k = d / "killed";
+  const pid_t pid = fork();
+  BOOST_REQUIRE(pid >= 0);
+  if (pid == 0) {
+    setpgid(0, 0);
+    const std::string cmd = base + " -j 2 --out " + k.string() + " > " + (d / "k1.log").string() + " 2>&1";
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  const fs::path first = k / "runs/improved/seed1.done";
+  const fs::path second = k / "runs/improved/seed2.done";
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!fs::exists(first) && !fs::exists(second) && std::chrono::steady_clock::now() - t0 < std::chrono::minutes(3))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(-pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  BOOST_TEST((fs::exists(first) || fs::exists(second)));
+  BOOST_TEST(!fs::exists(k / "summary.csv"));  // killed before the end
+  BOOST_REQUIRE_EQUAL(run(base + " -j 2 --out " + k.string() + " > " + (d / "k2.log").string() + " 2>&1"), 0);
+  BOOST_TEST(readFile(d / "k2.log").find("already done") != std::string::npos);
+  requireSameCsvs(d / "j1", k);
+  // The runs' own files too.
+  for (const char* f : {"runs/traditional/seed2/episodes.csv", "runs/traditional/seed2/eval.csv",
+                        "runs/traditional/seed1/episodes.csv", "runs/improved/seed2/eval.csv"})
+    BOOST_TEST(readFile(d / "j1" / f) == readFile(k / f), f);
+}
