@@ -12,6 +12,8 @@ add_executable(skillseq
   plots.cpp
   cmd_compare.cpp
   cmd_perf.cpp
+  plan_bench.cpp
+  cmd_plan_bench.cpp
 )
 target_link_libraries(skillseq PRIVATE skillseq::learning skillseq::skills skillseq::world CLI11::CLI11)
 target_link_libraries(skillseq PRIVATE yaml-cpp)  # compare: experiment configs

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   skillseq::bench::addRecordCommands(app);
   skillseq::bench::addViewerCommands(app);
   skillseq::bench::addSkillCommands(app);
+  skillseq::bench::addPlanBenchCommands(app);
   skillseq::bench::addLearningCommands(app);
   skillseq::bench::addCompareCommands(app);
   skillseq::bench::addPerfCommands(app);

@@ -38,6 +38,19 @@ endif()
 skillseq_add_test(skills_test)
 target_link_libraries(skills_test PRIVATE skillseq::skills)
 
+# bench: plan-bench's query set and planners on the real scene (runs the CLI too)
+skillseq_add_test(planning_bench_test ${PROJECT_SOURCE_DIR}/bench/plan_bench.cpp)
+target_link_libraries(planning_bench_test PRIVATE skillseq::skills)
+target_compile_definitions(planning_bench_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
+add_dependencies(planning_bench_test skillseq)
+# The OMPL-log round trip through ompl_benchmark_statistics (ompl-demos) is its
+# own entry, skipped (77) without the tool; the main entry leaves it out.
+set_tests_properties(planning_bench_test PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "BOOST_TEST_RUN_FILTERS=!ompl_log_converts_to_a_sqlite_database")
+add_test(NAME planning_bench_ompl_log_test
+         COMMAND planning_bench_test --run_test=ompl_log_converts_to_a_sqlite_database --color_output=no)
+set_tests_properties(planning_bench_ompl_log_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS heavy)
+
 # learning: unit tests and toy-env runs (fast), then the real-env runs
 skillseq_add_test(learning_test)
 target_link_libraries(learning_test PRIVATE skillseq::learning)
