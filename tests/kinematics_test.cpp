@@ -3,6 +3,8 @@
 #define BOOST_TEST_MODULE kinematics_test
 #include <boost/test/unit_test.hpp>
 
+#include "tests/test_support.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -80,32 +82,16 @@ BOOST_AUTO_TEST_CASE(limits_come_from_the_urdf) {
 }
 
 BOOST_AUTO_TEST_CASE(zero_configuration_matches_the_fact_sheet_table) {
-  // shared/facts/baxter.md §1, "Zero-configuration geometry" (rounded to 10 µm).
-  struct Row {
-    const char* link;
-    Eigen::Vector3d origin;
-  };
-  const Row rows[] = {
-      {"right_upper_shoulder", {0.06403, -0.25903, 0.12963}},
-      {"right_lower_shoulder", {0.11282, -0.30782, 0.39998}},
-      {"right_upper_elbow", {0.18494, -0.37994, 0.39998}},
-      {"right_lower_elbow", {0.37050, -0.56550, 0.33098}},
-      {"right_upper_forearm", {0.44375, -0.63875, 0.33098}},
-      {"right_lower_forearm", {0.63516, -0.83017, 0.32098}},
-      {"right_wrist", {0.71717, -0.91217, 0.32098}},
-      {"right_hand", {0.79746, -0.99246, 0.32098}},
-      {"right_gripper_base", {0.81514, -1.01014, 0.32098}},
-      {"right_gripper", {0.88231, -1.07732, 0.32098}},
-  };
+  const auto& rows = skillseq::test::zeroConfigurationOrigins();
   const double r = std::sqrt(0.5);
   const Eigen::Vector3d axes[7] = {{0, 0, 1}, {r, r, 0}, {r, -r, 0}, {r, r, 0},
                                    {r, -r, 0}, {r, r, 0}, {r, -r, 0}};
   std::vector<Eigen::Isometry3d> X;
   kin.linkPoses(Vector7d::Zero(), 0.0, X);
-  for (const Row& row : rows) {
-    BOOST_TEST_CONTEXT(row.link) {
-      const int i = robot->linkIndex(row.link);
-      BOOST_TEST((X[static_cast<std::size_t>(i)].translation() - row.origin).norm() < 1e-4);
+  for (const auto& [link, origin] : rows) {
+    BOOST_TEST_CONTEXT(link) {
+      const int i = robot->linkIndex(link);
+      BOOST_TEST((X[static_cast<std::size_t>(i)].translation() - origin).norm() < 1e-4);
     }
   }
   for (std::size_t j = 0; j < 7; ++j) {
@@ -115,7 +101,7 @@ BOOST_AUTO_TEST_CASE(zero_configuration_matches_the_fact_sheet_table) {
   const Eigen::Matrix3d R_hand = X[static_cast<std::size_t>(robot->linkIndex("right_hand"))].linear();
   BOOST_TEST((R_hand.col(2) - Eigen::Vector3d(r, -r, 0)).norm() < 1e-4);
   BOOST_TEST((R_hand.col(0) - Eigen::Vector3d(0, 0, -1)).norm() < 1e-4);
-  BOOST_TEST((kin.tcpPose(Vector7d::Zero()).translation() - rows[9].origin).norm() < 1e-4);
+  BOOST_TEST((kin.tcpPose(Vector7d::Zero()).translation() - rows.back().second).norm() < 1e-4);
 }
 
 BOOST_AUTO_TEST_CASE(fk_equals_the_reference_model_and_the_tcp_link) {

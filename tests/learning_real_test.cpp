@@ -6,6 +6,8 @@
 #define BOOST_TEST_MODULE learning_real_test
 #include <boost/test/unit_test.hpp>
 
+#include "tests/test_support.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,17 +28,9 @@ using skillseq::skills::SkillId;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using skillseq::test::slurp;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "skillseq_learning_real_test" / name;
-  fs::remove_all(d);
-  fs::create_directories(d.parent_path());
-  return d;
-}
+fs::path freshDir(const std::string& name) { return skillseq::test::freshDir("skillseq_learning_real_test", name); }
 
 sl::AgentRegistry registry() {
   sl::AgentRegistry r;

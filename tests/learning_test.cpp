@@ -4,6 +4,8 @@
 #define BOOST_TEST_MODULE learning_test
 #include <boost/test/unit_test.hpp>
 
+#include "tests/test_support.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <sys/wait.h>
@@ -36,17 +38,9 @@ using sl::SkillId;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using skillseq::test::slurp;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "skillseq_learning_test" / name;
-  fs::remove_all(d);
-  fs::create_directories(d.parent_path());
-  return d;
-}
+fs::path freshDir(const std::string& name) { return skillseq::test::freshDir("skillseq_learning_test", name); }
 
 sl::AgentRegistry registry() {
   sl::AgentRegistry r;

@@ -2,6 +2,8 @@
 #define BOOST_TEST_MODULE world_test
 #include <boost/test/unit_test.hpp>
 
+#include "tests/test_support.h"
+
 #include <cmath>
 
 #include "world/error.h"
@@ -68,20 +70,7 @@ BOOST_AUTO_TEST_CASE(ode_bodies_at_zero_configuration_match_the_fact_sheet) {
   sw::World w(robot, config);
   w.reset(w.layout(), 1, Vector7d::Zero());
   const std::vector<Eigen::Isometry3d> X = w.linkPoses();
-  // Zero-configuration joint origins from shared/facts/baxter.md §1 (torso frame).
-  const std::vector<std::pair<std::string, Eigen::Vector3d>> expected = {
-      {"right_upper_shoulder", {0.06403, -0.25903, 0.12963}},
-      {"right_lower_shoulder", {0.11282, -0.30782, 0.39998}},
-      {"right_upper_elbow", {0.18494, -0.37994, 0.39998}},
-      {"right_lower_elbow", {0.37050, -0.56550, 0.33098}},
-      {"right_upper_forearm", {0.44375, -0.63875, 0.33098}},
-      {"right_lower_forearm", {0.63516, -0.83017, 0.32098}},
-      {"right_wrist", {0.71717, -0.91217, 0.32098}},
-      {"right_hand", {0.79746, -0.99246, 0.32098}},
-      {"right_gripper_base", {0.81514, -1.01014, 0.32098}},
-      {"right_gripper", {0.88231, -1.07732, 0.32098}},
-  };
-  for (const auto& [name, p] : expected) {
+  for (const auto& [name, p] : skillseq::test::zeroConfigurationOrigins()) {
     BOOST_TEST_CONTEXT(name) {
       const Eigen::Vector3d got = X[static_cast<std::size_t>(robot->linkIndex(name))].translation();
       BOOST_TEST((got - p).norm() < 1e-3);
