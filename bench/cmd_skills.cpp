@@ -116,6 +116,7 @@ struct ToleranceOptions {
   std::uint64_t seed = 1;
   std::vector<double> distances{0.0, 0.005, 0.01, 0.015, 0.02, 0.03, 0.04, 0.06, 0.08};
   bool json = false;
+  bool verbose = false;
 };
 
 // The stage at which the oracle's plan calls `skill` (its index in the plan).
@@ -154,8 +155,13 @@ void runTolerance(const ToleranceOptions& o) {
                                             a.y + o.distances[d] * std::sin(angle));
       ++trials[d];
       successes[d] += r.new_stage > 0 ? 1 : 0;
+      if (o.verbose)
+        std::fprintf(stderr, "seed %llu  distance %.3f  direction %+.0f deg  %s  %s%s%s\n",
+                     static_cast<unsigned long long>(seed), o.distances[d], angle * 180.0 / M_PI,
+                     r.new_stage > 0 ? "success" : "fail", r.outcome.completed() ? "completed" : r.outcome.reason.c_str(),
+                     r.collision ? "  collision " : "", r.outcome.collision_pair.c_str());
     }
-    std::fprintf(stderr, "\rtolerance %s: episode %d/%d", o.skill.c_str(), e + 1, o.episodes);
+    if (!o.verbose) std::fprintf(stderr, "\rtolerance %s: episode %d/%d", o.skill.c_str(), e + 1, o.episodes);
   }
   std::fprintf(stderr, "\n");
   if (o.json) {
@@ -199,6 +205,7 @@ void addSkillCommands(CLI::App& app) {
   tol->add_option("--seed", t->seed, "First scene seed");
   tol->add_option("--distances", t->distances, "Parameter errors to test [m]");
   tol->add_flag("--json", t->json, "One JSON object on stdout");
+  tol->add_flag("-v,--verbose", t->verbose, "A line per trial on stderr (direction, outcome, failure reason)");
   tol->callback([t] { runTolerance(*t); });
 }
 

@@ -58,7 +58,7 @@ void expectError(const std::string& path, const std::vector<std::string>& parts)
 BOOST_AUTO_TEST_CASE(default_scene_loads_and_resolves_the_robot_path) {
   const sw::SceneConfig c = sw::SceneConfig::load(sw::defaultScenePath());
   BOOST_TEST(std::filesystem::exists(c.robot));
-  BOOST_TEST(c.physics.dt == 0.002);
+  BOOST_TEST(c.physics.dt == 0.004);
   BOOST_TEST(c.physics.stepper == "dantzig");
   BOOST_TEST(c.drawer.travel == 0.20);
 }
@@ -72,7 +72,7 @@ BOOST_AUTO_TEST_CASE(unknown_key_names_file_line_and_key) {
 }
 
 BOOST_AUTO_TEST_CASE(wrong_type_names_what_was_expected) {
-  const std::string path = sceneWith("  dt: 0.002", "  dt: fast");
+  const std::string path = sceneWith("  dt: 0.004", "  dt: fast");
   expectError(path, {path + ":" + std::to_string(lineOf(path, "dt: fast")), "physics.dt", "expected a number",
                      "'fast'"});
   const std::string list = sceneWith("  x: [0.35, 1.10]", "  x: 0.35");
@@ -82,7 +82,7 @@ BOOST_AUTO_TEST_CASE(wrong_type_names_what_was_expected) {
 }
 
 BOOST_AUTO_TEST_CASE(out_of_range_values_are_rejected) {
-  const std::string path = sceneWith("  dt: 0.002", "  dt: 0.5");
+  const std::string path = sceneWith("  dt: 0.004", "  dt: 0.5");
   expectError(path, {path + ":" + std::to_string(lineOf(path, "dt: 0.5")), "physics.dt",
                      "expected a number in [0.0001, 0.01]", "got 0.5"});
   expectError(sceneWith("  max_contacts: 4", "  max_contacts: 40"), {"contact.max_contacts", "[1, 16]"});

@@ -216,7 +216,7 @@ struct Fixture {
 BOOST_FIXTURE_TEST_SUITE(recording, Fixture)
 
 BOOST_AUTO_TEST_CASE(written_file_follows_the_schema) {
-  constexpr int kSteps = 2000;  // 4 s at dt = 2 ms
+  const int kSteps = static_cast<int>(std::lround(4.0 / config.physics.dt));  // 4 s
   World w(config);
   w.reset(5);
   EpisodeRecorder rec;
@@ -284,7 +284,8 @@ BOOST_AUTO_TEST_CASE(written_file_follows_the_schema) {
   const int stride = static_cast<int>(std::lround(1.0 / (30.0 * config.physics.dt)));
   BOOST_TEST(meta["stride"].number == static_cast<double>(stride));
   BOOST_TEST(frames.size() == static_cast<std::size_t>(kSteps / stride + 1 + (kSteps % stride != 0)));
-  BOOST_TEST(std::abs(static_cast<double>(frames.size()) - 30.0 * sim_time) <= 0.03 * 30.0 * sim_time + 2);
+  // Rounding the stride moves the rate at most half a step off 30 Hz.
+  BOOST_TEST(std::abs(meta["rate_hz"].number - 30.0) <= 30.0 * 0.5 / stride + 1e-3);
   double t_prev = -1.0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Value& f = frames[i];
@@ -381,7 +382,7 @@ BOOST_AUTO_TEST_CASE(skill_segments_must_nest_properly) {
   BOOST_CHECK_THROW(rec.endSkill(0.0, 0, "succeeded"), skillseq::Error);  // none open
   rec.beginSkill("pull", 0.5, -0.5);
   BOOST_CHECK_THROW(rec.beginSkill("grasp", 0.5, -0.1), skillseq::Error);  // still open
-  w.step(40);
+  w.step(static_cast<int>(std::lround(0.08 / config.physics.dt)));
   rec.detach();
   // An open segment is written as unfinished, ending at the last frame.
   const std::string json = rec.json();

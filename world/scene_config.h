@@ -69,7 +69,7 @@ struct ContactConfig {
 };
 
 struct PhysicsConfig {
-  double dt{0.002};                 ///< Step [s]; in [1e-4, 0.01].
+  double dt{0.004};                 ///< Step [s]; in [1e-4, 0.01].
   std::string stepper{"dantzig"};   ///< "dantzig" (dWorldStep) or "quickstep".
   int quickstep_iterations{50};
   double erp{0.2};
