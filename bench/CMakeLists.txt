@@ -14,6 +14,7 @@ add_executable(skillseq
   cmd_perf.cpp
   plan_bench.cpp
   cmd_plan_bench.cpp
+  planner_ablation.cpp
 )
 target_link_libraries(skillseq PRIVATE skillseq::learning skillseq::skills skillseq::world CLI11::CLI11)
 target_link_libraries(skillseq PRIVATE yaml-cpp)  # compare: experiment configs

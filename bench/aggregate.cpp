@@ -611,6 +611,23 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
     csv << "\n";
   }
   md << md2.str() << md3.str() << md4.str();
+  // Planner ablation: compare's plan-bench of each planner variant beside what it learned.
+  const std::string plan_bench = results_dir + "/plan_bench.csv";
+  if (fs::exists(plan_bench)) {
+    md << "\nPlanner ablation: `skillseq plan-bench` of each variant's planner on the standard query set "
+          "(its own task config; `plan_bench.csv`; times are wall clock on the machine that ran `compare`) "
+          "beside the variant's final greedy stage-4 success and return (mean over seeds):\n\n"
+       << "| variant | planner | plan success | median plan [ms] | p95 [ms] | median checks | stage 4 | mean return |\n"
+       << "|---|---|---|---|---|---|---|---|\n";
+    for (const auto& f : readCsv(plan_bench)) {
+      if (f.size() < 12) throw Error(plan_bench + ": expected 12 columns, got " + std::to_string(f.size()));
+      const VariantRuns* v = findVariant(variants, f[0]);
+      md << "| " << f[0] << " | " << f[1] << " | " << cell(toD(f[4], plan_bench)) << " | " << cell(toD(f[5], plan_bench), 3)
+         << " | " << cell(toD(f[6], plan_bench), 3) << " | " << cell(toD(f[10], plan_bench), 6) << " | "
+         << (v ? cell(moments(final_of(*v, 3)).mean) : "no runs") << " | "
+         << (v ? cell(moments(final_of(*v, 4)).mean, 4) : "no runs") << " |\n";
+    }
+  }
   md << "\nCurves: each run is put on a common grid by sample-and-hold (the last value at or before x). "
         "Evaluations are labelled with the eval.every multiple whose crossing triggered them (they run at the end "
         "of that episode, at most one episode later) and the final one with the budget. Training curves use a grid "

@@ -25,6 +25,7 @@
 
 #include "bench/aggregate.h"
 #include "bench/commands.h"
+#include "bench/planner_ablation.h"
 #include "learning/agent.h"
 #include "learning/learner_config.h"
 #include "planning/planner_registry.h"
@@ -270,15 +271,43 @@ std::string selfExe() {
   return p.string();
 }
 
+/// plan-bench of the planner figure's variants, once per results directory
+/// (again only if that list of variants changes): RESULTS/plan_bench.csv.
+void writePlannerVariantsBench(const Experiment& x, const std::vector<std::string>& configs, const std::string& out,
+                               const learning::AgentRegistry& agents) {
+  std::vector<std::pair<std::string, std::string>> tasks;
+  for (const auto& [role, names] : x.index.figures) {
+    if (role != "planner") continue;
+    for (const std::string& n : names)
+      for (std::size_t i = 0; i < x.variants.size(); ++i)
+        if (x.variants[i].name == n) tasks.emplace_back(n, learning::LearnerConfig::load(configs[i], agents.names()).taskPath());
+  }
+  if (tasks.size() < 2) return;
+  const fs::path csv = fs::path(out) / kPlanBenchFile;
+  {
+    std::ifstream in(csv);
+    std::string line, listed;
+    std::getline(in, line);
+    while (std::getline(in, line)) listed += line.substr(0, line.find(',')) + ",";
+    std::string wanted;
+    for (const auto& t : tasks) wanted += t.first + ",";
+    if (listed == wanted) return;
+  }
+  std::fprintf(stderr, "plan-bench of the planner variants -> %s\n", csv.string().c_str());
+  writePlanBench(out, tasks);
+}
+
 std::vector<RunSpec> prepare(const Experiment& x, const std::string& out, const learning::AgentRegistry& agents) {
   fs::create_directories(out);
   const std::string abs_out = fs::absolute(out).lexically_normal().string();
   std::vector<std::string> configs;
   for (const Variant& v : x.variants) configs.push_back(writeVariantConfig(x, v, abs_out, agents));
   writeExperimentIndex(abs_out, x.index);
+  writePlannerVariantsBench(x, configs, abs_out, agents);
+  // Seed-major, so a study stopped early has every variant at the same seeds.
   std::vector<RunSpec> runs;
-  for (std::size_t i = 0; i < x.variants.size(); ++i)
-    for (std::uint64_t seed : x.seeds) {
+  for (std::uint64_t seed : x.seeds)
+    for (std::size_t i = 0; i < x.variants.size(); ++i) {
       RunSpec r;
       r.variant = x.variants[i].name;
       r.method = x.variants[i].method;

@@ -39,7 +39,8 @@ skillseq_add_test(skills_test)
 target_link_libraries(skills_test PRIVATE skillseq::skills)
 
 # bench: plan-bench's query set and planners on the real scene (runs the CLI too)
-skillseq_add_test(planning_bench_test ${PROJECT_SOURCE_DIR}/bench/plan_bench.cpp)
+skillseq_add_test(planning_bench_test ${PROJECT_SOURCE_DIR}/bench/plan_bench.cpp
+                  ${PROJECT_SOURCE_DIR}/bench/planner_ablation.cpp ${PROJECT_SOURCE_DIR}/bench/json_writer.cpp)
 target_link_libraries(planning_bench_test PRIVATE skillseq::skills)
 target_compile_definitions(planning_bench_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
 add_dependencies(planning_bench_test skillseq)

@@ -20,6 +20,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "bench/aggregate.h"
+#include "world/error.h"
 
 namespace fs = std::filesystem;
 using namespace skillseq::bench;
@@ -232,6 +233,21 @@ BOOST_AUTO_TEST_CASE(aggregate_synthetic_runs) {
   BOOST_TEST(fig6.find("\n60,5,1.41421") != std::string::npos);
   BOOST_TEST(fs::exists(d / "figures/fig4.gp"));
   BOOST_TEST(fs::exists(d / "summary.md"));
+  BOOST_TEST(readFile(d / "summary.md").find("Planner ablation") == std::string::npos);
+
+  // With compare's plan_bench.csv, the summary puts each planner next to what its variant learned
+  // (improved: final stage 4 mean 0.6, return 200; a variant without runs says so).
+  writeFile(d / "plan_bench.csv",
+            "variant,planner,queries,solved,success_rate,median_ms,p95_ms,median_cpu_ms,median_planned_ms,"
+            "median_path_length,median_checks,path_hash\n"
+            "improved,RRTConnect,100,100,1.0000,0.9500,23.0900,0.9500,17.0200,3.4580,282.0,00000000000000aa\n"
+            "improved-prm,PRM,100,96,0.9600,0.9600,52.0500,0.9600,39.5200,3.4640,282.0,00000000000000bb\n");
+  BOOST_TEST(aggregate(d.string(), o) == 4);
+  const std::string md = readFile(d / "summary.md");
+  BOOST_TEST(md.find("| improved | RRTConnect | 1 | 0.95 | 23.1 | 282 | 0.6 | 200 |") != std::string::npos, md);
+  BOOST_TEST(md.find("| improved-prm | PRM | 0.96 | 0.96 | 52 | 282 | no runs | no runs |") != std::string::npos);
+  writeFile(d / "plan_bench.csv", "variant,planner\nimproved,RRTConnect\n");
+  BOOST_CHECK_THROW(aggregate(d.string(), o), skillseq::Error);
 }
 
 BOOST_AUTO_TEST_CASE(config_errors_stop_before_any_run) {

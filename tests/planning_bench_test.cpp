@@ -15,18 +15,22 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "bench/plan_bench.h"
+#include "bench/planner_ablation.h"
 #include "planning/collision_model.h"
 #include "planning/motion_planner.h"
 #include "planning/planner_registry.h"
 #include "skills/task_config.h"
 #include "world/world.h"
 
+namespace fs = std::filesystem;
 namespace sb = skillseq::bench;
 namespace sp = skillseq::planning;
 using sb::Vector7d;
@@ -306,6 +310,46 @@ BOOST_AUTO_TEST_CASE(same_seed_same_paths_across_processes) {
   const std::string c = run(std::string(SKILLSEQ_CLI) + " plan-bench --planners RRTConnect --queries 5 --seed 4 --json");
   BOOST_TEST(jsonValue(c, "query_hash") != jsonValue(a, "query_hash"));
   BOOST_TEST(jsonValue(c, "path_hash") != jsonValue(a, "path_hash"));
+}
+
+BOOST_AUTO_TEST_CASE(planner_ablation_table_has_each_variants_planner_stats) {
+  // Two variants: the default task (RRTConnect) and a copy whose planner is PRM.
+  const fs::path dir = fs::temp_directory_path() / ("skillseq_planning_bench_test_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string prm_task = (dir / "prm.task.yaml").string();
+  {
+    std::ofstream out(prm_task);
+    out << "scene: " << skillseq::world::dataDir() << "/scenes/drawer.yaml\nplanner:\n  planner: PRM\n";
+  }
+  sb::writePlanBench(dir.string(), {{"improved", skillseq::skills::defaultTaskPath()}, {"improved-prm", prm_task}}, 4, 2);
+  std::ifstream in(dir / sb::kPlanBenchFile);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    rows.push_back(f);
+  }
+  BOOST_TEST_REQUIRE(rows.size() == 3u);
+  BOOST_TEST(rows[0][0] == "variant");
+  BOOST_TEST(rows[0][11] == "path_hash");
+  const sb::QuerySet set(task(), 4, 2);
+  const auto registry = sp::defaultPlannerRegistry();
+  for (const auto& [row, planner] : {std::pair<std::size_t, std::string>{1, "RRTConnect"}, {2, "PRM"}}) {
+    BOOST_TEST_CONTEXT(planner) {
+      BOOST_TEST_REQUIRE(rows[row].size() == 12u);
+      BOOST_TEST(rows[row][1] == planner);
+      const sb::PlannerStats s =
+          sb::summarize(planner, sb::runPlanner(set, sb::plannerConfigFor(task().planner, planner, registry)));
+      BOOST_TEST(rows[row][2] == "4");
+      BOOST_TEST(std::stoi(rows[row][3]) == s.solved);
+      char hash[17];
+      std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.path_hash));
+      BOOST_TEST(rows[row][11] == hash);
+    }
+  }
+  fs::remove_all(dir);
 }
 
 BOOST_AUTO_TEST_CASE(unknown_planner_is_a_config_error) {

@@ -12,7 +12,9 @@
 #             name labels the variant (runs/NAME/seedS); learner: is deep-merged into the
 #             base learner config; planner: replaces the task file's planner.planner
 #   figures   which variants the comparison figures show:
-#               samples (Fig. 6), undersampling (Fig. 7), planner (planner ablation)
+#               samples (Fig. 6), undersampling (Fig. 7), planner (planner ablation;
+#               compare also runs plan-bench on each of these variants' task configs
+#               into RESULTS/plan_bench.csv, and the summary puts it beside the runs)
 learner: learner.yaml
 steps: 10000
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
@@ -30,7 +32,10 @@ methods:
   - name: improved-prm
     method: improved
     planner: PRM
+  - name: improved-bitstar
+    method: improved
+    planner: BITstar
 figures:
   samples: [improved, traditional]
   undersampling: [improved, improved-no-undersampling]
-  planner: [improved, improved-prm]
+  planner: [improved, improved-prm, improved-bitstar]
