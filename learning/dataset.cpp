@@ -18,13 +18,14 @@ void Dataset::clear() {
   counts_ = {};
 }
 
-std::vector<std::size_t> undersample(const Dataset& data, Rng& rng) {
+std::vector<std::size_t> undersample(const Dataset& data, Rng& rng, std::size_t floor) {
   std::array<std::vector<std::size_t>, kNumStages> classes;
   for (std::size_t i = 0; i < data.size(); ++i)
     classes[static_cast<std::size_t>(data.samples()[i].stage - 1)].push_back(i);
   std::size_t m = std::numeric_limits<std::size_t>::max();
   for (const auto& c : classes)
     if (!c.empty()) m = std::min(m, c.size());
+  m = std::max(m, floor);
   std::vector<std::size_t> out;
   for (auto& c : classes) {
     if (c.empty()) continue;

@@ -41,8 +41,10 @@ class Dataset {
 /// order, one rng.below() per kept sample, classes in stage order); classes of
 /// size m are kept whole and draw nothing. As each stage can only be finished
 /// after the earlier ones, m is the newest meta-task's count: the older ones
-/// are reduced to it. Returns indices into data.samples(), ascending.
-std::vector<std::size_t> undersample(const Dataset& data, Rng& rng);
+/// are reduced to it. With floor > 0 the cut is max(m, floor) instead: classes
+/// smaller than that are kept whole (floor 0 is the paper's rule). Returns
+/// indices into data.samples(), ascending.
+std::vector<std::size_t> undersample(const Dataset& data, Rng& rng, std::size_t floor = 0);
 
 /// 0 .. data.size()-1 (the `undersample: false` ablation).
 std::vector<std::size_t> allIndices(const Dataset& data);

@@ -114,6 +114,7 @@ LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const 
   l.read("batch_size", c.low_level.batch_size, 1, 100000);
   l.read("epochs", c.low_level.epochs, 0, 100000);
   l.read("undersample", c.low_level.undersample);
+  l.read("undersample_floor", c.low_level.undersample_floor, 0, 1000000);
 
   ConfigMap e = top.section("eval");
   e.read("every", c.eval.every);
@@ -212,6 +213,7 @@ std::string LearnerConfig::toYaml() const {
   o << "  batch_size: " << low_level.batch_size << "\n";
   o << "  epochs: " << low_level.epochs << "\n";
   o << "  undersample: " << flag(low_level.undersample) << "\n";
+  o << "  undersample_floor: " << low_level.undersample_floor << "\n";
   o << "eval:\n";
   o << "  every: " << eval.every << "\n";
   o << "  episodes: " << eval.episodes << "\n";

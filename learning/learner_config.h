@@ -41,6 +41,7 @@ struct LowLevelConfig {
   int batch_size{32};               ///< Minibatch size; in [1, 100000].
   int epochs{20};                   ///< Passes over the training set per update; in [0, 100000].
   bool undersample{true};           ///< Random under-sampling of older meta-tasks (§III-D).
+  int undersample_floor{0};         ///< Classes are cut to max(smallest, this); 0 = the paper's rule.
 };
 
 /// `eval:` periodic greedy evaluation on fixed scenes.

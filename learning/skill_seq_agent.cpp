@@ -124,7 +124,8 @@ void SkillSeqAgent::endEpisode(bool truncated) {
   if (mode_.update_low) {
     // The data <- under_sample(data) line of Algorithms 1 and 2, as a view:
     // the archive keeps every sample, each update trains on a fresh balanced draw.
-    last_training_set_ = config_.low_level.undersample ? undersample(data_, undersample_) : allIndices(data_);
+    const auto floor = static_cast<std::size_t>(config_.low_level.undersample_floor);
+    last_training_set_ = config_.low_level.undersample ? undersample(data_, undersample_, floor) : allIndices(data_);
     last_loss_ = last_training_set_.empty() ? 0.0 : low_.train(data_, last_training_set_, train_);
     ++low_updates_;
   }

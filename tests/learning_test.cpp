@@ -361,6 +361,15 @@ BOOST_AUTO_TEST_CASE(undersampling_balances_the_classes_and_is_seeded) {
   BOOST_TEST(sl::allIndices(data).size() == 125u);
   sl::Dataset empty;
   BOOST_TEST(sl::undersample(empty, rng).empty());
+
+  // A floor of 12: classes above it are cut to 12, the class of 5 is kept whole;
+  // a floor at or below the smallest class is the plain rule, draw for draw.
+  const std::vector<std::size_t> floored = sl::undersample(data, rng, 12);
+  per = {};
+  for (std::size_t i : floored) ++per[static_cast<std::size_t>(data.samples()[i].stage - 1)];
+  BOOST_TEST((per == std::array<int, 4>{12, 12, 5, 0}));
+  Rng d(4), e(4);
+  BOOST_TEST((sl::undersample(data, d, 5) == sl::undersample(data, e)));
 }
 
 // ---------------------------------------------------------------- exploration schemes

@@ -29,6 +29,7 @@ low_level:                  # the parameter MLP, eq. (2)
   batch_size: 32
   epochs: 20                # passes over the (under-sampled) data after each episode
   undersample: true         # random under-sampling, §III-D (false: the ablation)
+  undersample_floor: 0      # classes are cut to max(smallest class, this); 0 = the paper's rule
 
 eval:
   every: 500                # env steps between greedy evaluations (0: only at the end)
