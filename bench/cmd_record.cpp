@@ -14,6 +14,9 @@
 #include "bench/episode_recorder.h"
 #include "bench/json_writer.h"
 #include "bench/sweep_script.h"
+#include "learning/agent.h"
+#include "learning/task_environment.h"
+#include "learning/trainer.h"
 #include "planning/motion_planner.h"
 #include "skills/oracle.h"
 #include "skills/task_env.h"
@@ -93,26 +96,31 @@ void runSweep(world::World& w, EpisodeRecorder& rec, const RecordOptions& o) {
   end();
 }
 
-/// Picks a task action for the env's current state.
-using TaskPolicy = std::function<skills::Action(const skills::TaskEnv& env)>;
+/// A policy over the task: picks each action and sees what followed.
+struct TaskPolicy {
+  std::function<skills::Action(learning::TaskEnvironment& env, const learning::Observation& obs)> act;
+  std::function<void(const skills::Action& a, const learning::EnvStep& step)> observe;  ///< May be empty.
+};
 
-// One task episode (TaskEnv: skills planned and executed in the world), each
-// skill call a segment with its (x, y), reward, stage and failure reason.
-void recordTaskEpisode(const RecordOptions& o, const TaskPolicy& policy) {
+// One task episode (skills planned and executed in the world), each skill call
+// a segment with its (x, y), reward, stage and failure reason.
+void recordTaskEpisode(const RecordOptions& o, const std::string& task_path, const TaskPolicy& policy) {
   planning::silenceOmplLogs();
-  const skills::TaskConfig config = skills::TaskConfig::load(o.task_path);
-  skills::TaskEnv env(config);
-  env.reset(o.seed);
+  learning::TaskEnvironment env(skills::TaskConfig::load(task_path));
+  learning::Observation obs = env.reset(o.seed);
   EpisodeRecorder rec(o.rate_hz);
   rec.setMeta("policy", o.policy);
   rec.setMetaInteger("seed", o.seed);
-  rec.setMeta("task", o.task_path);
-  rec.attach(env.world());
+  rec.setMeta("task", task_path);
+  rec.attach(env.taskEnv().world());
   double total = 0.0;
-  while (!env.done()) {
-    const skills::Action a = policy(env);
+  while (!env.taskEnv().done()) {
+    const skills::Action a = policy.act(env, obs);
     rec.beginSkill(std::string(skills::toString(a.skill)), a.x, a.y);
-    const skills::StepResult r = env.step(a.skill, a.x, a.y);
+    const learning::EnvStep s = env.step(a.skill, a.x, a.y);
+    if (policy.observe) policy.observe(a, s);
+    obs = s.observation;
+    const skills::StepResult& r = env.lastResult();
     total += r.reward;
     std::string reason = r.outcome.reason;
     if (r.collision) reason += (reason.empty() ? "" : "; ") + std::string("collision ") + r.outcome.collision_pair;
@@ -123,24 +131,54 @@ void recordTaskEpisode(const RecordOptions& o, const TaskPolicy& policy) {
   rec.detach();
   rec.write(o.out);
   std::printf("recorded %zu frames (%.2f s simulated, %zu skills, return %g, stage %d) to %s\n",
-              rec.frames().size(), env.world().state().time, rec.skills().size(), total, env.stage(),
-              o.out.c_str());
+              rec.frames().size(), env.taskEnv().world().state().time, rec.skills().size(), total,
+              env.taskEnv().stage(), o.out.c_str());
+}
+
+// The greedy policy of a `skillseq train` run's latest checkpoint, on the run's
+// own task config; ties draw from Rng(seed).fork("eval-policy") as in `eval`,
+// so `record --seed S` replays the episode `eval --seed-base S` scores first.
+void recordTrainedEpisode(const RecordOptions& o) {
+  learning::AgentRegistry registry;
+  learning::addDefaultAgents(registry);
+  const learning::RunInfo info = learning::readRunInfo(o.policy, registry.names());
+  if (info.config.environment.kind != "task")
+    throw ConfigError(o.policy + "/config.yaml: environment.kind is '" + info.config.environment.kind +
+                      "'; record needs a run on the task environment (kind: task)");
+  const std::string task = info.config.taskPath();
+  const learning::TaskEnvironment spec_env(skills::TaskConfig::load(task));
+  learning::LoadedRun run = learning::loadRun(o.policy, spec_env.spec(), registry);
+  const std::unique_ptr<learning::Policy> greedy = run.agent->greedyPolicy();
+  greedy->beginEpisode();
+  Rng rng = Rng(o.seed).fork("eval-policy");
+  std::fprintf(stderr, "record: %s (%s, checkpoint at episode %llu, %llu steps), scene seed %llu\n", o.policy.c_str(),
+               info.config.method.c_str(), static_cast<unsigned long long>(run.episodes),
+               static_cast<unsigned long long>(run.steps), static_cast<unsigned long long>(o.seed));
+  recordTaskEpisode(o, task,
+                    {[&](learning::TaskEnvironment&, const learning::Observation& obs) { return greedy->act(obs, rng); },
+                     [&](const skills::Action& a, const learning::EnvStep& s) { greedy->observe(a, s); }});
 }
 
 // The registry of policies: each is one more branch here.
 Policy policyFor(const std::string& name) {
   if (name == "sim") return runSweep;
-  if (name == "oracle") return {};  // a task policy: see runRecord
-  if (std::filesystem::is_directory(name))
-    throw Error("policy '" + name + "' (a results directory) needs the learning library (not built yet)");
+  if (name == "oracle" || std::filesystem::is_directory(name)) return {};  // a task policy: see runRecord
   throw Error("unknown policy '" + name +
               "'; known: sim, oracle, or a results directory of `skillseq train`");
 }
 
 void runRecord(const RecordOptions& o) {
   const Policy policy = policyFor(o.policy);
+  if (!policy && o.policy == "oracle") {
+    recordTaskEpisode(o, o.task_path,
+                      {[](learning::TaskEnvironment& env, const learning::Observation&) {
+                         return skills::oracleAction(env.taskEnv());
+                       },
+                       {}});
+    return;
+  }
   if (!policy) {
-    recordTaskEpisode(o, [](const skills::TaskEnv& env) { return skills::oracleAction(env); });
+    recordTrainedEpisode(o);
     return;
   }
   const world::SceneConfig config = world::SceneConfig::load(o.scene_path);
@@ -167,7 +205,7 @@ void addRecordCommands(CLI::App& app) {
   record->add_option("--policy", o->policy, "sim (the scripted sweep of `sim`), oracle, or a results directory")
       ->capture_default_str();
   record->add_option("--scene", o->scene_path, "Scene config (YAML), policy sim");
-  record->add_option("--task", o->task_path, "Task config (YAML), task policies");
+  record->add_option("--task", o->task_path, "Task config (YAML), policy oracle (a run uses its own)");
   record->add_option("--seed", o->seed, "Episode seed")->capture_default_str();
   record->add_option("--steps", o->steps, "Physics steps (policy sim)")
       ->check(CLI::PositiveNumber)

@@ -20,7 +20,8 @@ TaskEnvironment::TaskEnvironment(const skills::TaskConfig& config)
 Observation TaskEnvironment::reset(std::uint64_t seed) { return toVector(env_->reset(seed)); }
 
 EnvStep TaskEnvironment::step(SkillId skill, double x, double y) {
-  const skills::StepResult r = env_->step(skill, x, y);
+  last_ = env_->step(skill, x, y);
+  const skills::StepResult& r = last_;
   last_ms_ = r.outcome.totalMs();
   EnvStep s;
   s.reward = r.reward;

@@ -22,6 +22,8 @@ class TaskEnvironment final : public Environment {
   int stage() const override { return env_->stage(); }
 
   skills::TaskEnv& taskEnv() { return *env_; }
+  /// The last step's full result (skill outcome, failure reason, collision pair).
+  const skills::StepResult& lastResult() const { return last_; }
   /// Wall time of the last step's skill execution [ms] (measured, never decisive).
   double lastSkillMs() const { return last_ms_; }
 
@@ -29,6 +31,7 @@ class TaskEnvironment final : public Environment {
   std::unique_ptr<skills::TaskEnv> env_;
   EnvSpec spec_;
   double last_ms_{0.0};
+  skills::StepResult last_;
 };
 
 }  // namespace skillseq::learning

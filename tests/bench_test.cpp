@@ -315,4 +315,28 @@ BOOST_AUTO_TEST_CASE(compare_is_independent_of_jobs_and_resumes_after_a_kill) {
   for (const char* f : {"runs/traditional/seed2/episodes.csv", "runs/traditional/seed2/eval.csv",
                         "runs/traditional/seed1/episodes.csv", "runs/improved/seed2/eval.csv"})
     BOOST_TEST(readFile(d / "j1" / f) == readFile(k / f), f);
+
+  // A trained run records for the viewer: `record --policy RUN --seed S` is the
+  // episode `eval RUN --seed-base S` scores first (same greedy policy, same ties).
+  const fs::path trained = d / "j1/runs/traditional/seed2";
+  const fs::path episode = d / "trained_episode.json";
+  BOOST_REQUIRE_EQUAL(run(kCli + " record --policy " + trained.string() + " --seed 1000000003 --out " +
+                          episode.string() + " > " + (d / "record.log").string() + " 2>&1"),
+                      0);
+  BOOST_REQUIRE_EQUAL(run(kCli + " eval " + trained.string() + " --episodes 1 --seed-base 1000000003 --json > " +
+                          (d / "eval.json").string()),
+                      0);
+  const auto numberAfter = [](const std::string& text, const std::string& key) {
+    const auto at = text.find("\"" + key + "\":");
+    BOOST_REQUIRE_MESSAGE(at != std::string::npos, key << " not in " << text.substr(0, 200));
+    std::size_t from = at + key.size() + 3;
+    while (from < text.size() && text[from] == ' ') ++from;
+    return std::stod(text.substr(from));
+  };
+  const std::string ep = readFile(episode);
+  BOOST_TEST(ep.find("\"policy\":\"" + trained.string() + "\"") != std::string::npos);
+  BOOST_TEST(numberAfter(ep, "return") == numberAfter(readFile(d / "eval.json"), "mean_return"));
+  BOOST_TEST(ep.find("\"t_start\":") != std::string::npos);  // at least one skill segment
+  BOOST_TEST(run(kCli + " record --policy " + (d / "no_such_run").string() + " --out " + episode.string() +
+                 " > /dev/null 2>&1") == 2);
 }
