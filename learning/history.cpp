@@ -4,9 +4,9 @@
 
 namespace skillseq::learning {
 
-History extendHistory(const History& h, SkillId skill, int n) {
+History extendHistory(const History& h, SkillId skill, int n, bool finished) {
   History out = h;
-  out.push_back(static_cast<char>('0' + skillIndex(skill)));
+  out.push_back(static_cast<char>('0' + skillIndex(skill) + (finished ? kNumSkills : 0)));
   if (n > 0 && static_cast<int>(out.size()) > n) out.erase(0, out.size() - static_cast<std::size_t>(n));
   return out;
 }
@@ -16,7 +16,9 @@ std::string describeHistory(const History& h) {
   std::string out;
   for (char c : h) {
     if (!out.empty()) out += '>';
-    out += skills::toString(skillAt(c - '0'));
+    const int k = c - '0';
+    out += skills::toString(skillAt(k % kNumSkills));
+    if (k >= kNumSkills) out += '+';
   }
   return out;
 }
@@ -24,7 +26,7 @@ std::string describeHistory(const History& h) {
 History parseHistory(std::string_view text) {
   if (text == "-") return {};
   for (char c : text)
-    if (c < '0' || c >= '0' + kNumSkills) throw Error("bad history token '" + std::string(text) + "'");
+    if (c < '0' || c >= '0' + 2 * kNumSkills) throw Error("bad history token '" + std::string(text) + "'");
   return History(text);
 }
 

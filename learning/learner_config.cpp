@@ -55,6 +55,8 @@ void LearnerConfig::validate() const {
   requireThat(h.history >= 0 && h.history <= 1000, "high_level.history", h.history, "must be in [0, 1000]");
   requireThat(h.terminal == "bootstrap" || h.terminal == "zero", "high_level.terminal", h.terminal,
               "must be bootstrap or zero");
+  requireThat(h.state == "skills" || h.state == "skills_outcomes", "high_level.state", h.state,
+              "must be skills or skills_outcomes");
   const LowLevelConfig& l = low_level;
   requireThat(l.epsilon >= 0.0 && l.epsilon <= 1.0, "low_level.epsilon", l.epsilon, "must be in [0, 1]");
   for (int w : l.hidden) requireThat(w >= 1 && w <= 4096, "low_level.hidden", w, "entries must be in [1, 4096]");
@@ -92,6 +94,7 @@ LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const 
   h.read("gamma", c.high_level.gamma, 0.0, 1.0);
   h.read("history", c.high_level.history, 0, 1000);
   h.readChoice("terminal", c.high_level.terminal, {"bootstrap", "zero"});
+  h.readChoice("state", c.high_level.state, {"skills", "skills_outcomes"});
 
   ConfigMap l = top.section("low_level");
   l.read("epsilon", c.low_level.epsilon, 0.0, 1.0);
@@ -198,6 +201,7 @@ std::string LearnerConfig::toYaml() const {
   o << "  gamma: " << num(high_level.gamma) << "\n";
   o << "  history: " << high_level.history << "\n";
   o << "  terminal: " << high_level.terminal << "\n";
+  o << "  state: " << high_level.state << "\n";
   o << "low_level:\n";
   o << "  epsilon: " << num(low_level.epsilon) << "\n";
   o << "  hidden: [";

@@ -29,6 +29,10 @@ struct HighLevelConfig {
   /// "bootstrap": eq. 1 as written, also after the last step of an episode;
   /// "zero": the max term is dropped when the episode ended by itself (not on a budget cut).
   std::string terminal{"bootstrap"};
+  /// "skills": the paper's state, the skill history; "skills_outcomes": each
+  /// remembered skill also says whether it finished a stage (an ablation: a
+  /// failed and a successful Pull are then different states).
+  std::string state{"skills"};
 };
 
 /// `low_level:` the parameter network (paper §III-B eq. 2, §IV-B).

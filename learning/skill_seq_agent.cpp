@@ -21,20 +21,23 @@ namespace {
 
 class SkillSeqPolicy final : public Policy {
  public:
-  SkillSeqPolicy(const QTable& q, const ParameterPolicy& low, int history)
-      : q_(q), low_(low), n_(history) {}
+  SkillSeqPolicy(const QTable& q, const ParameterPolicy& low, int history, bool outcomes)
+      : q_(q), low_(low), n_(history), outcomes_(outcomes) {}
   void beginEpisode() override { h_.clear(); }
   Action act(const Observation& obs, Rng& rng) override {
     const SkillId s = q_.greedy(h_, rng);
     const auto p = low_.predict(obs, s);
     return {s, p[0], p[1]};
   }
-  void observe(const Action& action, const EnvStep&) override { h_ = extendHistory(h_, action.skill, n_); }
+  void observe(const Action& action, const EnvStep& step) override {
+    h_ = extendHistory(h_, action.skill, n_, outcomes_ && step.new_stage > 0);
+  }
 
  private:
   const QTable& q_;
   const ParameterPolicy& low_;
   int n_;
+  bool outcomes_;
   History h_;
 };
 
@@ -102,7 +105,8 @@ Decision SkillSeqAgent::act(const Observation& obs) {
 }
 
 void SkillSeqAgent::observe(const Observation& obs, const Decision& decision, const EnvStep& step) {
-  const History next = extendHistory(history_, decision.action.skill, config_.high_level.history);
+  const History next = extendHistory(history_, decision.action.skill, config_.high_level.history,
+                                     outcomes() && step.new_stage > 0);
   episode_.push_back({history_, decision.action.skill, step.reward, next});
   history_ = next;
   // Algorithm 1/2: "if reward > 0: save (T_i, o, theta_i)", o being what theta came from.
@@ -133,7 +137,7 @@ void SkillSeqAgent::endEpisode(bool truncated) {
 }
 
 std::unique_ptr<Policy> SkillSeqAgent::greedyPolicy() const {
-  return std::make_unique<SkillSeqPolicy>(q_, low_, config_.high_level.history);
+  return std::make_unique<SkillSeqPolicy>(q_, low_, config_.high_level.history, outcomes());
 }
 
 void SkillSeqAgent::describe(std::ostream& out) const {
@@ -159,7 +163,7 @@ void SkillSeqAgent::describe(std::ostream& out) const {
     if (!q_.entries().count(h)) break;
     const int best = static_cast<int>(std::max_element(q.begin(), q.end()) - q.begin());
     out << (i ? " > " : "") << skills::toString(skillAt(best));
-    h = extendHistory(h, skillAt(best), config_.high_level.history);
+    h = extendHistory(h, skillAt(best), config_.high_level.history, outcomes());
   }
   out << "\n";
 

@@ -70,6 +70,8 @@ class SkillSeqAgent final : public Agent {
     History next;
   };
   static ParameterPolicy makeLowLevel(const LearnerConfig& c, const EnvSpec& spec, const Rng& rng);
+  /// high_level.state: skills_outcomes (histories mark the skills that finished a stage).
+  bool outcomes() const { return config_.high_level.state == "skills_outcomes"; }
 
   LearnerConfig config_;
   EnvSpec spec_;

@@ -104,7 +104,11 @@ BOOST_AUTO_TEST_CASE(histories_keep_the_last_n_skills_and_start_empty) {
   BOOST_TEST(sl::describeHistory(all) == "pull>grasp>put>push");
   BOOST_TEST(sl::parseHistory(sl::historyToken({})).empty());
   BOOST_TEST(sl::parseHistory(sl::historyToken(all)) == all);
-  BOOST_CHECK_THROW(sl::parseHistory("04"), skillseq::Error);
+  BOOST_CHECK_THROW(sl::parseHistory("08"), skillseq::Error);
+  const sl::History marked = sl::extendHistory(sl::extendHistory({}, SkillId::kPull, 0, true), SkillId::kGrasp, 0);
+  BOOST_TEST(marked == "41");
+  BOOST_TEST(sl::describeHistory(marked) == "pull+>grasp");
+  BOOST_TEST(sl::parseHistory(sl::historyToken(marked)) == marked);
 }
 
 BOOST_AUTO_TEST_CASE(epsilon_greedy_rates_hold) {
@@ -503,6 +507,26 @@ BOOST_AUTO_TEST_CASE(positive_steps_save_the_pre_step_observation_and_parameters
   BOOST_TEST(s.x == 0.7);
   BOOST_TEST(s.y == 0.3);
   BOOST_TEST(agent.history() == "00");
+
+  // high_level.state: skills_outcomes marks the Pull that finished stage 1, so
+  // it and the failed Pull after it are different states (paper's state: "00").
+  c.high_level.state = "skills_outcomes";
+  sl::SkillSeqAgent marked(c, env.spec(), sl::ExplorationScheme::kTraditional, Rng(1));  // updates Q every episode
+  marked.beginEpisode();
+  marked.observe(before, d, win);
+  marked.observe(win.observation, d, lose);
+  BOOST_TEST(marked.history() == "40");
+  BOOST_TEST(sl::describeHistory(marked.history()) == "pull+>pull");
+  marked.endEpisode(false);
+  BOOST_TEST(marked.qTable().entries().count("4") == 1u);  // Q(pull+, pull) was updated
+  BOOST_TEST(marked.qTable().entries().count("0") == 0u);
+  // The greedy policy tracks the same marked history.
+  const auto greedy = marked.greedyPolicy();
+  greedy->beginEpisode();
+  greedy->observe(d.action, win);
+  Rng tie(3);
+  const sl::Action next = greedy->act(win.observation, tie);
+  BOOST_TEST((next.skill != SkillId::kPull));  // Q(pull+, pull) < 0, the other skills are untried (0)
 }
 
 // ---------------------------------------------------------------- config

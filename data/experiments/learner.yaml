@@ -19,6 +19,8 @@ high_level:                 # Q-learning over skill histories, eq. (1)
   gamma: 0.9                # (the paper gives no value)
   history: 0                # n of h_x(n, t); 0 = the whole episode so far
   terminal: bootstrap       # bootstrap: eq. (1) as written at the last step too; zero: no max term there
+  state: skills             # skills: the paper's skill history; skills_outcomes: each skill also marks
+                            #   whether it finished a stage (ablation of the history's aliasing)
 
 low_level:                  # the parameter MLP, eq. (2)
   epsilon: 0.15             # P(theta uniform in the skill's bounds)
