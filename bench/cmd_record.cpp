@@ -104,9 +104,8 @@ struct TaskPolicy {
 
 // One task episode (skills planned and executed in the world), each skill call
 // a segment with its (x, y), reward, stage and failure reason.
-void recordTaskEpisode(const RecordOptions& o, const std::string& task_path, const TaskPolicy& policy) {
-  planning::silenceOmplLogs();
-  learning::TaskEnvironment env(skills::TaskConfig::load(task_path));
+void recordTaskEpisode(const RecordOptions& o, learning::TaskEnvironment& env, const std::string& task_path,
+                       const TaskPolicy& policy) {
   learning::Observation obs = env.reset(o.seed);
   EpisodeRecorder rec(o.rate_hz);
   rec.setMeta("policy", o.policy);
@@ -139,6 +138,7 @@ void recordTaskEpisode(const RecordOptions& o, const std::string& task_path, con
 // own task config; ties draw from Rng(seed).fork("eval-policy") as in `eval`,
 // so `record --seed S` replays the episode `eval --seed-base S` scores first.
 void recordTrainedEpisode(const RecordOptions& o) {
+  planning::silenceOmplLogs();
   learning::AgentRegistry registry;
   learning::addDefaultAgents(registry);
   const learning::RunInfo info = learning::readRunInfo(o.policy, registry.names());
@@ -146,15 +146,15 @@ void recordTrainedEpisode(const RecordOptions& o) {
     throw ConfigError(o.policy + "/config.yaml: environment.kind is '" + info.config.environment.kind +
                       "'; record needs a run on the task environment (kind: task)");
   const std::string task = info.config.taskPath();
-  const learning::TaskEnvironment spec_env(skills::TaskConfig::load(task));
-  learning::LoadedRun run = learning::loadRun(o.policy, spec_env.spec(), registry);
+  learning::TaskEnvironment env(skills::TaskConfig::load(task));
+  learning::LoadedRun run = learning::loadRun(o.policy, env.spec(), registry);
   const std::unique_ptr<learning::Policy> greedy = run.agent->greedyPolicy();
   greedy->beginEpisode();
   Rng rng = Rng(o.seed).fork("eval-policy");
   std::fprintf(stderr, "record: %s (%s, checkpoint at episode %llu, %llu steps), scene seed %llu\n", o.policy.c_str(),
                info.config.method.c_str(), static_cast<unsigned long long>(run.episodes),
                static_cast<unsigned long long>(run.steps), static_cast<unsigned long long>(o.seed));
-  recordTaskEpisode(o, task,
+  recordTaskEpisode(o, env, task,
                     {[&](learning::TaskEnvironment&, const learning::Observation& obs) { return greedy->act(obs, rng); },
                      [&](const skills::Action& a, const learning::EnvStep& s) { greedy->observe(a, s); }});
 }
@@ -170,9 +170,11 @@ Policy policyFor(const std::string& name) {
 void runRecord(const RecordOptions& o) {
   const Policy policy = policyFor(o.policy);
   if (!policy && o.policy == "oracle") {
-    recordTaskEpisode(o, o.task_path,
-                      {[](learning::TaskEnvironment& env, const learning::Observation&) {
-                         return skills::oracleAction(env.taskEnv());
+    planning::silenceOmplLogs();
+    learning::TaskEnvironment env(skills::TaskConfig::load(o.task_path));
+    recordTaskEpisode(o, env, o.task_path,
+                      {[](learning::TaskEnvironment& e, const learning::Observation&) {
+                         return skills::oracleAction(e.taskEnv());
                        },
                        {}});
     return;
