@@ -458,7 +458,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
     Table t(eval_grid);
     std::vector<PlotPanel> panels(4);
     for (int k = 0; k < 4; ++k) {
-      panels[static_cast<std::size_t>(k)] = {"Stage " + std::to_string(k + 1) + " success", "success rate", {}, 0.0, 1.05};
+      panels[static_cast<std::size_t>(k)] = {"Stage " + std::to_string(k + 1) + " success", "success rate", {}, 0.0, 1.05, 0.0, 1.0};
       for (const VariantRuns* v : vs) {
         t.add(v->name + "_s" + std::to_string(k + 1),
               perRun(*v, [&](const RunData& r) { return evalCurve(r, eval_grid, k); }));
@@ -492,6 +492,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
       std::vector<PlotPanel> panels(4);
       for (int k = 0; k < 4; ++k) {
         panels[static_cast<std::size_t>(k)] = {"Stage " + std::to_string(k + 1) + " positive samples", "cumulative samples", {}};
+        panels[static_cast<std::size_t>(k)].band_min = 0.0;
         for (const VariantRuns* v : vs) {
           t.add(v->name + "_s" + std::to_string(k + 1),
                 perRun(*v, [&](const RunData& r) { return samplesCurve(r, train_grid, k); }));

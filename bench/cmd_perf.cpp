@@ -184,11 +184,13 @@ void runPerf(const PerfCli& c) {
     rows.push_back({"episode_oracle", medianOf(episodes), R, "one oracle episode (4 skills, reset excluded)"});
   });
   guarded("mlp_train_step", [&] {
-    learning::Mlp net(14, {32, 64, 32}, 2, learning::Activation::kRelu);
+    // The learner's shared network: observation plus the skill one-hot.
+    constexpr int kInputs = skills::kObservationSize + skills::kNumSkills;
+    learning::Mlp net(kInputs, {32, 64, 32}, 2, learning::Activation::kRelu);
     Rng rng(3);
     net.initialize(rng);
     learning::Adam adam(learning::AdamConfig{}, net.numParameters());
-    Eigen::MatrixXd x(14, 32), y(2, 32);
+    Eigen::MatrixXd x(kInputs, 32), y(2, 32);
     for (int i = 0; i < x.size(); ++i) x.data()[i] = rng.uniform(-1, 1);
     for (int i = 0; i < y.size(); ++i) y.data()[i] = rng.uniform(-1, 1);
     Eigen::VectorXd grad;
@@ -202,7 +204,7 @@ void runPerf(const PerfCli& c) {
       t.push_back(ms(a, Clock::now()) / 100.0);
     }
     rows.push_back({"mlp_train_step", medianOf(t), std::max(R, 5),
-                    "32-64-32 ReLU, 14 inputs, batch 32: loss+gradient+Adam (batches of 100)"});
+                    "32-64-32 ReLU, " + std::to_string(kInputs) + " inputs, batch 32: loss+gradient+Adam (batches of 100)"});
   });
 
   std::string csv = "item,median_ms,repeats,note\n";

@@ -1,5 +1,6 @@
 #include "bench/plots.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -17,6 +18,23 @@ std::string quote(const std::string& s) {
   std::string r = "'";
   for (char c : s) r += (c == '\'') ? std::string("''") : std::string(1, c);
   return r + "'";
+}
+
+// gnuplot expression for column expression `e` clipped to [lo, hi] (NaN = open).
+std::string clipped(const std::string& e, double lo, double hi) {
+  std::ostringstream o;
+  o.precision(17);
+  std::string r = e;
+  if (!std::isnan(lo)) {
+    o << "(" << r << " < " << lo << " ? " << lo << " : " << r << ")";
+    r = o.str();
+    o.str("");
+  }
+  if (!std::isnan(hi)) {
+    o << "(" << r << " > " << hi << " ? " << hi << " : " << r << ")";
+    r = o.str();
+  }
+  return r;
 }
 
 }  // namespace
@@ -49,8 +67,9 @@ void writePlotScript(const std::string& dir, const PlotFigure& f) {
       const PlotSeries& s = p.series[i];
       const char* c = kColours[i % (sizeof kColours / sizeof *kColours)];
       if (i) g << ", \\\n       ";
-      g << "data using 1:($" << s.mean_col << "-$" << s.std_col << "):($" << s.mean_col << "+$" << s.std_col
-        << ") with filledcurves lc rgb '" << c << "' notitle, \\\n       "
+      const std::string m = "$" + std::to_string(s.mean_col), sd = "$" + std::to_string(s.std_col);
+      g << "data using 1:" << clipped("(" + m + "-" + sd + ")", p.band_min, p.band_max) << ":"
+        << clipped("(" + m + "+" + sd + ")", p.band_min, p.band_max) << " with filledcurves lc rgb '" << c << "' notitle, \\\n       "
         << "data using 1:" << s.mean_col << " with lines lw 2 lc rgb '" << c << "' title " << quote(s.label);
     }
     if (p.series.empty()) g << "NaN notitle";

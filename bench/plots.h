@@ -2,6 +2,7 @@
 // (pngcairo) and NAME.svg; `gnuplot NAME.gp` in that directory redraws both.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,10 @@ struct PlotPanel {
   std::string ylabel;
   std::vector<PlotSeries> series;
   double ymin{0.0}, ymax{0.0};  ///< ymin == ymax: autoscale.
+  /// The quantity's own range: bands are clipped to it (a success rate's
+  /// mean + std can pass 1, a count's mean - std can pass 0); NaN = open.
+  double band_min{std::numeric_limits<double>::quiet_NaN()};
+  double band_max{std::numeric_limits<double>::quiet_NaN()};
 };
 
 struct PlotFigure {

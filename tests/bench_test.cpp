@@ -233,6 +233,12 @@ BOOST_AUTO_TEST_CASE(aggregate_synthetic_runs) {
   BOOST_TEST(fig6.find("\n60,5,1.41421") != std::string::npos);
   BOOST_TEST(fs::exists(d / "figures/fig4.gp"));
   BOOST_TEST(fs::exists(d / "summary.md"));
+  // Bands stay within the quantity's range: success rates in [0, 1], counts >= 0, returns open.
+  const std::string fig5_gp = readFile(d / "figures/fig5.gp"), fig6_gp = readFile(d / "figures/fig6.gp");
+  BOOST_TEST(fig5_gp.find("(($14-$15) < 0 ? 0 : ($14-$15)) > 1 ? 1 :") != std::string::npos, fig5_gp);
+  BOOST_TEST(fig6_gp.find("(($2-$3) < 0 ? 0 : ($2-$3))") != std::string::npos);
+  BOOST_TEST(fig6_gp.find("> 1 ? 1") == std::string::npos);
+  BOOST_TEST(readFile(d / "figures/fig4.gp").find("? ") == std::string::npos);
   BOOST_TEST(readFile(d / "summary.md").find("Planner ablation") == std::string::npos);
 
   // With compare's plan_bench.csv, the summary puts each planner next to what its variant learned
