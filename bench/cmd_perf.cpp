@@ -139,6 +139,7 @@ void runPerf(const PerfCli& c) {
       guarded(std::string("plan_") + name, [&] {
         planning::PlannerConfig pc = config.planner;
         pc.planner = name;
+        pc.try_direct = false;  // the straight line is valid here: without this every planner times one line check
         const planning::MotionPlanner planner(kin.lower(), kin.upper(),
                                               [&](const world::Vector7d& q) { return collision.isValid(q, 0.02); }, pc);
         std::vector<double> t;
@@ -150,7 +151,7 @@ void runPerf(const PerfCli& c) {
           solved += res.status == planning::PlanResult::Status::kSolved ? 1 : 0;
         }
         rows.push_back({std::string("plan_") + name, medianOf(t), R,
-                        "home -> top-down over the block, task check budget (" + std::to_string(solved) + "/" +
+                        "home -> top-down over the block, planner always run, task check budget (" + std::to_string(solved) + "/" +
                             std::to_string(R) + " solved)"});
       });
     }
