@@ -9,21 +9,27 @@ std::string sampleKey(int stage_index) {
   return key;
 }
 
+// Each action mixes one draw of the evaluation's per-scene stream with the
+// run's key: with the scene stream alone every run seed would score the same.
 class RandomPolicy final : public Policy {
  public:
-  explicit RandomPolicy(const EnvSpec& spec) : spec_(spec) {}
+  RandomPolicy(const EnvSpec& spec, std::uint64_t run_key) : spec_(spec), run_key_(run_key) {}
   void beginEpisode() override {}
-  Action act(const Observation&, Rng& rng) override { return RandomAgent::randomAction(spec_, rng); }
+  Action act(const Observation&, Rng& rng) override {
+    Rng r = Rng(rng.nextU64()).fork(run_key_);
+    return RandomAgent::randomAction(spec_, r);
+  }
   void observe(const Action&, const EnvStep&) override {}
 
  private:
   const EnvSpec& spec_;
+  std::uint64_t run_key_;
 };
 
 }  // namespace
 
 RandomAgent::RandomAgent(const LearnerConfig&, const EnvSpec& spec, Rng rng)
-    : spec_(spec), explore_(rng.fork("explore")) {}
+    : spec_(spec), explore_(rng.fork("explore")), eval_key_(rng.fork("eval").nextU64()) {}
 
 Action RandomAgent::randomAction(const EnvSpec& spec, Rng& rng) {
   const SkillId s = skillAt(static_cast<int>(rng.below(kNumSkills)));
@@ -39,7 +45,7 @@ void RandomAgent::observe(const Observation&, const Decision&, const EnvStep& st
   if (step.reward > 0.0 && step.new_stage > 0) ++counts_[static_cast<std::size_t>(step.new_stage - 1)];
 }
 
-std::unique_ptr<Policy> RandomAgent::greedyPolicy() const { return std::make_unique<RandomPolicy>(spec_); }
+std::unique_ptr<Policy> RandomAgent::greedyPolicy() const { return std::make_unique<RandomPolicy>(spec_, eval_key_); }
 
 void RandomAgent::describe(std::ostream& out) const {
   out << "agent: random (uniform skills and parameters; nothing learned)\n";

@@ -29,6 +29,7 @@ class RandomAgent final : public Agent {
   std::string method_{"random"};
   EnvSpec spec_;
   Rng explore_;
+  std::uint64_t eval_key_;  ///< From the run's stream: evaluations differ between run seeds.
   std::array<std::uint64_t, kNumStages> counts_{};
 };
 

@@ -699,6 +699,23 @@ BOOST_AUTO_TEST_CASE(training_and_eval_seeds_are_disjoint_and_eval_is_reproducib
   BOOST_TEST(e.mean_return == r.last_eval->mean_return);
 }
 
+BOOST_AUTO_TEST_CASE(random_evaluations_differ_between_run_seeds_and_repeat_within_one) {
+  // The floor's greedy policy is random: its evaluation must depend on the run
+  // seed too (or every seed would score identically, std 0), yet repeat for one.
+  sl::ToyEnv env;
+  const sl::LearnerConfig c = toyConfig("random");
+  const auto actions = [&](std::uint64_t run_seed) {
+    const auto agent = registry().make(c, env.spec(), sl::agentStream(run_seed));
+    const auto policy = agent->greedyPolicy();
+    std::vector<double> xs;
+    for (const sl::EpisodeOutcome& o : sl::evaluate(*policy, env, sl::evalSeeds(1000000000, 6)).outcomes)
+      for (const sl::Action& a : o.actions) xs.push_back(a.x);
+    return xs;
+  };
+  BOOST_TEST((actions(1) == actions(1)));
+  BOOST_TEST((actions(1) != actions(2)));
+}
+
 BOOST_AUTO_TEST_CASE(the_paper_agent_learns_the_toy_task_and_beats_random) {
   // Seeded smoke test with loose thresholds: after 8000 toy steps the improved
   // scheme's greedy policy opens the drawer in 40+% of 50 scenes (0.58 at the
