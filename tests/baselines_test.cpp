@@ -5,7 +5,7 @@
 #define BOOST_TEST_MODULE baselines_test
 #include <boost/test/unit_test.hpp>
 
-#include "tests/test_support.h"
+#include "tests/learning_support.h"
 
 #include <cmath>
 #include <filesystem>
@@ -35,19 +35,9 @@ using skillseq::test::slurp;
 
 fs::path freshDir(const std::string& name) { return skillseq::test::freshDir("skillseq_baselines_test", name); }
 
-sl::AgentRegistry registry() {
-  sl::AgentRegistry r;
-  sl::addDefaultAgents(r);
-  return r;
-}
+sl::AgentRegistry registry() { return skillseq::test::defaultRegistry(); }
 
-void expectSameFiles(const fs::path& a, const fs::path& b) {
-  for (const char* f : {"config.yaml", "episodes.csv", "eval.csv", "checkpoint.txt"}) {
-    BOOST_TEST_INFO("file " << f);
-    BOOST_TEST(fs::exists(a / f));
-    BOOST_TEST((slurp(a / f) == slurp(b / f)));
-  }
-}
+void expectSameFiles(const fs::path& a, const fs::path& b) { skillseq::test::expectSameRunFiles(a, b); }
 
 /// A random minibatch for the model: old log-probs perturbed so that some
 /// ratios fall outside the clip range on either side.

@@ -6,7 +6,7 @@
 #define BOOST_TEST_MODULE learning_real_test
 #include <boost/test/unit_test.hpp>
 
-#include "tests/test_support.h"
+#include "tests/learning_support.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -32,11 +32,7 @@ using skillseq::test::slurp;
 
 fs::path freshDir(const std::string& name) { return skillseq::test::freshDir("skillseq_learning_real_test", name); }
 
-sl::AgentRegistry registry() {
-  sl::AgentRegistry r;
-  sl::addDefaultAgents(r);
-  return r;
-}
+sl::AgentRegistry registry() { return skillseq::test::defaultRegistry(); }
 
 /// The main task (data/task.yaml, so the test follows every change to the skills'
 /// settings) narrowed so that the first two stages are found within a few hundred
@@ -66,13 +62,7 @@ skillseq::skills::TaskConfig stage2Task() {
 
 std::string experiment(const std::string& name) { return skillseq::world::dataDir() + "/experiments/" + name; }
 
-void expectSameFiles(const fs::path& a, const fs::path& b) {
-  for (const char* f : {"config.yaml", "episodes.csv", "eval.csv", "checkpoint.txt"}) {
-    BOOST_TEST_INFO("file " << f);
-    BOOST_TEST(fs::exists(a / f));
-    BOOST_TEST((slurp(a / f) == slurp(b / f)));
-  }
-}
+void expectSameFiles(const fs::path& a, const fs::path& b) { skillseq::test::expectSameRunFiles(a, b); }
 
 struct Fixture {
   Fixture() { skillseq::planning::silenceOmplLogs(); }

@@ -4,7 +4,7 @@
 #define BOOST_TEST_MODULE learning_test
 #include <boost/test/unit_test.hpp>
 
-#include "tests/test_support.h"
+#include "tests/learning_support.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -42,11 +42,7 @@ using skillseq::test::slurp;
 
 fs::path freshDir(const std::string& name) { return skillseq::test::freshDir("skillseq_learning_test", name); }
 
-sl::AgentRegistry registry() {
-  sl::AgentRegistry r;
-  sl::addDefaultAgents(r);
-  return r;
-}
+sl::AgentRegistry registry() { return skillseq::test::defaultRegistry(); }
 
 /// A toy config that trains fast and checkpoints and evaluates often.
 sl::LearnerConfig toyConfig(const std::string& method) {
@@ -61,13 +57,7 @@ sl::LearnerConfig toyConfig(const std::string& method) {
   return c;
 }
 
-void expectSameFiles(const fs::path& a, const fs::path& b) {
-  for (const char* f : {"config.yaml", "episodes.csv", "eval.csv", "checkpoint.txt"}) {
-    BOOST_TEST_INFO("file " << f);
-    BOOST_TEST(fs::exists(a / f));
-    BOOST_TEST((slurp(a / f) == slurp(b / f)));
-  }
-}
+void expectSameFiles(const fs::path& a, const fs::path& b) { skillseq::test::expectSameRunFiles(a, b); }
 
 }  // namespace
 
