@@ -239,6 +239,9 @@ BOOST_AUTO_TEST_CASE(aggregate_synthetic_runs) {
   BOOST_TEST(fig6_gp.find("(($2-$3) < 0 ? 0 : ($2-$3))") != std::string::npos);
   BOOST_TEST(fig6_gp.find("> 1 ? 1") == std::string::npos);
   BOOST_TEST(readFile(d / "figures/fig4.gp").find("? ") == std::string::npos);
+  // Legends below the panels; Fig. 5 (2 x 2 panels, 2 series: one legend row) grows by 15 px a panel row.
+  BOOST_TEST(fig5_gp.find("set key below") != std::string::npos);
+  BOOST_TEST(fig5_gp.find("pngcairo size 1160,890 ") != std::string::npos);
   BOOST_TEST(readFile(d / "summary.md").find("Planner ablation") == std::string::npos);
 
   // With compare's plan_bench.csv, the summary puts each planner next to what its variant learned
