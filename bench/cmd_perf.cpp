@@ -1,7 +1,10 @@
 // `skillseq perf`: medians over repeats of the testbed's building blocks (ODE
 // step, FCL check, IK, one plan query per planner family, each skill with its
-// IK/planning/physics split, one MLP training step, one oracle episode).
-// Timings only: it never fails on a number.
+// IK/planning/physics split, the physics modes on oracle episodes, one MLP
+// training step, one oracle episode) and the split of a short training run's
+// environment step. Timings only: it never fails on a number.
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,7 +21,11 @@
 #include "bench/commands.h"
 #include "bench/json_writer.h"
 #include "learning/adam.h"
+#include "learning/agent.h"
+#include "learning/learner_config.h"
 #include "learning/mlp.h"
+#include "learning/task_environment.h"
+#include "learning/trainer.h"
 #include "planning/collision_model.h"
 #include "planning/ik.h"
 #include "planning/kinematics.h"
@@ -55,7 +62,49 @@ struct PerfCli {
   std::string task = skills::defaultTaskPath();
   std::string out = "results/perf.csv";
   int repeats = 5;
+  std::uint64_t train_steps = 300;
   bool json = false;
+};
+
+/// Where a training run's time goes: the environment's parts from each skill
+/// outcome, and the rest (learner updates, evaluation bookkeeping, files) as
+/// the remainder of the wall time.
+class TimedEnvironment final : public learning::Environment {
+ public:
+  explicit TimedEnvironment(const skills::TaskConfig& config) : env_(config) {}
+  const learning::EnvSpec& spec() const override { return env_.spec(); }
+  learning::Observation reset(std::uint64_t seed) override {
+    const auto a = Clock::now();
+    learning::Observation o = env_.reset(seed);
+    reset_ms += ms(a, Clock::now());
+    return o;
+  }
+  learning::EnvStep step(learning::SkillId skill, double x, double y) override {
+    const auto a = Clock::now();
+    learning::EnvStep r = env_.step(skill, x, y);
+    step_ms += ms(a, Clock::now());
+    const skills::SkillOutcome& o = env_.lastResult().outcome;
+    ik_ms += o.ik_ms;
+    plan_ms += o.plan_ms - o.shortcut_ms - o.sync_ms;
+    shortcut_ms += o.shortcut_ms;
+    sync_ms += o.sync_ms;
+    physics_ms += o.physics_ms - o.contact_ms;
+    contact_ms += o.contact_ms;
+    sim_steps += o.sim_steps;
+    ++steps;
+    return r;
+  }
+  std::optional<learning::Action> expertParameters(learning::SkillId s) const override {
+    return env_.expertParameters(s);
+  }
+  std::optional<learning::Action> expertAction() const override { return env_.expertAction(); }
+  int stage() const override { return env_.stage(); }
+
+  double reset_ms{0}, step_ms{0}, ik_ms{0}, plan_ms{0}, shortcut_ms{0}, sync_ms{0}, physics_ms{0}, contact_ms{0};
+  std::uint64_t sim_steps{0}, steps{0};
+
+ private:
+  learning::TaskEnvironment env_;
 };
 
 void runPerf(const PerfCli& c) {
@@ -184,6 +233,94 @@ void runPerf(const PerfCli& c) {
     }
     rows.push_back({"episode_oracle", medianOf(episodes), R, "one oracle episode (4 skills, reset excluded)"});
   });
+  guarded("physics_modes", [&] {
+    // Per physics step on the oracle's episodes: every mode has to do the same work.
+    struct Mode {
+      const char* name;
+      const char* arm;
+      const char* broad_phase;
+      bool auto_disable;
+    };
+    for (const Mode& m : {Mode{"dynamic_hash", "dynamic", "hash", false}, Mode{"dynamic_simple", "dynamic", "simple", false},
+                          Mode{"hybrid_simple", "hybrid", "simple", false},
+                          Mode{"hybrid_simple_autodisable", "hybrid", "simple", true}}) {
+      guarded(std::string("physics_") + m.name, [&] {
+        skills::TaskConfig mc = config;
+        mc.scene.physics.arm = m.arm;
+        mc.scene.physics.broad_phase = m.broad_phase;
+        mc.scene.physics.auto_disable = m.auto_disable;
+        skills::TaskEnv menv(mc);
+        std::vector<double> per_step;
+        std::uint64_t kinematic = 0, steps = 0;
+        int done4 = 0;
+        for (int r = 0; r < R; ++r) {
+          menv.reset(500 + static_cast<std::uint64_t>(r));
+          double physics = 0.0;
+          std::uint64_t n = 0;
+          while (!menv.done()) {
+            const skills::Action act = skills::oracleAction(menv);
+            const skills::StepResult st = menv.step(act.skill, act.x, act.y);
+            physics += st.outcome.physics_ms;
+            n += st.outcome.sim_steps;
+          }
+          per_step.push_back(n > 0 ? physics / static_cast<double>(n) : std::nan(""));
+          kinematic += menv.world().state().kinematic_steps;
+          steps += menv.world().state().step;
+          done4 += menv.stage() >= 4 ? 1 : 0;
+        }
+        char note[200];
+        std::snprintf(note, sizeof note,
+                      "physics.arm %s, broad_phase %s, auto_disable %s: per step of the oracle's skills; %.0f%% of steps "
+                      "kinematic; stage 4 in %d/%d",
+                      m.arm, m.broad_phase, m.auto_disable ? "on" : "off",
+                      steps > 0 ? 100.0 * static_cast<double>(kinematic) / static_cast<double>(steps) : 0.0, done4, R);
+        rows.push_back({std::string("physics_step_") + m.name, medianOf(per_step), R, note});
+      });
+    }
+  });
+  if (c.train_steps > 0) guarded("train_split", [&] {
+    // A short run of the paper's traditional method: the split of one environment step.
+    learning::AgentRegistry registry;
+    learning::addDefaultAgents(registry);
+    learning::LearnerConfig lc = learning::LearnerConfig::load(learning::defaultLearnerConfigPath(), registry.names());
+    lc.method = "traditional";
+    TimedEnvironment timed(config);
+    learning::TrainOptions o;
+    o.seed = 1;
+    o.steps = c.train_steps;
+    o.overwrite = true;
+    o.out_dir = (std::filesystem::temp_directory_path() / ("skillseq_perf_train." + std::to_string(::getpid()))).string();
+    const auto a = Clock::now();
+    const learning::TrainResult tr = learning::train(lc, o, timed, registry);
+    const double total = ms(a, Clock::now());
+    std::filesystem::remove_all(o.out_dir);
+    // Evaluation episodes run in the same environment: per environment step of either kind.
+    const double n = static_cast<double>(std::max<std::uint64_t>(timed.steps, 1));
+    const double other_env = timed.step_ms - timed.ik_ms - timed.plan_ms - timed.shortcut_ms - timed.sync_ms -
+                             timed.physics_ms - timed.contact_ms;
+    const std::vector<std::pair<std::string, double>> parts = {
+        {"ik", timed.ik_ms},
+        {"planning", timed.plan_ms},
+        {"shortcutting", timed.shortcut_ms},
+        {"scene_sync", timed.sync_ms},
+        {"physics", timed.physics_ms},
+        {"contact_monitor", timed.contact_ms},
+        {"env_other", other_env + timed.reset_ms},
+        {"learner_and_bookkeeping", total - timed.step_ms - timed.reset_ms},
+    };
+    char note[200];
+    std::snprintf(note, sizeof note,
+                  "train --method traditional --seed 1 --steps %llu: %llu env steps (training + evaluation), %.1f env "
+                  "steps/s, %.0f physics steps each",
+                  static_cast<unsigned long long>(c.train_steps), static_cast<unsigned long long>(timed.steps),
+                  1000.0 * n / total, static_cast<double>(timed.sim_steps) / n);
+    rows.push_back({"train_env_step", total / n, static_cast<int>(tr.steps), note});
+    for (const auto& [name, t] : parts) {
+      char share[64];
+      std::snprintf(share, sizeof share, "mean per env step; %.1f%% of the run", 100.0 * t / total);
+      rows.push_back({"train_" + name, t / n, static_cast<int>(tr.steps), share});
+    }
+  });
   guarded("mlp_train_step", [&] {
     // The learner's shared network: observation plus the skill one-hot.
     constexpr int kInputs = skills::kObservationSize + skills::kNumSkills;
@@ -241,6 +378,7 @@ void addPerfCommands(CLI::App& app) {
   perf->add_option("--task", c->task, "Task file");
   perf->add_option("--repeats", c->repeats, "Repeats per item")->check(CLI::PositiveNumber);
   perf->add_option("--out", c->out, "CSV file ('' = none)");
+  perf->add_option("--train-steps", c->train_steps, "Budget of the timed training run (0 = skip it)");
   perf->add_flag("--json", c->json, "A JSON array on stdout instead of the table");
   perf->callback([c] { runPerf(*c); });
 }

@@ -377,7 +377,15 @@ PlanResult MotionPlanner::plan(const Vector7d& start, const Vector7d& goal, std:
     if (config_.simplify && path.getStateCount() > 2) {
       const og::PathSimplifierPtr& simplifier = ss->getPathSimplifier();
       og::PathGeometric simplified = path;
-      simplifier->simplifyMax(simplified);
+      if (config_.simplify_max_checks == 0) {
+        simplifier->simplifyMax(simplified);
+      } else {
+        const std::uint64_t budget = config_.simplify_max_checks;
+        simplifier->simplify(simplified, ob::PlannerTerminationCondition([&checker, before, budget] {
+                               return checker->checks() - before >= budget;
+                             }),
+                             false);
+      }
       // shortcutPath() splices pieces of checked segments, whose check points
       // differ from the original ones, so a splice can fail the discrete check
       // the raw segments passed (OMPL then warns "Solution path may slightly

@@ -22,7 +22,10 @@ struct PlannerConfig {
   std::uint64_t max_iterations{0};    ///< Termination-condition evaluations (~planner iterations); 0 = no limit.
   double time_limit{0.0};             ///< Wall-clock limit [s]; 0 = none. Makes results timing-dependent.
   double check_resolution{0.005};     ///< Motion-check step as a fraction of the space's extent; in (0, 1].
-  bool simplify{true};                ///< Shortcut the solution (seeded PathSimplifier::simplifyMax).
+  bool simplify{true};                ///< Shortcut the solution (seeded PathSimplifier).
+  /// Validity checks simplification may spend (OMPL's simplify() under a
+  /// check-count termination condition, deterministic); 0 = simplifyMax, no limit.
+  std::uint64_t simplify_max_checks{300};
   bool try_direct{true};              ///< Return the straight joint-space line when it is valid.
   bool stop_on_first_solution{true};  ///< Optimizing planners return their first exact solution.
   /// OMPL planner parameters (ParamSet names, e.g. "intermediate_states": "1"),

@@ -119,6 +119,7 @@ PlannerConfig PlannerConfig::read(ConfigMap& map) {
   map.read("time_limit", c.time_limit);
   map.read("check_resolution", c.check_resolution);
   map.read("simplify", c.simplify);
+  map.read("simplify_max_checks", c.simplify_max_checks);
   map.read("try_direct", c.try_direct);
   map.read("stop_on_first_solution", c.stop_on_first_solution);
   if (map.has("params")) {

@@ -96,6 +96,7 @@ void MotionExecutor::begin(Rng rng) {
   collision_.clearAllowedContacts();
   collision_.detachObject();
   attachHeldBlock();
+  outcome_.sync_ms += msSince(t0);
   outcome_.plan_ms += msSince(t0);
   hold_q_ = world_.jointPositions();
   finger_q_ = world_.state().finger_left;
@@ -120,6 +121,7 @@ void MotionExecutor::syncScene() {
   const auto t0 = Clock::now();
   collision_.syncScene(world_);
   attachHeldBlock();
+  outcome_.sync_ms += msSince(t0);
   outcome_.plan_ms += msSince(t0);
 }
 
@@ -161,6 +163,12 @@ void MotionExecutor::stepWorld(int n) {
 
 void MotionExecutor::checkContacts() {
   if (outcome_.collision) return;
+  const auto t0 = Clock::now();
+  checkContactsImpl();
+  outcome_.contact_ms += msSince(t0);
+}
+
+void MotionExecutor::checkContactsImpl() {
   for (const auto& [a, b] : world_.touching()) {
     const bool ra = robot_part_[static_cast<std::size_t>(a)] != 0;
     const bool rb = robot_part_[static_cast<std::size_t>(b)] != 0;
@@ -303,6 +311,7 @@ bool MotionExecutor::moveTo(const Vector7d& goal, const std::string& phase) {
   }
   const planning::PlanResult plan = planner_->plan(start, goal, rng_.nextU64());
   outcome_.plan_ms += msSince(t0);
+  outcome_.shortcut_ms += plan.simplify_ms;
   if (!plan.solved())
     return fail(SkillStatus::kNoPlan, phase + ": planner " + std::string(planning::toString(plan.status)));
   path.insert(path.end(), plan.path.begin() + (path.empty() ? 0 : 1), plan.path.end());
@@ -372,7 +381,21 @@ bool MotionExecutor::moveLine(const Eigen::Isometry3d& X_WT, double speed, LineM
 bool MotionExecutor::gripper(bool close, const std::string& phase) {
   if (failed_) return false;
   if (close) world_.closeGripper(); else world_.openGripper();
-  hold(close ? config_.motion.gripper_close_time : config_.motion.gripper_open_time);
+  const MotionConfig& m = config_.motion;
+  const double dt = config_.scene.physics.dt;
+  const int n_max = static_cast<int>(std::lround((close ? m.gripper_close_time : m.gripper_open_time) / dt));
+  const int window = static_cast<int>(std::lround(m.gripper_settle / dt));
+  world_.setArmTarget(hold_q_);
+  world::WorldState s = world_.state();
+  int still = 0;
+  for (int i = 0; i < n_max && !(window > 0 && still >= window); ++i) {
+    const double left = s.finger_left, right = s.finger_right;
+    stepWorld(1);
+    checkContacts();
+    s = world_.state();
+    const double step = m.gripper_still_speed * dt;
+    still = std::abs(s.finger_left - left) < step && std::abs(s.finger_right - right) < step ? still + 1 : 0;
+  }
   finger_q_ = world_.state().finger_left;
   syncScene();  // what the fingers hold (or dropped) has changed
   if (world_.diverged()) return fail(SkillStatus::kPhysicsDiverged, phase + ": physics diverged (" + world_.divergence() + ")");

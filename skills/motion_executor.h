@@ -100,6 +100,7 @@ class MotionExecutor {
                  const std::vector<Vector7d>& qd, LineMode mode, const std::string& phase);
   void stepWorld(int n);
   void checkContacts();
+  void checkContactsImpl();
   bool valid(const Vector7d& q) const;
   /// "a|b, c|d" for the colliding pairs at q (diagnostics in failure reasons).
   std::string describeCollision(const Vector7d& q) const;

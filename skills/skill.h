@@ -41,6 +41,9 @@ struct SkillOutcome {
   double ik_ms{0.0};           ///< Wall time in IK (measured, never decisive).
   double plan_ms{0.0};         ///< Wall time in OMPL planning and Cartesian lines.
   double physics_ms{0.0};      ///< Wall time stepping ODE.
+  double shortcut_ms{0.0};     ///< Of plan_ms: OMPL path simplification.
+  double sync_ms{0.0};         ///< Of plan_ms: syncing the collision scene with the world.
+  double contact_ms{0.0};      ///< Of physics_ms: the contact monitor.
 
   bool completed() const { return status == SkillStatus::kCompleted; }
   double totalMs() const { return ik_ms + plan_ms + physics_ms; }

@@ -60,6 +60,8 @@ TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
   readPositive(m, "guard_limit", c.motion.guard_limit, 3.0);
   readPositive(m, "gripper_close_time", c.motion.gripper_close_time, 5.0);
   readPositive(m, "gripper_open_time", c.motion.gripper_open_time, 5.0);
+  m.read("gripper_settle", c.motion.gripper_settle, 0.0, 5.0);
+  readPositive(m, "gripper_still_speed", c.motion.gripper_still_speed, 1.0);
   m.read("return_home", c.motion.return_home);
   if (c.motion.guard_limit >= c.motion.tracking_limit)
     m.fail("guard_limit", "must be below motion.tracking_limit");

@@ -32,6 +32,11 @@ struct MotionConfig {
   double guard_limit{0.03};         ///< Tracking error that ends a guarded push stroke [rad].
   double gripper_close_time{0.5};   ///< [s]
   double gripper_open_time{0.35};   ///< [s]
+  /// A gripper action ends early once both fingers have moved slower than
+  /// `gripper_still_speed` for this long (stalled on what they hold, or at
+  /// their target); the times above are then the maxima [s]. 0 = always wait them out.
+  double gripper_settle{0.04};
+  double gripper_still_speed{0.002};  ///< [m/s]
   /// Pull, Push and Put end with a planned move back to the home posture
   /// (slower; every skill then starts from the same posture). Off: each skill
   /// ends at its retreat pose and the next one plans from there.

@@ -26,6 +26,7 @@
 #include "bench/planner_ablation.h"
 #include "planning/collision_model.h"
 #include "planning/motion_planner.h"
+#include "tests/test_support.h"
 #include "planning/planner_registry.h"
 #include "skills/task_config.h"
 #include "world/world.h"
@@ -319,8 +320,15 @@ BOOST_AUTO_TEST_CASE(planner_ablation_table_has_each_variants_planner_stats) {
   fs::create_directories(dir);
   const std::string prm_task = (dir / "prm.task.yaml").string();
   {
+    // The shipped task with only the planner swapped, as a planner variant is made.
+    std::string text = skillseq::test::slurp(skillseq::skills::defaultTaskPath());
+    const std::string from = "planner: RRTConnect";
+    BOOST_TEST_REQUIRE(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), "planner: PRM");
+    text.replace(text.find("scene: scenes/drawer.yaml"), std::string("scene: scenes/drawer.yaml").size(),
+                 "scene: " + skillseq::world::dataDir() + "/scenes/drawer.yaml");
     std::ofstream out(prm_task);
-    out << "scene: " << skillseq::world::dataDir() << "/scenes/drawer.yaml\nplanner:\n  planner: PRM\n";
+    out << text;
   }
   sb::writePlanBench(dir.string(), {{"improved", skillseq::skills::defaultTaskPath()}, {"improved-prm", prm_task}}, 4, 2);
   std::ifstream in(dir / sb::kPlanBenchFile);

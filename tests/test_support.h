@@ -1,6 +1,8 @@
 // Helpers shared by the test executables (header-only; each test is its own program).
 #pragma once
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -38,7 +40,9 @@ inline std::string slurp(const std::filesystem::path& p) {
 
 /// A path under $TMP/<suite>/ that does not exist yet (its parent does).
 inline std::filesystem::path freshDir(const std::string& suite, const std::string& name) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / suite / name;
+  // Per process: two checkouts' test runs on one machine must not share directories.
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / (suite + "." + std::to_string(::getpid())) / name;
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d.parent_path());
   return d;

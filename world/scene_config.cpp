@@ -79,6 +79,9 @@ SceneConfig SceneConfig::read(ConfigMap& top) {
   physics.read("arm_gravity_compensation", c.physics.arm_gravity_compensation);
   readPositive(physics, "max_speed", c.physics.max_speed, 1e4);
   physics.read("max_solver_messages", c.physics.max_solver_messages, 1, 1000000);
+  physics.readChoice("broad_phase", c.physics.broad_phase, {"simple", "hash", "sap"});
+  physics.readChoice("arm", c.physics.arm, {"hybrid", "dynamic", "kinematic"});
+  physics.read("auto_disable", c.physics.auto_disable);
 
   ConfigMap control = top.section("control");
   readPositive(control, "arm_gain", c.control.arm_gain, 1000.0);

@@ -83,6 +83,19 @@ struct PhysicsConfig {
   /// pivot) tolerated per episode before it counts as diverged. A lone one with
   /// s ~ -1e-17 is round-off; a stream of them means an ill-posed problem.
   int max_solver_messages{20};
+  /// Broad phase: "simple" (all pairs: at ~36 geoms cheaper than a grid that is
+  /// rebuilt, with a malloc per cell, every step), "hash" or "sap" (sweep and prune).
+  std::string broad_phase{"simple"};
+  /// How the 7 arm links move. "dynamic": joint motors drive them every step;
+  /// "hybrid": on steps where no robot part touches anything they are
+  /// kinematic bodies that land exactly on FK of the servo law's next joint
+  /// position (the hinges leave the LCP), else dynamic; "kinematic": always
+  /// (never stalls, so guarded moves cannot end: diagnostics only). Fingers,
+  /// block and drawer are always dynamic.
+  std::string arm{"hybrid"};
+  /// Block and drawer fall asleep at rest (ODE auto-disable, default
+  /// thresholds); a contact or an applied force wakes them.
+  bool auto_disable{true};
 };
 
 /// Joint servos: velocity motors toward targets, force-limited by the URDF.

@@ -91,6 +91,23 @@ Eigen::Matrix3d zTo(const Eigen::Vector3d& axis) {
 
 double clampAbs(double v, double limit) { return std::clamp(v, -limit, limit); }
 
+// Broad-phase classes: ODE tests category/collide bits before the AABB test,
+// so the pairs the near callback would drop anyway (robot-robot, static-static,
+// the fixed robot base against static parts) never reach it. ODE accepts a
+// pair if either side's collide bits hold the other's category, so the table
+// is symmetric. Contacts are the same as without the bits.
+enum : unsigned long {
+  kRobotStatic = 1u, kRobotMoving = 2u, kEnvStatic = 4u, kEnvMoving = 8u,
+};
+unsigned long collideBits(unsigned long category) {
+  switch (category) {
+    case kRobotStatic: return kEnvMoving;
+    case kRobotMoving: return kEnvStatic | kEnvMoving;
+    case kEnvStatic: return kRobotMoving | kEnvMoving;
+    default: return kRobotStatic | kRobotMoving | kEnvStatic | kEnvMoving;
+  }
+}
+
 }  // namespace
 
 struct World::Impl {
@@ -111,6 +128,10 @@ struct World::Impl {
     Eigen::Vector3d com{Eigen::Vector3d::Zero()};    // COM in the ref link frame
   };
   std::vector<Body> bodies;
+  std::vector<int> arm_bodies;                 // bodies of the 7 arm links (not the fingers)
+  bool arm_kinematic{false};                   // the arm bodies are kinematic this step
+  Vector7d q_now{Vector7d::Zero()};            // hinge angles after the last step (read once per step)
+  std::uint64_t kinematic_steps{0};
   std::vector<int> link_body;                  // body index per link, -1 = static
   std::vector<Eigen::Isometry3d> X_RL;         // link frame in its body's ref link frame
   std::array<dJointID, 7> hinges{};
@@ -147,6 +168,7 @@ struct World::Impl {
     space = nullptr;
     world = nullptr;
     bodies.clear();
+    arm_bodies.clear();
     geoms.clear();
   }
 
@@ -188,6 +210,15 @@ struct World::Impl {
     SKILLSEQ_DEMAND(false);
   }
 
+  void registerGeom(dGeomID g, int part, bool moving) {
+    const unsigned long category = isRobot(part) ? (moving ? kRobotMoving : kRobotStatic)
+                                                 : (moving ? kEnvMoving : kEnvStatic);
+    dGeomSetCategoryBits(g, category);
+    dGeomSetCollideBits(g, collideBits(category));
+    dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::intptr_t>(geoms.size())));
+    geoms.emplace_back(g, part);
+  }
+
   // Adds a geom at X_BS relative to the body frame (or world frame if static).
   void addGeom(const Shape& shape, dBodyID body, const Eigen::Isometry3d& X, int part) {
     dGeomID g = makeGeom(shape);
@@ -201,8 +232,7 @@ struct World::Impl {
       dGeomSetPosition(g, X.translation().x(), X.translation().y(), X.translation().z());
       dGeomSetRotation(g, R);
     }
-    dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::intptr_t>(geoms.size())));
-    geoms.emplace_back(g, part);
+    registerGeom(g, part, body != nullptr);
   }
 
   void buildRobot(const Vector7d& q0, double finger0) {
@@ -253,6 +283,7 @@ struct World::Impl {
       dBodySetMass(body.id, &m);
       const bool finger = body.ref_link == arm.finger_left || body.ref_link == arm.finger_right;
       if (config.physics.arm_gravity_compensation && !finger) dBodySetGravityMode(body.id, 0);
+      if (!finger) arm_bodies.push_back(static_cast<int>(b));
       setPose(body.id, X_W0[static_cast<std::size_t>(body.ref_link)] * translation(com.x(), com.y(), com.z()));
     }
     // Geoms of every link, on its body (or static for the fixed base).
@@ -321,8 +352,7 @@ struct World::Impl {
             translation((tb.x[0] + tb.x[1]) / 2, (tb.y[0] + tb.y[1]) / 2, t - tb.thickness / 2),
             ids.table);
     dGeomID floor = dCreatePlane(space, 0, 0, 1, kFloorZ);
-    dGeomSetData(floor, reinterpret_cast<void*>(static_cast<std::intptr_t>(geoms.size())));
-    geoms.emplace_back(floor, ids.floor);
+    registerGeom(floor, ids.floor, false);
 
     for (const Shape& s : cabinetShapes()) addGeom(s, nullptr, s.X_LS, ids.cabinet);
 
@@ -343,6 +373,7 @@ struct World::Impl {
     dMassAdd(&m, &mh);
     dMassTranslate(&m, -m.c[0], -m.c[1], -m.c[2]);
     dBodySetMass(drawer, &m);
+    if (c.physics.auto_disable) dBodySetAutoDisableFlag(drawer, 1);
     setPose(drawer, X_WD0 * translation(com_x, 0, 0));
     for (const auto& [shape, part] : drawer_shapes)
       addGeom(shape, drawer, translation(-com_x, 0, 0) * shape.X_LS, part);
@@ -359,6 +390,7 @@ struct World::Impl {
     dMass mb;
     dMassSetBoxTotal(&mb, c.block.mass, c.block.size, c.block.size, c.block.size);
     dBodySetMass(block, &mb);
+    if (c.physics.auto_disable) dBodySetAutoDisableFlag(block, 1);
     Eigen::Isometry3d X_WB = translation(layout.block_x, layout.block_y, t + c.block.size / 2);
     X_WB.rotate(Eigen::AngleAxisd(layout.block_yaw, Eigen::Vector3d::UnitZ()));
     setPose(block, X_WB);
@@ -468,9 +500,9 @@ struct World::Impl {
   void applyControls() {
     const auto& links = robot->links();
     const ControlConfig& k = config.control;
-    for (std::size_t j = 0; j < 7; ++j) {
+    for (std::size_t j = 0; j < 7 && !arm_kinematic; ++j) {
       const Link& link = links[static_cast<std::size_t>(robot->arm().joints[j])];
-      const double q = dJointGetHingeAngle(hinges[j]);
+      const double q = q_now[static_cast<Eigen::Index>(j)];
       const double qd = dJointGetHingeAngleRate(hinges[j]);
       const double v = qd_ref[static_cast<Eigen::Index>(j)] +
                        k.arm_gain * (q_ref[static_cast<Eigen::Index>(j)] - q);
@@ -532,18 +564,101 @@ struct World::Impl {
     return ok(drawer) && ok(block);
   }
 
+  // Whether the arm must be dynamic on this step: a robot part touches
+  // something, other than the fingers holding a block that touches nothing
+  // else (carrying it in the air). Contacts with the world, the drawer or a
+  // block on a support need the motors' force limits and stalls.
+  bool armNeedsDynamics() const {
+    bool block_held = false, block_supported = false;
+    for (const auto& [a, b] : touching) {
+      const bool ra = isRobot(a), rb = isRobot(b);
+      if (!ra && !rb) {
+        if (a == ids.block || b == ids.block) block_supported = true;
+        continue;
+      }
+      const int link = ra ? a : b, other = ra ? b : a;
+      if (ra && rb) continue;
+      if (!isGripper(link) || other != ids.block) return true;
+      block_held = true;
+    }
+    return block_held && block_supported;
+  }
+
+  void readJoints() {
+    for (std::size_t j = 0; j < 7; ++j) q_now[static_cast<Eigen::Index>(j)] = dJointGetHingeAngle(hinges[j]);
+  }
+
+  // The servo law's next joint position, per joint: what a dynamic arm
+  // tracking the targets would reach without load.
+  Vector7d servoStep() const {
+    const auto& links = robot->links();
+    const double h = config.physics.dt;
+    Vector7d q_next;
+    for (std::size_t j = 0; j < 7; ++j) {
+      const Link& link = links[static_cast<std::size_t>(robot->arm().joints[j])];
+      const auto i = static_cast<Eigen::Index>(j);
+      const double q = q_now[i];
+      const double v = clampAbs(qd_ref[i] + config.control.arm_gain * (q_ref[i] - q), link.velocity);
+      q_next[i] = std::clamp(q + h * v, link.lower, link.upper);
+    }
+    return q_next;
+  }
+
+  // Makes the arm bodies kinematic with the velocities that carry them onto
+  // FK(q_next) in one step (finite rotation: the rotation lands exactly).
+  // Velocities, not poses: contacts read body velocities.
+  void driveKinematic() {
+    const double h = config.physics.dt;
+    const std::vector<Eigen::Isometry3d> X_WL = robot->linkPoses(servoStep(), 0.0);
+    for (int bi : arm_bodies) {
+      const Body& body = bodies[static_cast<std::size_t>(bi)];
+      const Eigen::Isometry3d X_des =
+          X_WL[static_cast<std::size_t>(body.ref_link)] * translation(body.com.x(), body.com.y(), body.com.z());
+      const Eigen::Isometry3d X = bodyPose(body.id);
+      const Eigen::Vector3d v = (X_des.translation() - X.translation()) / h;
+      const Eigen::AngleAxisd turn(X_des.linear() * X.linear().transpose());
+      const Eigen::Vector3d w = turn.axis() * (turn.angle() / h);
+      if (!arm_kinematic) {
+        dBodySetKinematic(body.id);
+        dBodySetFiniteRotationMode(body.id, 1);
+        dBodySetFiniteRotationAxis(body.id, 0, 0, 0);
+      }
+      dBodySetLinearVel(body.id, v.x(), v.y(), v.z());
+      dBodySetAngularVel(body.id, w.x(), w.y(), w.z());
+    }
+    arm_kinematic = true;
+    ++kinematic_steps;
+  }
+
+  void makeArmDynamic() {
+    if (!arm_kinematic) return;
+    for (int bi : arm_bodies) {
+      const dBodyID b = bodies[static_cast<std::size_t>(bi)].id;
+      dBodySetDynamic(b);  // re-applies the stored mass
+      dBodySetFiniteRotationMode(b, 0);
+    }
+    arm_kinematic = false;
+  }
+
   void stepOnce() {
     touching.clear();
-    applyControls();
     dSpaceCollide(space, this, &nearCallback);
     std::sort(touching.begin(), touching.end());
     touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
+    const std::string& arm = config.physics.arm;
+    if (arm == "kinematic" || (arm == "hybrid" && !armNeedsDynamics())) {
+      driveKinematic();
+    } else {
+      makeArmDynamic();
+    }
+    applyControls();
     const int before = g_ode_messages;
     if (config.physics.stepper == "quickstep")
       dWorldQuickStep(world, config.physics.dt);
     else
       dWorldStep(world, config.physics.dt);
     dJointGroupEmpty(contact_group);
+    readJoints();
     messages += g_ode_messages - before;
     ++step_count;
     updateGraspJoint();
@@ -568,6 +683,8 @@ struct World::Impl {
     grasp_touch_steps = 0;
     closing = false;
     messages = 0;
+    arm_kinematic = false;
+    kinematic_steps = 0;
     touching.clear();
     log.clear();
     dRandSetSeed(static_cast<unsigned long>(seed & 0xFFFFFFFFULL));
@@ -578,7 +695,12 @@ struct World::Impl {
     dWorldSetCFM(world, ph.cfm);
     dWorldSetAutoDisableFlag(world, 0);
     dWorldSetQuickStepNumIterations(world, ph.quickstep_iterations);
-    space = dHashSpaceCreate(nullptr);
+    if (ph.broad_phase == "hash")
+      space = dHashSpaceCreate(nullptr);
+    else if (ph.broad_phase == "sap")
+      space = dSweepAndPruneSpaceCreate(nullptr, dSAP_AXES_XYZ);
+    else
+      space = dSimpleSpaceCreate(nullptr);
     dSpaceSetCleanup(space, 1);
     contact_group = dJointGroupCreate(0);
     contact_buffer.assign(static_cast<std::size_t>(config.contact.max_contacts), dContact{});
@@ -589,6 +711,7 @@ struct World::Impl {
     const double open = finger_travel_or_default() - config.control.finger_inset;
     buildRobot(q0, open);
     buildEnvironment();
+    readJoints();
     q_ref = q0;
     qd_ref.setZero();
     finger_ref = open;
@@ -620,6 +743,7 @@ struct World::Impl {
     s.touching = touching;
     s.diverged = diverged;
     s.solver_messages = messages;
+    s.kinematic_steps = kinematic_steps;
     return s;
   }
 
@@ -682,6 +806,7 @@ void World::applyForce(int part, const Eigen::Vector3d& force) {
                  : part == impl_->ids.drawer ? impl_->drawer
                                              : nullptr;
   if (!body) throw Error("applyForce: only the block and the drawer take external forces");
+  dBodyEnable(body);  // a sleeping body ignores forces
   dBodyAddForce(body, force.x(), force.y(), force.z());
 }
 
@@ -742,11 +867,7 @@ const std::vector<std::pair<int, int>>& World::touching() const { return impl_->
 bool World::diverged() const { return impl_->diverged; }
 const std::string& World::divergence() const { return impl_->divergence; }
 
-Vector7d World::jointPositions() const {
-  Vector7d q;
-  for (std::size_t j = 0; j < 7; ++j) q[static_cast<Eigen::Index>(j)] = dJointGetHingeAngle(impl_->hinges[j]);
-  return q;
-}
+Vector7d World::jointPositions() const { return impl_->q_now; }
 
 std::vector<ContactRecord> World::contactLog() const {
   std::vector<ContactRecord> out;

@@ -48,6 +48,7 @@ struct WorldState {
   std::vector<std::pair<int, int>> touching;
   bool diverged{false};        ///< NaN, runaway speed or an ODE solver error happened.
   int solver_messages{0};      ///< ODE messages (e.g. LCP errors) since reset.
+  std::uint64_t kinematic_steps{0};  ///< Steps with a kinematic arm (physics.arm) since reset.
 };
 
 /// Gripper opening: distance the fingers' pads are apart beyond the closed gap [m].

@@ -60,6 +60,9 @@ physics:
   arm_gravity_compensation: true
   max_speed: 20.0
   max_solver_messages: 20  # ODE LCP messages tolerated per episode before it counts as diverged
+  broad_phase: simple    # simple | hash | sap (README, Performance)
+  arm: hybrid            # hybrid: kinematic arm on contact-free steps | dynamic | kinematic (breaks guarded moves)
+  auto_disable: true     # block and drawer sleep at rest
 
 control:
   arm_gain: 20.0
