@@ -66,6 +66,19 @@ bounds:
   push:  {x: [0.40, 0.62], y: [-0.64, -0.40]}
   put:   {x: [0.56, 0.76], y: [-0.64, -0.40]}
 
+# The same regions relative to each skill's reference point, for the learner's
+# low_level.parameter_frame: object (unused in the default world frame).
+# Reference points, read from the observation (block xyz, handle xyz): grasp the
+# block centre; pull and push the handle bar centre; put the drawer box centre
+# (handle + handle.offset + drawer.depth / 2 along x: the oracle's put target,
+# which the handle alone would place 0.19 m off). Centred where the oracle aims
+# (push 2.1 cm in front of the bar), a few times each skill's tolerance wide.
+relative_bounds:
+  pull:  {x: [-0.05, 0.05], y: [-0.06, 0.06]}
+  grasp: {x: [-0.05, 0.05], y: [-0.05, 0.05]}
+  push:  {x: [-0.08, 0.04], y: [-0.06, 0.06]}
+  put:   {x: [-0.07, 0.07], y: [-0.07, 0.07]}
+
 env:
   max_steps: 10
   rewards:

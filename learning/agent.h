@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "learning/checkpoint.h"
+#include "learning/dataset.h"
 #include "learning/environment.h"
 #include "learning/learner_config.h"
 #include "world/rng.h"
@@ -55,6 +56,9 @@ class Agent {
   virtual std::unique_ptr<Policy> greedyPolicy() const = 0;
   /// Positive samples saved so far per stage (index 0 = stage 1).
   virtual std::array<std::uint64_t, kNumStages> positiveSamples() const = 0;
+  /// The same split by the source of each sample's theta and skill (sources.csv).
+  /// Agents without an exploratory draw to tell apart (ppo, schema) report none explored.
+  virtual SampleCounts positiveSampleSources() const { return {positiveSamples(), {}, {}}; }
   /// The low level's greedy (x, y) for `skill` at `obs`, if the agent has one (inspect).
   virtual std::optional<std::array<double, 2>> parameters(const Observation& obs, SkillId skill) const = 0;
   /// Human-readable state for `skillseq inspect` (the Q table, network sizes...).

@@ -9,7 +9,10 @@ namespace skillseq::learning {
 
 void Dataset::add(Sample s) {
   SKILLSEQ_DEMAND(s.stage >= 1 && s.stage <= kNumStages);
-  ++counts_[static_cast<std::size_t>(s.stage - 1)];
+  const auto k = static_cast<std::size_t>(s.stage - 1);
+  ++counts_.total[k];
+  counts_.theta_explored[k] += s.theta_explored ? 1 : 0;
+  counts_.skill_explored[k] += s.skill_explored ? 1 : 0;
   samples_.push_back(std::move(s));
 }
 

@@ -18,6 +18,15 @@ struct Sample {
   Observation observation;    ///< o: what the parameters were chosen from (before the step).
   double x{0.0}, y{0.0};      ///< theta_i [env units].
   std::uint64_t episode{0};   ///< Training episode it came from (1-based).
+  bool theta_explored{false};  ///< theta came from an exploratory draw (else from the network).
+  bool skill_explored{false};  ///< The skill came from exploration (else from the greedy Q).
+};
+
+/// Samples per class (index 0 = stage 1), in total and by where their action came from.
+struct SampleCounts {
+  std::array<std::uint64_t, kNumStages> total{};
+  std::array<std::uint64_t, kNumStages> theta_explored{};  ///< total - these = theta from the network.
+  std::array<std::uint64_t, kNumStages> skill_explored{};  ///< total - these = skill from the greedy Q.
 };
 
 /// Every positive sample ever saved, in arrival order (never thinned).
@@ -27,12 +36,14 @@ class Dataset {
   const std::vector<Sample>& samples() const { return samples_; }
   std::size_t size() const { return samples_.size(); }
   /// Samples per class (index 0 = stage 1).
-  const std::array<std::uint64_t, kNumStages>& counts() const { return counts_; }
+  const std::array<std::uint64_t, kNumStages>& counts() const { return counts_.total; }
+  /// The same split by the source of theta and of the skill.
+  const SampleCounts& sourceCounts() const { return counts_; }
   void clear();
 
  private:
   std::vector<Sample> samples_;
-  std::array<std::uint64_t, kNumStages> counts_{};
+  SampleCounts counts_;
 };
 
 /// Random under-sampling: every non-empty class is cut to m, the size of the

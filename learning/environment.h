@@ -35,15 +35,35 @@ struct EnvStep {
   std::string end_reason;  ///< Why the episode ended ("" while running).
 };
 
+/// A skill's reference point read from an observation: (obs[x_index] + dx, obs[y_index] + dy).
+struct ReferencePoint {
+  int x_index{0};
+  int y_index{1};
+  double dx{0.0};
+  double dy{0.0};
+  std::array<double, 2> at(const std::vector<double>& obs) const {
+    return {obs[static_cast<std::size_t>(x_index)] + dx, obs[static_cast<std::size_t>(y_index)] + dy};
+  }
+};
+
 /// Fixed facts about an environment a learner is built for.
 struct EnvSpec {
   int observation_size{0};
-  std::vector<double> observation_low;   ///< Normalization bounds per observation entry.
+  std::vector<double> observation_low;   ///< Normalization bounds per observation entry (the workspace).
   std::vector<double> observation_high;  ///< (> observation_low).
-  std::array<ParamBounds, kNumSkills> bounds;  ///< Each skill's (x, y) exploration region.
+  /// The ranges the scene samples per observation entry (low_level.input_bounds:
+  /// randomization); same size as observation_low, sampled_high > sampled_low.
+  std::vector<double> sampled_low, sampled_high;
+  std::array<ParamBounds, kNumSkills> bounds;  ///< Each skill's (x, y) exploration region (world frame).
+  /// low_level.parameter_frame: object. Each skill's reference point (the object
+  /// it acts on) and its (x, y) region relative to that point.
+  std::array<ReferencePoint, kNumSkills> reference;
+  std::array<ParamBounds, kNumSkills> relative_bounds;
   int max_steps{10};                     ///< Skill calls per episode.
 
   const ParamBounds& boundsOf(SkillId s) const { return bounds[static_cast<std::size_t>(s)]; }
+  const ParamBounds& relativeBoundsOf(SkillId s) const { return relative_bounds[static_cast<std::size_t>(s)]; }
+  const ReferencePoint& referenceOf(SkillId s) const { return reference[static_cast<std::size_t>(s)]; }
 };
 
 class Environment {

@@ -66,6 +66,21 @@ void LearnerConfig::validate() const {
   requireThat(l.batch_size >= 1 && l.batch_size <= 100000, "low_level.batch_size", l.batch_size,
               "must be in [1, 100000]");
   requireThat(l.epochs >= 0 && l.epochs <= 100000, "low_level.epochs", l.epochs, "must be in [0, 100000]");
+  requireThat(l.undersample_floor >= 0 && l.undersample_floor <= 1000000, "low_level.undersample_floor",
+              l.undersample_floor, "must be in [0, 1000000]");
+  requireThat(l.steps_per_update >= 0 && l.steps_per_update <= 1000000, "low_level.steps_per_update",
+              l.steps_per_update, "must be in [0, 1000000]");
+  requireThat(l.exploration == "uniform" || l.exploration == "gaussian", "low_level.exploration", l.exploration,
+              "must be uniform or gaussian");
+  requireThat(l.noise > 0.0 && l.noise <= 10.0, "low_level.noise", l.noise, "must be in (0, 10]");
+  requireThat(l.parameter_frame == "world" || l.parameter_frame == "object", "low_level.parameter_frame",
+              l.parameter_frame, "must be world or object");
+  requireThat(l.input_bounds == "workspace" || l.input_bounds == "randomization", "low_level.input_bounds",
+              l.input_bounds, "must be workspace or randomization");
+  requireThat(exploration.coin >= 0.0 && exploration.coin <= 1.0, "exploration.coin", exploration.coin,
+              "must be in [0, 1]");
+  requireThat(exploration.high_updates == "paper" || exploration.high_updates == "always",
+              "exploration.high_updates", exploration.high_updates, "must be paper or always");
   requireThat(eval.episodes >= 1 && eval.episodes <= 100000, "eval.episodes", eval.episodes, "must be in [1, 100000]");
   requireThat(eval.seed_base < (1ULL << 63) - static_cast<std::uint64_t>(eval.episodes), "eval.seed_base",
               eval.seed_base, "must be below 2^63 - eval.episodes (training seeds use bit 63)");
@@ -118,6 +133,15 @@ LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const 
   l.read("epochs", c.low_level.epochs, 0, 100000);
   l.read("undersample", c.low_level.undersample);
   l.read("undersample_floor", c.low_level.undersample_floor, 0, 1000000);
+  l.read("steps_per_update", c.low_level.steps_per_update, 0, 1000000);
+  l.readChoice("exploration", c.low_level.exploration, {"uniform", "gaussian"});
+  l.read("noise", c.low_level.noise, 1e-12, 10.0);
+  l.readChoice("parameter_frame", c.low_level.parameter_frame, {"world", "object"});
+  l.readChoice("input_bounds", c.low_level.input_bounds, {"workspace", "randomization"});
+
+  ConfigMap x = top.section("exploration");
+  x.read("coin", c.exploration.coin, 0.0, 1.0);
+  x.readChoice("high_updates", c.exploration.high_updates, {"paper", "always"});
 
   ConfigMap e = top.section("eval");
   e.read("every", c.eval.every);
@@ -218,6 +242,14 @@ std::string LearnerConfig::toYaml() const {
   o << "  epochs: " << low_level.epochs << "\n";
   o << "  undersample: " << flag(low_level.undersample) << "\n";
   o << "  undersample_floor: " << low_level.undersample_floor << "\n";
+  o << "  steps_per_update: " << low_level.steps_per_update << "\n";
+  o << "  exploration: " << low_level.exploration << "\n";
+  o << "  noise: " << num(low_level.noise) << "\n";
+  o << "  parameter_frame: " << low_level.parameter_frame << "\n";
+  o << "  input_bounds: " << low_level.input_bounds << "\n";
+  o << "exploration:\n";
+  o << "  coin: " << num(exploration.coin) << "\n";
+  o << "  high_updates: " << exploration.high_updates << "\n";
   o << "eval:\n";
   o << "  every: " << eval.every << "\n";
   o << "  episodes: " << eval.episodes << "\n";

@@ -46,6 +46,32 @@ struct LowLevelConfig {
   int epochs{20};                   ///< Passes over the training set per update; in [0, 100000].
   bool undersample{true};           ///< Random under-sampling of older meta-tasks (§III-D).
   int undersample_floor{0};         ///< Classes are cut to max(smallest, this); 0 = the paper's rule.
+  /// Adam steps per update: 0 = `epochs` passes over the training set (so the
+  /// compute grows with the data); K > 0 = exactly K steps, each on batch_size
+  /// samples drawn without replacement from the training set (fewer if it is
+  /// smaller), per network; in [0, 1000000].
+  int steps_per_update{0};
+  /// The exploratory draw taken with probability `epsilon`: "uniform" (theta
+  /// uniform in the box) or "gaussian" (theta = clip(net(o) + N(0, noise^2))).
+  std::string exploration{"uniform"};
+  /// Std of the gaussian draw, in the box mapped to [-1, 1] (the network's output
+  /// units: 1 = half the box width); in (0, 10].
+  double noise{0.2};
+  /// "world": theta in the world frame and the skill's world box; "object": the
+  /// network outputs (and is trained on) theta minus the skill's reference point
+  /// read from the observation, in the skill's relative box (EnvSpec::reference).
+  std::string parameter_frame{"world"};
+  /// Network input normalisation: "workspace" (the table's extents) or
+  /// "randomization" (the ranges the scene samples; EnvSpec::sampled_low/high).
+  std::string input_bounds{"workspace"};
+};
+
+/// `exploration:` Algorithm 2's coin (methods improved and improved-literal).
+struct ExplorationConfig {
+  double coin{0.5};  ///< P(the episode takes the low-exploring branch); in [0, 1] (paper: 0.5).
+  /// "paper": a low-exploring episode does not update Q (Algorithm 2);
+  /// "always": Q is updated after every episode.
+  std::string high_updates{"paper"};
 };
 
 /// `eval:` periodic greedy evaluation on fixed scenes.
@@ -61,6 +87,7 @@ struct LearnerConfig {
   EnvironmentConfig environment;
   HighLevelConfig high_level;
   LowLevelConfig low_level;
+  ExplorationConfig exploration;
   EvalConfig eval;
   PpoConfig ppo;             ///< `ppo:` the baselines ppo and schema.
   int checkpoint_every{10};  ///< `checkpoint.every`: episodes between checkpoints; in [1, 1000000].

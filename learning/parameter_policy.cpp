@@ -7,9 +7,27 @@
 namespace skillseq::learning {
 
 ParameterPolicy::ParameterPolicy(const LowLevelConfig& config, const EnvSpec& spec, Rng& init)
-    : config_(config), spec_(spec) {
+    : config_(config),
+      spec_(spec),
+      object_frame_(config.parameter_frame == "object"),
+      gaussian_(config.exploration == "gaussian"),
+      sampled_inputs_(config.input_bounds == "randomization") {
   SKILLSEQ_DEMAND(static_cast<int>(spec_.observation_low.size()) == spec_.observation_size &&
                   static_cast<int>(spec_.observation_high.size()) == spec_.observation_size);
+  if (sampled_inputs_ && (static_cast<int>(spec_.sampled_low.size()) != spec_.observation_size ||
+                          static_cast<int>(spec_.sampled_high.size()) != spec_.observation_size))
+    throw ConfigError("low_level.input_bounds: randomization, but the environment gives no sampled ranges");
+  if (sampled_inputs_)
+    for (int i = 0; i < spec_.observation_size; ++i)
+      SKILLSEQ_DEMAND(spec_.sampled_high[static_cast<std::size_t>(i)] > spec_.sampled_low[static_cast<std::size_t>(i)]);
+  if (object_frame_)
+    for (SkillId s : skills::kAllSkills) {
+      const ReferencePoint& r = spec_.referenceOf(s);
+      SKILLSEQ_DEMAND(r.x_index >= 0 && r.x_index < spec_.observation_size && r.y_index >= 0 &&
+                      r.y_index < spec_.observation_size);
+      const ParamBounds& b = spec_.relativeBoundsOf(s);
+      SKILLSEQ_DEMAND(b.x[0] < b.x[1] && b.y[0] < b.y[1]);
+    }
   const Activation act = activationFromString(config_.activation);
   const int count = config_.shared ? 1 : kNumSkills;
   const int inputs = spec_.observation_size + (config_.shared ? kNumSkills : 0);
@@ -23,27 +41,55 @@ ParameterPolicy::ParameterPolicy(const LowLevelConfig& config, const EnvSpec& sp
 
 Eigen::VectorXd ParameterPolicy::input(const Observation& obs, SkillId skill) const {
   SKILLSEQ_DEMAND(static_cast<int>(obs.size()) == spec_.observation_size);
+  const std::vector<double>& low = sampled_inputs_ ? spec_.sampled_low : spec_.observation_low;
+  const std::vector<double>& high = sampled_inputs_ ? spec_.sampled_high : spec_.observation_high;
   const int n = spec_.observation_size;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n + (config_.shared ? kNumSkills : 0));
   for (int i = 0; i < n; ++i) {
-    const double lo = spec_.observation_low[static_cast<std::size_t>(i)];
-    const double hi = spec_.observation_high[static_cast<std::size_t>(i)];
+    const double lo = low[static_cast<std::size_t>(i)];
+    const double hi = high[static_cast<std::size_t>(i)];
     x[i] = 2.0 * (obs[static_cast<std::size_t>(i)] - lo) / (hi - lo) - 1.0;
   }
   if (config_.shared) x[n + skillIndex(skill)] = 1.0;
   return x;
 }
 
+const ParamBounds& ParameterPolicy::box(SkillId skill) const {
+  return object_frame_ ? spec_.relativeBoundsOf(skill) : spec_.boundsOf(skill);
+}
+
+std::array<double, 2> ParameterPolicy::origin(const Observation& obs, SkillId skill) const {
+  if (!object_frame_) return {0.0, 0.0};
+  return spec_.referenceOf(skill).at(obs);
+}
+
+std::array<double, 2> ParameterPolicy::toFrame(const Observation& obs, SkillId skill, double x, double y) const {
+  if (!object_frame_) return {x, y};
+  const auto o = origin(obs, skill);
+  return {x - o[0], y - o[1]};
+}
+
+std::array<double, 2> ParameterPolicy::toWorld(const Observation& obs, SkillId skill, double u, double v) const {
+  if (!object_frame_) return {u, v};
+  const auto o = origin(obs, skill);
+  return {o[0] + u, o[1] + v};
+}
+
 Eigen::Vector2d ParameterPolicy::normalizeTheta(SkillId skill, double x, double y) const {
-  const ParamBounds& b = spec_.boundsOf(skill);
+  const ParamBounds& b = box(skill);
   return {2.0 * (x - b.x[0]) / (b.x[1] - b.x[0]) - 1.0, 2.0 * (y - b.y[0]) / (b.y[1] - b.y[0]) - 1.0};
+}
+
+std::array<double, 2> ParameterPolicy::fromUnits(const Observation& obs, SkillId skill, double u, double v) const {
+  const ParamBounds& b = box(skill);
+  u = std::clamp(u, -1.0, 1.0);
+  v = std::clamp(v, -1.0, 1.0);
+  return toWorld(obs, skill, b.x[0] + 0.5 * (u + 1.0) * (b.x[1] - b.x[0]), b.y[0] + 0.5 * (v + 1.0) * (b.y[1] - b.y[0]));
 }
 
 std::array<double, 2> ParameterPolicy::predict(const Observation& obs, SkillId skill) const {
   const Eigen::VectorXd out = nets_[static_cast<std::size_t>(networkOf(skill))].forward(input(obs, skill));
-  const ParamBounds& b = spec_.boundsOf(skill);
-  const double u = std::clamp(out[0], -1.0, 1.0), v = std::clamp(out[1], -1.0, 1.0);
-  return {b.x[0] + 0.5 * (u + 1.0) * (b.x[1] - b.x[0]), b.y[0] + 0.5 * (v + 1.0) * (b.y[1] - b.y[0])};
+  return fromUnits(obs, skill, out[0], out[1]);
 }
 
 std::array<double, 2> ParameterPolicy::sample(const Observation& obs, SkillId skill, double epsilon, Rng& rng,
@@ -51,10 +97,16 @@ std::array<double, 2> ParameterPolicy::sample(const Observation& obs, SkillId sk
   const bool explore = rng.uniform01() < epsilon;
   if (explored) *explored = explore;
   if (!explore) return predict(obs, skill);
-  const ParamBounds& b = spec_.boundsOf(skill);
+  if (gaussian_) {
+    const Eigen::VectorXd out = nets_[static_cast<std::size_t>(networkOf(skill))].forward(input(obs, skill));
+    const double u = out[0] + config_.noise * rng.normal();
+    const double v = out[1] + config_.noise * rng.normal();
+    return fromUnits(obs, skill, u, v);
+  }
+  const ParamBounds& b = box(skill);
   const double x = rng.uniform(b.x[0], b.x[1]);
   const double y = rng.uniform(b.y[0], b.y[1]);
-  return {x, y};
+  return toWorld(obs, skill, x, y);
 }
 
 double ParameterPolicy::train(const Dataset& data, const std::vector<std::size_t>& indices, Rng& rng) {
@@ -72,13 +124,41 @@ double ParameterPolicy::train(const Dataset& data, const std::vector<std::size_t
   return trained ? total / trained : 0.0;
 }
 
+double ParameterPolicy::trainStep(int net_index, const Dataset& data, const std::vector<std::size_t>& indices,
+                                  std::size_t begin, std::size_t end, Eigen::VectorXd& grad) {
+  Mlp& net = nets_[static_cast<std::size_t>(net_index)];
+  Eigen::MatrixXd x(net.inputs(), static_cast<Eigen::Index>(end - begin));
+  Eigen::MatrixXd y(2, static_cast<Eigen::Index>(end - begin));
+  for (std::size_t j = begin; j < end; ++j) {
+    const Sample& s = data.samples()[indices[j]];
+    x.col(static_cast<Eigen::Index>(j - begin)) = input(s.observation, s.skill);
+    // The target: theta in the network's frame (relative to the reference point
+    // of the observation it was chosen from, in the object frame).
+    const auto t = toFrame(s.observation, s.skill, s.x, s.y);
+    y.col(static_cast<Eigen::Index>(j - begin)) = normalizeTheta(s.skill, t[0], t[1]);
+  }
+  const double loss = net.lossAndGradient(x, y, grad);
+  adams_[static_cast<std::size_t>(net_index)].step(net.parameters(), grad);
+  return loss;
+}
+
 double ParameterPolicy::trainNetwork(int net_index, const Dataset& data, std::vector<std::size_t> indices,
                                      Rng& rng) {
-  if (indices.empty() || config_.epochs == 0) return 0.0;
-  Mlp& net = nets_[static_cast<std::size_t>(net_index)];
-  Adam& adam = adams_[static_cast<std::size_t>(net_index)];
   const std::size_t batch = static_cast<std::size_t>(config_.batch_size);
   Eigen::VectorXd grad;
+  if (indices.empty()) return 0.0;
+  if (config_.steps_per_update > 0) {
+    // A fixed budget of Adam steps, whatever the training set's size.
+    const std::size_t m = std::min(batch, indices.size());
+    double sum = 0.0;
+    for (int k = 0; k < config_.steps_per_update; ++k) {
+      for (std::size_t j = 0; j < m; ++j)  // partial Fisher-Yates: m distinct samples in indices[0, m)
+        std::swap(indices[j], indices[j + static_cast<std::size_t>(rng.below(indices.size() - j))]);
+      sum += trainStep(net_index, data, indices, 0, m, grad);
+    }
+    return sum / config_.steps_per_update;
+  }
+  if (config_.epochs == 0) return 0.0;
   double last_epoch = 0.0;
   for (int epoch = 0; epoch < config_.epochs; ++epoch) {
     for (std::size_t k = indices.size(); k > 1; --k)  // Fisher-Yates
@@ -86,16 +166,7 @@ double ParameterPolicy::trainNetwork(int net_index, const Dataset& data, std::ve
     double sum = 0.0;
     int batches = 0;
     for (std::size_t start = 0; start < indices.size(); start += batch) {
-      const std::size_t end = std::min(indices.size(), start + batch);
-      Eigen::MatrixXd x(net.inputs(), static_cast<Eigen::Index>(end - start));
-      Eigen::MatrixXd y(2, static_cast<Eigen::Index>(end - start));
-      for (std::size_t j = start; j < end; ++j) {
-        const Sample& s = data.samples()[indices[j]];
-        x.col(static_cast<Eigen::Index>(j - start)) = input(s.observation, s.skill);
-        y.col(static_cast<Eigen::Index>(j - start)) = normalizeTheta(s.skill, s.x, s.y);
-      }
-      sum += net.lossAndGradient(x, y, grad);
-      adam.step(net.parameters(), grad);
+      sum += trainStep(net_index, data, indices, start, std::min(indices.size(), start + batch), grad);
       ++batches;
     }
     last_epoch = sum / batches;

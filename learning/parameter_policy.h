@@ -14,9 +14,12 @@
 namespace skillseq::learning {
 
 /// Inputs: the observation mapped to [-1, 1] by the env's observation bounds
-/// (plus a one-hot of the skill for the shared network). Outputs: (x, y)
-/// mapped to [-1, 1] by the skill's parameter bounds, so J is the paper's cost
-/// with each coordinate scaled by 2 / (bound width); actions are clipped to the bounds.
+/// (low_level.input_bounds: the workspace or the sampled ranges), plus a one-hot
+/// of the skill for the shared network. Outputs: (x, y) in the network's frame
+/// (low_level.parameter_frame: world, or relative to the skill's reference
+/// point) mapped to [-1, 1] by that frame's box, so J is the paper's cost with
+/// each coordinate scaled by 2 / (box width); actions are clipped to the box.
+/// Every returned theta is in the world frame, which is what the skill receives.
 class ParameterPolicy {
  public:
   /// Initializes the network(s) from `init` (shared: one; else one per skill, in SkillId order).
@@ -24,20 +27,33 @@ class ParameterPolicy {
 
   /// net(o) for `skill`, in env units, clipped to the skill's bounds.
   std::array<double, 2> predict(const Observation& obs, SkillId skill) const;
-  /// With probability epsilon theta uniform in the skill's bounds, else predict().
-  /// Draws one uniform01 for the coin, then two uniforms when exploring.
+  /// With probability epsilon an exploratory theta, else predict(). Draws one
+  /// uniform01 for the coin, then, when exploring, two uniforms (exploration
+  /// "uniform": theta uniform in the frame's box) or two normals (exploration
+  /// "gaussian": clip(net(o) + N(0, noise^2)) per coordinate, in the box's [-1, 1] units).
   std::array<double, 2> sample(const Observation& obs, SkillId skill, double epsilon, Rng& rng,
                                bool* explored = nullptr) const;
 
-  /// `epochs` passes over data[indices] (each pass shuffled with `rng`, minibatches
-  /// of batch_size, one Adam step each). Returns the mean minibatch loss of the
-  /// last pass (0 if nothing was trained).
+  /// low_level.steps_per_update 0: `epochs` passes over data[indices] (each pass
+  /// shuffled with `rng`, minibatches of batch_size, one Adam step each); K > 0:
+  /// K Adam steps per network, each on min(batch_size, n) of its samples drawn
+  /// without replacement with `rng`. Returns the mean minibatch loss of the last
+  /// pass (of the K steps), 0 if nothing was trained.
   double train(const Dataset& data, const std::vector<std::size_t>& indices, Rng& rng);
 
   /// Network input for `obs` and `skill` (exposed for unit testing only).
   Eigen::VectorXd input(const Observation& obs, SkillId skill) const;
-  /// theta mapped to [-1, 1] by the skill's bounds (exposed for unit testing only).
+  /// theta in the network's frame mapped to [-1, 1] by that frame's box (exposed for unit testing only).
   Eigen::Vector2d normalizeTheta(SkillId skill, double x, double y) const;
+  /// The origin of the network's frame for `skill` at `obs` in world coordinates:
+  /// (0, 0) in the world frame, the skill's reference point in the object frame.
+  std::array<double, 2> origin(const Observation& obs, SkillId skill) const;
+  /// The box theta lives in, in the network's frame (the world or the relative box).
+  const ParamBounds& box(SkillId skill) const;
+  /// World theta -> the network's frame (the training target before normalizeTheta).
+  std::array<double, 2> toFrame(const Observation& obs, SkillId skill, double x, double y) const;
+  /// The network's frame -> world theta.
+  std::array<double, 2> toWorld(const Observation& obs, SkillId skill, double u, double v) const;
 
   int numNetworks() const { return static_cast<int>(nets_.size()); }
   Mlp& network(int i) { return nets_[static_cast<std::size_t>(i)]; }
@@ -48,8 +64,16 @@ class ParameterPolicy {
 
  private:
   double trainNetwork(int net, const Dataset& data, std::vector<std::size_t> indices, Rng& rng);
+  /// One Adam step on data[indices[begin, end)]; returns the minibatch loss.
+  double trainStep(int net, const Dataset& data, const std::vector<std::size_t>& indices, std::size_t begin,
+                   std::size_t end, Eigen::VectorXd& grad);
+  /// [-1, 1] network units (clipped) -> world theta.
+  std::array<double, 2> fromUnits(const Observation& obs, SkillId skill, double u, double v) const;
   LowLevelConfig config_;
   EnvSpec spec_;
+  bool object_frame_{false};
+  bool gaussian_{false};
+  bool sampled_inputs_{false};  ///< input_bounds: randomization (spec_.sampled_low/high).
   std::vector<Mlp> nets_;
   std::vector<Adam> adams_;
 };

@@ -14,13 +14,6 @@ constexpr double kLog2Pi = 1.8378770664093453;  // log(2 pi)
 /// Entropy of a unit-variance normal: 0.5 log(2 pi e).
 constexpr double kNormalEntropy = 0.5 * (kLog2Pi + 1.0);
 
-/// A standard normal from two uniforms (Box-Muller, cosine branch), raw engine bits.
-double standardNormal(Rng& rng) {
-  const double u1 = 1.0 - rng.uniform01();  // (0, 1]
-  const double u2 = rng.uniform01();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
-
 Eigen::Vector4d logSoftmax(const Eigen::Vector4d& z) {
   const double m = z.maxCoeff();
   const double lse = m + std::log((z.array() - m).exp().sum());
@@ -319,7 +312,7 @@ Decision HybridPpoAgent::act(const Observation& obs) {
     }
   }
   for (int j = 0; j < 2; ++j)
-    s.u[j] = h.mean(j, s.skill) + std::exp(model_.logStd()[2 * s.skill + j]) * standardNormal(sample_);
+    s.u[j] = h.mean(j, s.skill) + std::exp(model_.logStd()[2 * s.skill + j]) * sample_.normal();
   s.logp = hybridLogProb(h, model_.logStd(), s.skill, s.u);
   s.value = h.value;
   pending_ = s;

@@ -17,6 +17,7 @@ class RandomAgent final : public Agent {
   void endEpisode(bool) override {}
   std::unique_ptr<Policy> greedyPolicy() const override;
   std::array<std::uint64_t, kNumStages> positiveSamples() const override { return counts_; }
+  SampleCounts positiveSampleSources() const override { return {counts_, counts_, counts_}; }  ///< All random.
   std::optional<std::array<double, 2>> parameters(const Observation&, SkillId) const override { return std::nullopt; }
   void describe(std::ostream& out) const override;
   void save(CheckpointWriter& out) const override;

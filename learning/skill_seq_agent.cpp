@@ -65,14 +65,16 @@ std::string SkillSeqAgent::beginEpisode() {
   history_.clear();
   episode_.clear();
   std::string label;
+  // exploration.high_updates: always (an ablation) also updates Q after a low-exploring episode.
+  const bool always_update_high = config_.exploration.high_updates == "always";
   switch (scheme_) {
     case ExplorationScheme::kTraditional:
       mode_ = {true, true, true, true};
       label = "both";
       break;
     case ExplorationScheme::kImproved:
-      if (coin_.uniform01() < 0.5) {
-        mode_ = {false, true, false, true};
+      if (coin_.uniform01() < config_.exploration.coin) {
+        mode_ = {false, true, always_update_high, true};
         label = "low";
       } else {
         mode_ = {true, false, true, true};
@@ -80,8 +82,8 @@ std::string SkillSeqAgent::beginEpisode() {
       }
       break;
     case ExplorationScheme::kImprovedLiteral:
-      if (coin_.uniform01() < 0.5) {
-        mode_ = {true, true, false, true};
+      if (coin_.uniform01() < config_.exploration.coin) {
+        mode_ = {true, true, always_update_high, true};
         label = "both";
       } else {
         mode_ = {true, false, true, true};
@@ -111,7 +113,8 @@ void SkillSeqAgent::observe(const Observation& obs, const Decision& decision, co
   history_ = next;
   // Algorithm 1/2: "if reward > 0: save (T_i, o, theta_i)", o being what theta came from.
   if (step.reward > 0.0 && step.new_stage > 0)
-    data_.add({step.new_stage, decision.action.skill, obs, decision.action.x, decision.action.y, episodes_});
+    data_.add({step.new_stage, decision.action.skill, obs, decision.action.x, decision.action.y, episodes_,
+               decision.params_explored, decision.skill_explored});
 }
 
 void SkillSeqAgent::endEpisode(bool truncated) {
@@ -154,6 +157,12 @@ void SkillSeqAgent::describe(std::ostream& out) const {
                 static_cast<unsigned long long>(c[0]), static_cast<unsigned long long>(c[1]),
                 static_cast<unsigned long long>(c[2]), static_cast<unsigned long long>(c[3]));
   out << buf;
+  const SampleCounts& src = data_.sourceCounts();
+  out << "  of which theta explored:";
+  for (std::uint64_t v : src.theta_explored) out << ' ' << v;
+  out << "; skill explored:";
+  for (std::uint64_t v : src.skill_explored) out << ' ' << v;
+  out << "\n";
 
   // The greedy skill chain from the start, as if every step succeeded.
   out << "greedy chain: ";
@@ -175,8 +184,11 @@ void SkillSeqAgent::describe(std::ostream& out) const {
     const QValues& q = e->second;
     const double best = *std::max_element(q.begin(), q.end());
     std::string bests;
-    for (int i = 0; i < kNumSkills; ++i)
-      if (q[static_cast<std::size_t>(i)] == best) bests += (bests.empty() ? "" : "|") + std::string(skills::toString(skillAt(i)));
+    for (int i = 0; i < kNumSkills; ++i) {
+      if (q[static_cast<std::size_t>(i)] != best) continue;
+      if (!bests.empty()) bests += '|';  // appended piecewise: GCC 12 -Wrestrict misfires on "|" + string&&
+      bests += skills::toString(skillAt(i));
+    }
     std::snprintf(buf, sizeof buf, "  %9.3f %9.3f %9.3f %9.3f  best %-12s  ", q[0], q[1], q[2], q[3], bests.c_str());
     out << buf << describeHistory(e->first) << "\n";
   }
@@ -212,7 +224,7 @@ void SkillSeqAgent::save(CheckpointWriter& w) const {
     line << ' ' << s.stage << ' ' << skillIndex(s.skill) << ' ' << s.episode << ' ' << CheckpointWriter::hex(s.x)
          << ' ' << CheckpointWriter::hex(s.y) << ' ' << s.observation.size();
     for (double v : s.observation) line << ' ' << CheckpointWriter::hex(v);
-    line << '\n';
+    line << ' ' << (s.theta_explored ? 1 : 0) << ' ' << (s.skill_explored ? 1 : 0) << '\n';
   }
 }
 
@@ -267,9 +279,14 @@ void SkillSeqAgent::load(CheckpointReader& r) {
     s.x = CheckpointReader::parseDouble(f[3], &r);
     s.y = CheckpointReader::parseDouble(f[4], &r);
     const std::uint64_t n = r.parseU64(f[5]);
-    if (n != static_cast<std::uint64_t>(spec_.observation_size) || f.size() != 6 + n)
+    // Checkpoints before the sources flags end after the observation (flags false).
+    if (n != static_cast<std::uint64_t>(spec_.observation_size) || (f.size() != 6 + n && f.size() != 8 + n))
       r.fail("sample observation size differs from the environment's");
     for (std::uint64_t k = 0; k < n; ++k) s.observation.push_back(CheckpointReader::parseDouble(f[6 + k], &r));
+    if (f.size() == 8 + n) {
+      s.theta_explored = r.parseU64(f[6 + n]) != 0;
+      s.skill_explored = r.parseU64(f[7 + n]) != 0;
+    }
     data_.add(std::move(s));
   }
   episode_.clear();

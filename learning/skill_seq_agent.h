@@ -16,8 +16,9 @@ namespace skillseq::learning {
 
 enum class ExplorationScheme {
   kTraditional,     ///< Algorithm 1: both levels epsilon-greedy every episode, both updated.
-  kImproved,        ///< Algorithm 2 as the text says: a fair coin picks the level that explores, the
-                    ///< other is greedy; low-explore episodes update only the low level.
+  kImproved,        ///< Algorithm 2 as the text says: a coin (exploration.coin, fair by default) picks
+                    ///< the level that explores, the other is greedy; low-explore episodes update only
+                    ///< the low level (exploration.high_updates: always, both).
   kImprovedLiteral, ///< Algorithm 2's pseudocode: as kImproved, but the high level is epsilon-greedy
                     ///< in both branches.
 };
@@ -37,6 +38,7 @@ class SkillSeqAgent final : public Agent {
   void endEpisode(bool truncated) override;
   std::unique_ptr<Policy> greedyPolicy() const override;
   std::array<std::uint64_t, kNumStages> positiveSamples() const override { return data_.counts(); }
+  SampleCounts positiveSampleSources() const override { return data_.sourceCounts(); }
   std::optional<std::array<double, 2>> parameters(const Observation& obs, SkillId skill) const override {
     return low_.predict(obs, skill);
   }

@@ -14,6 +14,30 @@ TaskEnvironment::TaskEnvironment(const skills::TaskConfig& config)
   spec_.observation_low = {t.x[0], t.y[0], t.top_z, t.x[0], t.y[0], t.top_z};
   spec_.observation_high = {t.x[1], t.y[1], t.top_z + 0.5, t.x[1], t.y[1], t.top_z + 0.5};
   spec_.bounds = config.bounds;
+
+  // The ranges the scene samples (world::sampleLayout): the block centre's x, y;
+  // the handle's y is the cabinet's; its x is the cabinet front's less the closed
+  // drawer's handle setback (world.cpp drawerPose) and less the opening, 0 to
+  // drawer.travel over an episode. The heights are not sampled (block on the
+  // table or lifted, handle at a fixed height) and keep the workspace range; the
+  // block yaw is not observed.
+  const world::SceneConfig& sc = config.scene;
+  const world::RandomizationConfig& rz = sc.randomization;
+  const double setback = sc.cabinet.depth - sc.cabinet.side_wall - sc.drawer.back_gap - sc.drawer.depth - sc.handle.offset;
+  spec_.sampled_low = {rz.block_x[0], rz.block_y[0], t.top_z,
+                       rz.cabinet_front_x[0] + setback - sc.drawer.travel, rz.cabinet_y[0], t.top_z};
+  spec_.sampled_high = {rz.block_x[1], rz.block_y[1], t.top_z + 0.5,
+                        rz.cabinet_front_x[1] + setback, rz.cabinet_y[1], t.top_z + 0.5};
+
+  // Reference points (skills::TaskConfig::relative_bounds): observation = block
+  // xyz (0..2), handle xyz (3..5). Put aims at the drawer box centre, a fixed
+  // offset behind the handle, so its box can be centred on 0 like the others.
+  const double drawer_centre = sc.handle.offset + sc.drawer.depth / 2;
+  spec_.reference[static_cast<std::size_t>(SkillId::kPull)] = {3, 4, 0.0, 0.0};
+  spec_.reference[static_cast<std::size_t>(SkillId::kGrasp)] = {0, 1, 0.0, 0.0};
+  spec_.reference[static_cast<std::size_t>(SkillId::kPush)] = {3, 4, 0.0, 0.0};
+  spec_.reference[static_cast<std::size_t>(SkillId::kPut)] = {3, 4, drawer_centre, 0.0};
+  spec_.relative_bounds = config.relative_bounds;
   spec_.max_steps = config.env.max_steps;
 }
 

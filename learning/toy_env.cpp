@@ -35,6 +35,19 @@ ToyEnv::ToyEnv(const ToyConfig& config) : config_(config) {
   spec_.bounds[skillIndex(SkillId::kGrasp)] = {{0.1, 0.5}, {0.5, 0.9}};
   spec_.bounds[skillIndex(SkillId::kPut)] = {{0.4, 1.0}, {0.1, 0.5}};
   spec_.bounds[skillIndex(SkillId::kPush)] = {{0.3, 0.8}, {0.1, 0.5}};
+  // What reset() samples; the handle's x also covers the open drawer (- travel).
+  spec_.sampled_low = {0.2, 0.6, 0, 0.6 - config_.travel, 0.2, 0};
+  spec_.sampled_high = {0.4, 0.8, 1, 0.8, 0.4, 1};
+  // Reference points: the handle (pull, push), the block (grasp), the toy's
+  // drawer point 0.1 behind the handle (put), each target() at a fixed offset.
+  spec_.reference[skillIndex(SkillId::kPull)] = {3, 4, 0.0, 0.0};
+  spec_.reference[skillIndex(SkillId::kGrasp)] = {0, 1, 0.0, 0.0};
+  spec_.reference[skillIndex(SkillId::kPut)] = {3, 4, 0.1, 0.0};
+  spec_.reference[skillIndex(SkillId::kPush)] = {3, 4, 0.0, 0.0};
+  spec_.relative_bounds[skillIndex(SkillId::kPull)] = {{-0.1, 0.1}, {-0.1, 0.1}};
+  spec_.relative_bounds[skillIndex(SkillId::kGrasp)] = {{-0.1, 0.1}, {-0.1, 0.1}};
+  spec_.relative_bounds[skillIndex(SkillId::kPut)] = {{-0.1, 0.1}, {-0.1, 0.1}};
+  spec_.relative_bounds[skillIndex(SkillId::kPush)] = {{-0.15, 0.05}, {-0.1, 0.1}};
   spec_.max_steps = config_.max_steps;
 }
 

@@ -19,6 +19,11 @@ namespace {
 constexpr const char* kEpisodesHeader =
     "episode,env_steps,return,stage,explored,steps,invalid,collisions,end_reason,samples_1,samples_2,samples_3,"
     "samples_4\n";
+/// Positive samples per stage whose theta (skill) came from exploration, cumulative,
+/// one row per episode beside episodes.csv (whose samples_k are the totals).
+constexpr const char* kSourcesHeader =
+    "episode,env_steps,theta_explored_1,theta_explored_2,theta_explored_3,theta_explored_4,skill_explored_1,"
+    "skill_explored_2,skill_explored_3,skill_explored_4\n";
 constexpr const char* kEvalHeader = "env_steps,episode,success_1,success_2,success_3,success_4,mean_return,mean_steps\n";
 constexpr const char* kCheckpointFormat = "skillseq-checkpoint-1";
 
@@ -69,6 +74,7 @@ struct RunState {
   std::uint64_t last_eval_steps{0};
   std::uint64_t episodes_bytes{0};
   std::uint64_t eval_bytes{0};
+  std::uint64_t sources_bytes{0};
 };
 
 void writeCheckpoint(const std::string& dir, const LearnerConfig& config, const TrainOptions& o, const RunState& s,
@@ -90,6 +96,7 @@ void writeCheckpoint(const std::string& dir, const LearnerConfig& config, const 
     w.u64("last_eval_steps", s.last_eval_steps);
     w.u64("episodes_csv_bytes", s.episodes_bytes);
     w.u64("eval_csv_bytes", s.eval_bytes);
+    w.u64("sources_csv_bytes", s.sources_bytes);
     agent.save(w);
     out << "end\n";
     out.flush();
@@ -145,6 +152,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
   const std::string config_path = (dir / "config.yaml").string();
   const std::string episodes_path = (dir / "episodes.csv").string();
   const std::string eval_path = (dir / "eval.csv").string();
+  const std::string sources_path = (dir / "sources.csv").string();
   const std::string ckpt_path = checkpointPath(o.out_dir);
 
   std::unique_ptr<Agent> agent = agents.make(config, env.spec(), agentStream(o.seed));
@@ -168,6 +176,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     s.last_eval_steps = r.u64("last_eval_steps");
     s.episodes_bytes = r.u64("episodes_csv_bytes");
     s.eval_bytes = r.u64("eval_csv_bytes");
+    s.sources_bytes = r.u64("sources_csv_bytes");
     agent->load(r);
     r.line("end");
     restored = true;
@@ -186,6 +195,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
   }
   CsvFile episodes(episodes_path, s.episodes_bytes, kEpisodesHeader);
   CsvFile evals(eval_path, s.eval_bytes, kEvalHeader);
+  CsvFile sources(sources_path, s.sources_bytes, kSourcesHeader);
 
   const std::vector<std::uint64_t> eval_seeds = evalSeeds(config.eval.seed_base, config.eval.episodes);
   TrainResult result;
@@ -292,6 +302,11 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     }
     row += '\n';
     episodes.write(row);
+    const SampleCounts by_source = agent->positiveSampleSources();
+    std::string src = std::to_string(s.episode) + ',' + std::to_string(s.env_steps);
+    for (const auto* counts : {&by_source.theta_explored, &by_source.skill_explored})
+      for (std::uint64_t c : *counts) src += ',' + std::to_string(c);
+    sources.write(src + '\n');
 
     ++batch_episodes;
     batch_steps += static_cast<std::uint64_t>(steps);
@@ -305,6 +320,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     if (at_end && !(s.has_eval && s.last_eval_steps == s.env_steps)) run_eval();
     s.episodes_bytes = episodes.size();
     s.eval_bytes = evals.size();
+    s.sources_bytes = sources.size();
     if (at_end || s.episode % static_cast<std::uint64_t>(config.checkpoint_every) == 0)
       writeCheckpoint(o.out_dir, config, o, s, *agent);
     if (at_end || s.episode % static_cast<std::uint64_t>(config.progress_every) == 0) progress_line(at_end);
@@ -349,7 +365,8 @@ LoadedRun loadRun(const std::string& dir, const EnvSpec& spec, const AgentRegist
   r.u64("budget");
   run.episodes = r.u64("episode");
   run.steps = r.u64("env_steps");
-  for (const char* key : {"next_eval", "has_eval", "last_eval_steps", "episodes_csv_bytes", "eval_csv_bytes"})
+  for (const char* key :
+       {"next_eval", "has_eval", "last_eval_steps", "episodes_csv_bytes", "eval_csv_bytes", "sources_csv_bytes"})
     r.u64(key);
   run.agent = agents.make(run.info.config, spec, agentStream(seed));
   run.agent->load(r);

@@ -47,7 +47,8 @@ Rng agentStream(std::uint64_t run_seed);
 std::unique_ptr<Environment> makeEnvironment(const LearnerConfig& config);
 
 /// Runs or resumes a training run. Writes, line by line and flushed:
-/// out_dir/config.yaml, episodes.csv, eval.csv, and checkpoint.txt every
+/// out_dir/config.yaml, episodes.csv, eval.csv, sources.csv (positive samples by
+/// the source of their theta and skill), and checkpoint.txt every
 /// config.checkpoint_every episodes and at the end. A resumed run truncates the
 /// CSVs to the checkpoint's sizes and continues: its files equal an
 /// uninterrupted run's byte for byte.

@@ -35,6 +35,12 @@ TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
   c.bounds[static_cast<std::size_t>(SkillId::kGrasp)] = {{0.44, 0.68}, {-0.26, 0.02}};
   c.bounds[static_cast<std::size_t>(SkillId::kPush)] = {{0.40, 0.62}, {-0.64, -0.40}};
   c.bounds[static_cast<std::size_t>(SkillId::kPut)] = {{0.56, 0.76}, {-0.64, -0.40}};
+  // Relative regions (object frame): centred where the oracle aims (Push 2.1 cm
+  // in front of the bar), a few times each skill's measured tolerance wide.
+  c.relative_bounds[static_cast<std::size_t>(SkillId::kPull)] = {{-0.05, 0.05}, {-0.06, 0.06}};
+  c.relative_bounds[static_cast<std::size_t>(SkillId::kGrasp)] = {{-0.05, 0.05}, {-0.05, 0.05}};
+  c.relative_bounds[static_cast<std::size_t>(SkillId::kPush)] = {{-0.08, 0.04}, {-0.06, 0.06}};
+  c.relative_bounds[static_cast<std::size_t>(SkillId::kPut)] = {{-0.07, 0.07}, {-0.07, 0.07}};
 
   std::string scene = "scenes/drawer.yaml";
   top.read("scene", scene);
@@ -96,6 +102,11 @@ TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
   for (SkillId s : kAllSkills) {
     ConfigMap b = bounds.section(toString(s));
     readBounds(b, c.bounds[static_cast<std::size_t>(s)]);
+  }
+  ConfigMap relative = top.section("relative_bounds");
+  for (SkillId s : kAllSkills) {
+    ConfigMap b = relative.section(toString(s));
+    readBounds(b, c.relative_bounds[static_cast<std::size_t>(s)]);
   }
 
   ConfigMap env = top.section("env");

@@ -91,6 +91,11 @@ struct TaskConfig {
   PushConfig push;
   PutConfig put;
   std::array<ParamBounds, kNumSkills> bounds;  ///< Indexed by SkillId.
+  /// Each skill's (x, y) region relative to its reference point (the learner's
+  /// low_level.parameter_frame: object; unused in the world frame). Reference
+  /// points: Grasp the block centre, Pull and Push the handle bar centre, Put
+  /// the drawer box centre (the handle + handle.offset + drawer.depth / 2 along x).
+  std::array<ParamBounds, kNumSkills> relative_bounds;
   EnvConfig env;
 
   const ParamBounds& boundsOf(SkillId skill) const { return bounds[static_cast<std::size_t>(skill)]; }

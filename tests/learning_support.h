@@ -16,9 +16,9 @@ inline learning::AgentRegistry defaultRegistry() {
   return r;
 }
 
-/// A run directory's four output files are byte-identical in `a` and `b`.
+/// A run directory's five output files are byte-identical in `a` and `b`.
 inline void expectSameRunFiles(const std::filesystem::path& a, const std::filesystem::path& b) {
-  for (const char* f : {"config.yaml", "episodes.csv", "eval.csv", "checkpoint.txt"}) {
+  for (const char* f : {"config.yaml", "episodes.csv", "eval.csv", "sources.csv", "checkpoint.txt"}) {
     BOOST_TEST_INFO("file " << f);
     BOOST_TEST(std::filesystem::exists(a / f));
     BOOST_TEST((slurp(a / f) == slurp(b / f)));

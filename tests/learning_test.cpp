@@ -28,8 +28,10 @@
 #include "learning/skill_seq_agent.h"
 #include "learning/toy_env.h"
 #include "learning/trainer.h"
+#include "skills/task_config.h"
 #include "world/config_reader.h"
 #include "world/error.h"
+#include "world/scene_config.h"
 
 namespace sl = skillseq::learning;
 namespace fs = std::filesystem;
@@ -769,3 +771,471 @@ BOOST_AUTO_TEST_CASE(cli_train_resume_eval_and_inspect_on_the_toy_env) {
   BOOST_TEST(sh(cli + " train -q --method nonsense --out " + freshDir("cli_bad").string()) == 2);
 }
 #endif
+
+// ---------------------------------------------------------------- issue 12's axes
+
+namespace {
+
+/// A fixed toy observation: block (0.3, 0.7) on the table, handle (0.7, 0.3).
+const sl::Observation kToyObs{0.3, 0.7, 0.0, 0.7, 0.3, 0.5};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(rng_normal_has_unit_moments) {
+  Rng rng(11);
+  constexpr int n = 200000;
+  double sum = 0.0, sq = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double z = rng.normal();
+    sum += z;
+    sq += z * z;
+  }
+  const double mean = sum / n, var = sq / n - mean * mean;
+  BOOST_TEST(std::abs(mean) < 0.01);  // sd of the mean 0.0022
+  BOOST_TEST(std::abs(var - 1.0) < 0.015);  // sd of the variance ~0.0032
+  Rng a(3), b(3);
+  BOOST_TEST(a.normal() == b.normal());
+}
+
+BOOST_AUTO_TEST_CASE(gaussian_exploration_is_centred_on_the_network_and_clipped) {
+  sl::ToyEnv env;
+  sl::LowLevelConfig lc;
+  lc.exploration = "gaussian";
+  lc.noise = 0.1;
+  Rng init(1);
+  sl::ParameterPolicy low(lc, env.spec(), init);
+  const SkillId skill = SkillId::kGrasp;
+  const Eigen::VectorXd out = low.network(0).forward(low.input(kToyObs, skill));
+  // The draws below need the mean 4 std inside the box to be unclipped.
+  BOOST_REQUIRE(std::abs(out[0]) < 0.6);
+  BOOST_REQUIRE(std::abs(out[1]) < 0.6);
+  Rng rng(5);
+  constexpr int n = 20000;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero(), sq = Eigen::Vector2d::Zero();
+  for (int i = 0; i < n; ++i) {
+    bool explored = false;
+    const auto p = low.sample(kToyObs, skill, 1.0, rng, &explored);
+    BOOST_REQUIRE(explored);
+    const Eigen::Vector2d u = low.normalizeTheta(skill, p[0], p[1]);
+    sum += u;
+    sq += u.cwiseProduct(u);
+  }
+  const Eigen::Vector2d mean = sum / n;
+  for (int k = 0; k < 2; ++k) {
+    const double sd = std::sqrt(sq[k] / n - mean[k] * mean[k]);
+    BOOST_TEST(std::abs(mean[k] - out[k]) < 0.004, "mean " << mean[k] << " vs net " << out[k]);  // 5 sd of the mean
+    BOOST_TEST(std::abs(sd - 0.1) < 0.004, "std " << sd);
+  }
+  // epsilon 0: the network's own output, no exploration.
+  bool explored = true;
+  const auto greedy = low.sample(kToyObs, skill, 0.0, rng, &explored);
+  BOOST_TEST(!explored);
+  BOOST_TEST((greedy == low.predict(kToyObs, skill)));
+  // Wide noise: every draw is clipped into the box, about a third onto each edge.
+  lc.noise = 5.0;
+  Rng init2(1);
+  sl::ParameterPolicy wide(lc, env.spec(), init2);
+  const auto& b = env.spec().boundsOf(skill);
+  int on_edge = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const auto p = wide.sample(kToyObs, skill, 1.0, rng);
+    BOOST_TEST((p[0] >= b.x[0] && p[0] <= b.x[1] && p[1] >= b.y[0] && p[1] <= b.y[1]));
+    on_edge += (p[0] == b.x[0] || p[0] == b.x[1]) ? 1 : 0;
+  }
+  BOOST_TEST(on_edge > 1500);  // P(|out + 5 z| > 1) ~ 0.84
+  BOOST_TEST(on_edge < 1900);
+}
+
+BOOST_AUTO_TEST_CASE(object_frame_round_trips_to_world_and_explores_in_the_relative_box) {
+  sl::ToyEnv env;
+  const sl::EnvSpec& spec = env.spec();
+  sl::LowLevelConfig lc;
+  lc.parameter_frame = "object";
+  Rng init(1);
+  sl::ParameterPolicy low(lc, spec, init);
+  // Reference points of the toy: handle for pull and push, block for grasp, 0.1 behind the handle for put.
+  BOOST_TEST((low.origin(kToyObs, SkillId::kPull) == std::array<double, 2>{0.7, 0.3}));
+  BOOST_TEST((low.origin(kToyObs, SkillId::kGrasp) == std::array<double, 2>{0.3, 0.7}));
+  BOOST_TEST((low.origin(kToyObs, SkillId::kPut) == std::array<double, 2>{0.7 + 0.1, 0.3}));
+  for (SkillId s : skillseq::skills::kAllSkills) {
+    BOOST_TEST_CONTEXT("skill " << skillseq::skills::toString(s)) {
+      const auto rel = low.toFrame(kToyObs, s, 0.61, 0.42);
+      const auto back = low.toWorld(kToyObs, s, rel[0], rel[1]);
+      BOOST_TEST(std::abs(back[0] - 0.61) < 1e-15);
+      BOOST_TEST(std::abs(back[1] - 0.42) < 1e-15);
+      // The network's box is the relative one; its corners normalise to -1 and 1.
+      const auto& rb = spec.relativeBoundsOf(s);
+      BOOST_TEST((low.box(s).x == rb.x && low.box(s).y == rb.y));
+      const Eigen::Vector2d lo = low.normalizeTheta(s, rb.x[0], rb.y[0]), hi = low.normalizeTheta(s, rb.x[1], rb.y[1]);
+      BOOST_TEST((lo == Eigen::Vector2d(-1, -1)));
+      BOOST_TEST((hi == Eigen::Vector2d(1, 1)));
+      // Predictions and uniform draws land in reference + relative box, which
+      // moves with the object.
+      const auto o = low.origin(kToyObs, s);
+      const auto in_box = [&](const std::array<double, 2>& p) {
+        return p[0] >= o[0] + rb.x[0] - 1e-12 && p[0] <= o[0] + rb.x[1] + 1e-12 && p[1] >= o[1] + rb.y[0] - 1e-12 &&
+               p[1] <= o[1] + rb.y[1] + 1e-12;
+      };
+      BOOST_TEST(in_box(low.predict(kToyObs, s)));
+      Rng rng(7);
+      double xmin = 1e9, xmax = -1e9;
+      for (int i = 0; i < 500; ++i) {
+        const auto p = low.sample(kToyObs, s, 1.0, rng);
+        BOOST_TEST(in_box(p));
+        xmin = std::min(xmin, p[0] - o[0]);
+        xmax = std::max(xmax, p[0] - o[0]);
+      }
+      BOOST_TEST(xmin < rb.x[0] + 0.05 * (rb.x[1] - rb.x[0]));  // draws cover the relative box
+      BOOST_TEST(xmax > rb.x[1] - 0.05 * (rb.x[1] - rb.x[0]));
+    }
+  }
+  // The world frame keeps the world box and the identity.
+  sl::LowLevelConfig world;
+  Rng init2(1);
+  sl::ParameterPolicy w(world, spec, init2);
+  BOOST_TEST((w.box(SkillId::kPut).x == spec.boundsOf(SkillId::kPut).x));
+  BOOST_TEST((w.box(SkillId::kPut).y == spec.boundsOf(SkillId::kPut).y));
+  BOOST_TEST((w.toFrame(kToyObs, SkillId::kPut, 0.61, 0.42) == std::array<double, 2>{0.61, 0.42}));
+}
+
+BOOST_AUTO_TEST_CASE(object_frame_learns_a_constant_offset_from_the_object) {
+  // Samples whose theta is always the block + (0.03, -0.02): in the object frame
+  // the target is one constant, learned to well inside the toy's tolerance, and
+  // the prediction follows the block to scenes it has not seen.
+  sl::ToyEnv env;
+  sl::LowLevelConfig lc;
+  lc.parameter_frame = "object";
+  lc.adam.learning_rate = 3e-3;
+  lc.epochs = 100;
+  Rng init(2), train(3);
+  sl::ParameterPolicy low(lc, env.spec(), init);
+  sl::Dataset data;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const sl::Observation o = env.reset(seed);
+    data.add({2, SkillId::kGrasp, o, o[0] + 0.03, o[1] - 0.02, seed});
+  }
+  low.train(data, sl::allIndices(data), train);
+  for (std::uint64_t seed = 500; seed < 510; ++seed) {
+    const sl::Observation o = env.reset(seed);
+    const auto p = low.predict(o, SkillId::kGrasp);
+    BOOST_TEST(std::abs(p[0] - (o[0] + 0.03)) < 0.01);
+    BOOST_TEST(std::abs(p[1] - (o[1] - 0.02)) < 0.01);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(randomization_input_bounds_map_the_sampled_ranges_to_unit_box) {
+  sl::ToyEnv env;
+  const sl::EnvSpec& spec = env.spec();
+  sl::LowLevelConfig lc;
+  lc.input_bounds = "randomization";
+  Rng init(1);
+  sl::ParameterPolicy low(lc, spec, init);
+  const Eigen::VectorXd lo = low.input(spec.sampled_low, SkillId::kPull);
+  const Eigen::VectorXd hi = low.input(spec.sampled_high, SkillId::kPull);
+  for (int i = 0; i < spec.observation_size; ++i) {
+    BOOST_TEST(lo[i] == -1.0);
+    BOOST_TEST(hi[i] == 1.0);
+  }
+  // Every toy reset lies inside the sampled ranges.
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    const Eigen::VectorXd in = low.input(env.reset(seed), SkillId::kPull);
+    BOOST_TEST(in.head(spec.observation_size).cwiseAbs().maxCoeff() <= 1.0);
+  }
+  // The workspace default is unchanged: the toy's [0, 1] box.
+  sl::LowLevelConfig ws;
+  Rng init2(1);
+  sl::ParameterPolicy w(ws, spec, init2);
+  BOOST_TEST(w.input(kToyObs, SkillId::kPull)[0] == 2.0 * 0.3 - 1.0);
+  // An environment without sampled ranges cannot use them.
+  sl::EnvSpec bare = spec;
+  bare.sampled_low.clear();
+  Rng init3(1);
+  BOOST_CHECK_THROW(sl::ParameterPolicy(lc, bare, init3), skillseq::ConfigError);
+}
+
+BOOST_AUTO_TEST_CASE(steps_per_update_takes_exactly_k_adam_steps) {
+  sl::ToyEnv env;
+  sl::Dataset data;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const sl::Observation o = env.reset(seed);
+    data.add({1, SkillId::kPull, o, o[3], o[4], seed});
+    if (seed <= 3) data.add({2, SkillId::kGrasp, o, o[0], o[1], seed});
+  }
+  sl::LowLevelConfig lc;
+  lc.batch_size = 4;
+  lc.epochs = 3;
+  {
+    // Today's rule: epochs x ceil(13 / 4) steps.
+    Rng init(1), rng(2);
+    sl::ParameterPolicy low(lc, env.spec(), init);
+    low.train(data, sl::allIndices(data), rng);
+    BOOST_TEST(low.optimizer(0).steps() == 3u * 4u);
+  }
+  lc.steps_per_update = 7;
+  {
+    Rng init(1), rng(2);
+    sl::ParameterPolicy low(lc, env.spec(), init);
+    low.train(data, sl::allIndices(data), rng);
+    BOOST_TEST(low.optimizer(0).steps() == 7u);
+    low.train(data, sl::undersample(data, rng), rng);
+    BOOST_TEST(low.optimizer(0).steps() == 14u);
+  }
+  {
+    // One network per skill: K steps each, whatever its share of the data.
+    lc.shared = false;
+    Rng init(1), rng(2);
+    sl::ParameterPolicy low(lc, env.spec(), init);
+    low.train(data, sl::allIndices(data), rng);
+    BOOST_TEST(low.optimizer(sl::skillIndex(SkillId::kPull)).steps() == 7u);
+    BOOST_TEST(low.optimizer(sl::skillIndex(SkillId::kGrasp)).steps() == 7u);
+    BOOST_TEST(low.optimizer(sl::skillIndex(SkillId::kPut)).steps() == 0u);
+    lc.shared = true;
+  }
+  {
+    // A batch as large as the set: each of the K steps is the full-batch Adam
+    // step, which a hand-driven Mlp and Adam reproduce.
+    lc.steps_per_update = 3;
+    lc.batch_size = 64;
+    Rng init(1), rng(2), init_copy(1);
+    sl::ParameterPolicy low(lc, env.spec(), init);
+    sl::ParameterPolicy ref(lc, env.spec(), init_copy);
+    Eigen::MatrixXd x(ref.network(0).inputs(), static_cast<Eigen::Index>(data.size()));
+    Eigen::MatrixXd y(2, static_cast<Eigen::Index>(data.size()));
+    for (std::size_t j = 0; j < data.size(); ++j) {
+      const sl::Sample& s = data.samples()[j];
+      x.col(static_cast<Eigen::Index>(j)) = ref.input(s.observation, s.skill);
+      y.col(static_cast<Eigen::Index>(j)) = ref.normalizeTheta(s.skill, s.x, s.y);
+    }
+    sl::Adam adam(lc.adam, ref.network(0).numParameters());
+    Eigen::VectorXd params = ref.network(0).parameters(), grad;
+    for (int k = 0; k < 3; ++k) {
+      ref.network(0).parameters() = params;
+      ref.network(0).lossAndGradient(x, y, grad);
+      adam.step(params, grad);
+    }
+    low.train(data, sl::allIndices(data), rng);
+    BOOST_TEST(low.optimizer(0).steps() == 3u);
+    BOOST_TEST((low.network(0).parameters() - params).cwiseAbs().maxCoeff() < 1e-12);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_coin_sets_the_low_exploring_rate_and_high_updates_always_updates_q) {
+  for (const double coin : {0.2, 0.8}) {
+    BOOST_TEST_CONTEXT("coin " << coin) {
+      sl::LearnerConfig c = toyConfig("improved");
+      c.exploration.coin = coin;
+      c.low_level.epochs = 0;  // no training: only the labels matter here
+      sl::ToyEnv env(c.environment.toy);
+      sl::SkillSeqAgent agent(c, env.spec(), sl::ExplorationScheme::kImproved, Rng(21));
+      Rng coin_stream = Rng(21).fork("coin");
+      constexpr int n = 2000;
+      int low = 0;
+      for (int e = 0; e < n; ++e) {
+        const std::string label = agent.beginEpisode();
+        BOOST_TEST(label == (coin_stream.uniform01() < coin ? "low" : "high"));
+        low += label == "low";
+        BOOST_TEST(agent.mode().update_high == (label == "high"));  // high_updates: paper
+      }
+      BOOST_TEST(std::abs(static_cast<double>(low) / n - coin) < 0.03);  // 3.3 sd at coin 0.2
+    }
+  }
+  // high_updates: always: low-exploring episodes update Q too, for both improved variants.
+  for (const auto scheme : {sl::ExplorationScheme::kImproved, sl::ExplorationScheme::kImprovedLiteral}) {
+    sl::LearnerConfig c = toyConfig(std::string(sl::toString(scheme)));
+    c.exploration.high_updates = "always";
+    sl::ToyEnv env;
+    sl::SkillSeqAgent agent(c, env.spec(), scheme, Rng(4));
+    int low = 0;
+    for (int e = 0; e < 50; ++e) {
+      const std::string label = agent.beginEpisode();
+      low += label != "high";
+      BOOST_TEST(agent.mode().update_high);
+      BOOST_TEST(agent.mode().update_low);
+      BOOST_TEST(agent.mode().low_explores == (label != "high"));
+    }
+    BOOST_TEST(low > 10);
+  }
+  // The literal variant keeps its high level exploring in the low branch, as before.
+  sl::LearnerConfig c = toyConfig("improved-literal");
+  sl::ToyEnv env;
+  sl::SkillSeqAgent lit(c, env.spec(), sl::ExplorationScheme::kImprovedLiteral, Rng(4));
+  for (int e = 0; e < 20; ++e) {
+    lit.beginEpisode();
+    BOOST_TEST(lit.mode().high_explores);
+    BOOST_TEST(lit.mode().update_high == !lit.mode().low_explores);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(positive_samples_record_where_their_theta_and_skill_came_from) {
+  sl::LearnerConfig c = toyConfig("traditional");
+  sl::ToyEnv env;
+  sl::SkillSeqAgent agent(c, env.spec(), sl::ExplorationScheme::kTraditional, Rng(1));
+  agent.beginEpisode();
+  const sl::Observation o{1, 2, 3, 4, 5, 6};
+  const auto step = [](int stage, double reward) {
+    sl::EnvStep s;
+    s.reward = reward;
+    s.new_stage = stage;
+    s.stage = stage;
+    s.invalid = stage == 0;
+    s.observation = {0, 0, 0, 0, 0, 0};
+    return s;
+  };
+  // (skill explored, theta explored) = (no, yes), (yes, no), (yes, yes), then a
+  // failed exploratory step (saves nothing) and a success from the greedy policy.
+  agent.observe(o, {{SkillId::kPull, 0.7, 0.3}, false, true}, step(1, 60));
+  agent.observe(o, {{SkillId::kGrasp, 0.3, 0.7}, true, false}, step(2, 70));
+  agent.observe(o, {{SkillId::kPut, 0.8, 0.3}, true, true}, step(3, 80));
+  agent.observe(o, {{SkillId::kPut, 0.8, 0.3}, true, true}, step(0, -2));
+  agent.observe(o, {{SkillId::kPush, 0.6, 0.3}, false, false}, step(4, 100));
+  BOOST_REQUIRE(agent.dataset().size() == 4u);
+  const auto& s = agent.dataset().samples();
+  BOOST_TEST((s[0].theta_explored && !s[0].skill_explored));
+  BOOST_TEST((!s[1].theta_explored && s[1].skill_explored));
+  BOOST_TEST((s[2].theta_explored && s[2].skill_explored));
+  BOOST_TEST((!s[3].theta_explored && !s[3].skill_explored));
+  const sl::SampleCounts counts = agent.positiveSampleSources();
+  BOOST_TEST((counts.total == std::array<std::uint64_t, 4>{1, 1, 1, 1}));
+  BOOST_TEST((counts.theta_explored == std::array<std::uint64_t, 4>{1, 0, 1, 0}));
+  BOOST_TEST((counts.skill_explored == std::array<std::uint64_t, 4>{0, 1, 1, 0}));
+  // The flags survive a checkpoint.
+  std::stringstream ck;
+  sl::CheckpointWriter w(ck);
+  agent.save(w);
+  sl::SkillSeqAgent back(c, env.spec(), sl::ExplorationScheme::kTraditional, Rng(1));
+  sl::CheckpointReader r(ck, "test");
+  back.load(r);
+  const sl::SampleCounts again = back.positiveSampleSources();
+  BOOST_TEST((again.theta_explored == counts.theta_explored));
+  BOOST_TEST((again.skill_explored == counts.skill_explored));
+}
+
+BOOST_AUTO_TEST_CASE(training_writes_sources_csv_beside_episodes_csv) {
+  const fs::path d = freshDir("sources");
+  sl::ToyEnv env;
+  sl::TrainOptions o;
+  o.out_dir = d.string();
+  o.steps = 2000;
+  sl::LearnerConfig c = toyConfig("traditional");
+  c.low_level.epsilon = 0.5;  // many exploratory draws, so some of them succeed
+  c.high_level.epsilon = 0.5;
+  sl::train(c, o, env, registry());
+  const auto rows = [](const std::string& text) {
+    std::vector<std::vector<std::string>> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+      out.push_back(f);
+    }
+    return out;
+  };
+  const auto src = rows(slurp(d / "sources.csv")), eps = rows(slurp(d / "episodes.csv"));
+  BOOST_REQUIRE(src.size() == eps.size());
+  BOOST_REQUIRE(src.size() > 2u);
+  BOOST_TEST(src[0][2] == "theta_explored_1");
+  BOOST_TEST(src[0][9] == "skill_explored_4");
+  std::uint64_t explored = 0;
+  for (std::size_t i = 1; i < src.size(); ++i) {
+    BOOST_REQUIRE(src[i].size() == 10u);
+    BOOST_TEST(src[i][0] == eps[i][0]);  // episode
+    BOOST_TEST(src[i][1] == eps[i][1]);  // env_steps
+    for (int k = 0; k < 4; ++k) {
+      const auto total = std::stoull(eps[i][9 + static_cast<std::size_t>(k)]);
+      BOOST_TEST(std::stoull(src[i][2 + static_cast<std::size_t>(k)]) <= total);
+      BOOST_TEST(std::stoull(src[i][6 + static_cast<std::size_t>(k)]) <= total);
+    }
+  }
+  std::uint64_t total = 0;
+  for (int k = 0; k < 4; ++k) {
+    explored += std::stoull(src.back()[2 + static_cast<std::size_t>(k)]);
+    total += std::stoull(eps.back()[9 + static_cast<std::size_t>(k)]);
+  }
+  BOOST_TEST_MESSAGE("sources.csv: " << explored << " of " << total << " positives had an explored theta");
+  BOOST_TEST(explored > 0u);
+  BOOST_TEST(explored < total);  // the network's own outputs succeed too
+}
+
+BOOST_AUTO_TEST_CASE(new_axes_keys_round_trip_and_reject_bad_values_with_file_line) {
+  // Every new key, set to a non-default value, survives toYaml() -> read().
+  const fs::path d = freshDir("axes");
+  fs::create_directories(d);
+  const std::string good = (d / "good.yaml").string();
+  std::ofstream(good) << "low_level:\n  exploration: gaussian\n  noise: 0.35\n  parameter_frame: object\n"
+                         "  input_bounds: randomization\n  steps_per_update: 12\n"
+                         "exploration:\n  coin: 0.3\n  high_updates: always\n";
+  const sl::LearnerConfig c = sl::LearnerConfig::load(good, registry().names());
+  BOOST_TEST(c.low_level.exploration == "gaussian");
+  BOOST_TEST(c.low_level.noise == 0.35);
+  BOOST_TEST(c.low_level.parameter_frame == "object");
+  BOOST_TEST(c.low_level.input_bounds == "randomization");
+  BOOST_TEST(c.low_level.steps_per_update == 12);
+  BOOST_TEST(c.exploration.coin == 0.3);
+  BOOST_TEST(c.exploration.high_updates == "always");
+  skillseq::ConfigMap map = skillseq::ConfigMap::fromString(c.toYaml(), "roundtrip");
+  const sl::LearnerConfig back = sl::LearnerConfig::read(map, "/");
+  map.finish();
+  BOOST_TEST(back.toYaml() == c.toYaml());
+  BOOST_TEST(c.toYaml().find("  steps_per_update: 12\n") != std::string::npos);
+  BOOST_TEST(c.toYaml().find("exploration:\n  coin: 0.3\n  high_updates: always\n") != std::string::npos);
+  // The defaults are today's behaviour.
+  const sl::LearnerConfig def;
+  BOOST_TEST(def.low_level.exploration == "uniform");
+  BOOST_TEST(def.low_level.parameter_frame == "world");
+  BOOST_TEST(def.low_level.input_bounds == "workspace");
+  BOOST_TEST(def.low_level.steps_per_update == 0);
+  BOOST_TEST(def.exploration.coin == 0.5);
+  BOOST_TEST(def.exploration.high_updates == "paper");
+
+  const auto expect = [&](const std::string& text, const std::vector<std::string>& parts) {
+    const std::string path = (d / "bad.yaml").string();
+    std::ofstream(path) << text;
+    try {
+      sl::LearnerConfig::load(path, registry().names());
+      BOOST_ERROR("no error for: " << text);
+    } catch (const skillseq::ConfigError& e) {
+      const std::string what = e.what();
+      for (const auto& p : parts) BOOST_TEST(what.find(p) != std::string::npos, "'" << what << "' lacks '" << p << "'");
+    }
+  };
+  expect("low_level:\n  exploration: normal\n", {"bad.yaml:2:", "low_level.exploration", "gaussian"});
+  expect("low_level:\n  noise: 0\n", {"bad.yaml:2:", "low_level.noise"});
+  expect("low_level:\n  noise: -0.1\n", {"bad.yaml:2:", "low_level.noise"});
+  expect("low_level:\n  noise: 11\n", {"bad.yaml:2:", "low_level.noise"});
+  expect("low_level:\n  parameter_frame: robot\n", {"bad.yaml:2:", "low_level.parameter_frame", "object"});
+  expect("low_level:\n  input_bounds: table\n", {"bad.yaml:2:", "low_level.input_bounds", "randomization"});
+  expect("low_level:\n  steps_per_update: -1\n", {"bad.yaml:2:", "low_level.steps_per_update"});
+  expect("low_level:\n  steps_per_update: 2.5\n", {"bad.yaml:2:", "low_level.steps_per_update"});
+  expect("exploration:\n  coin: 1.5\n", {"bad.yaml:2:", "exploration.coin"});
+  expect("exploration:\n  coin: yes\n", {"bad.yaml:2:", "exploration.coin"});
+  expect("exploration:\n  high_updates: never\n", {"bad.yaml:2:", "exploration.high_updates", "always"});
+  expect("exploration:\n  coins: 0.5\n", {"bad.yaml:2:", "exploration.coins", "unknown"});
+  // validate() catches what code (not a file) sets.
+  sl::LearnerConfig v;
+  v.low_level.exploration = "normal";
+  BOOST_CHECK_THROW(v.validate(), skillseq::ConfigError);
+  v = {};
+  v.exploration.coin = -0.1;
+  BOOST_CHECK_THROW(v.validate(), skillseq::ConfigError);
+
+  // task.yaml's relative_bounds: read per skill, checked like bounds.
+  const std::string task = (d / "task.yaml").string();
+  std::ofstream(task) << "scene: " << skillseq::world::defaultScenePath()
+                      << "\nrelative_bounds:\n  put: {x: [-0.02, 0.03], y: [-0.01, 0.01]}\n";
+  const skillseq::skills::TaskConfig t = skillseq::skills::TaskConfig::load(task);
+  BOOST_TEST((t.relative_bounds[static_cast<std::size_t>(SkillId::kPut)].x == std::array<double, 2>{-0.02, 0.03}));
+  BOOST_TEST((t.relative_bounds[static_cast<std::size_t>(SkillId::kGrasp)].x == std::array<double, 2>{-0.05, 0.05}));
+  std::ofstream(task) << "scene: " << skillseq::world::defaultScenePath()
+                      << "\nrelative_bounds:\n  put: {x: [0.03, -0.02]}\n";
+  try {
+    skillseq::skills::TaskConfig::load(task);
+    BOOST_ERROR("no error for a reversed relative box");
+  } catch (const skillseq::ConfigError& e) {
+    const std::string what = e.what();
+    BOOST_TEST(what.find("task.yaml:3:") != std::string::npos, what);
+    BOOST_TEST(what.find("relative_bounds.put.x") != std::string::npos, what);
+  }
+  std::ofstream(task) << "scene: " << skillseq::world::defaultScenePath() << "\nrelative_bounds:\n  pul: {x: [0, 1]}\n";
+  BOOST_CHECK_THROW(skillseq::skills::TaskConfig::load(task), skillseq::ConfigError);
+}

@@ -1,7 +1,9 @@
 // The only source of randomness in skillseq.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <string_view>
 
 namespace skillseq {
@@ -28,6 +30,12 @@ class Rng {
     return static_cast<std::uint64_t>((static_cast<unsigned __int128>(nextU64()) * n) >> 64);
   }
   bool bernoulli(double p) { return uniform01() < p; }
+  /// Standard normal N(0, 1) from two uniform01() draws (Box-Muller, cosine branch).
+  double normal() {
+    const double u1 = 1.0 - uniform01();  // (0, 1]: log(u1) is finite
+    const double u2 = uniform01();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  }
 
   std::uint64_t state() const { return state_; }          ///< For checkpoints.
   void setState(std::uint64_t state) { state_ = state; }  ///< Restores a checkpoint.

@@ -32,6 +32,22 @@ low_level:                  # the parameter MLP, eq. (2)
   epochs: 20                # passes over the (under-sampled) data after each episode
   undersample: true         # random under-sampling, §III-D (false: the ablation)
   undersample_floor: 0      # classes are cut to max(smallest class, this); 0 = the paper's rule
+  steps_per_update: 0       # Adam steps per update: 0 = `epochs` passes (compute grows with the data);
+                            #   K = exactly K steps on batch_size samples drawn from the training set
+                            #   (equal compute with and without under-sampling)
+  exploration: uniform      # the draw taken with probability epsilon: uniform in the skill's box, or
+                            #   gaussian: clip(net(o) + N(0, noise^2)) to the box
+  noise: 0.2                # gaussian std in the box mapped to [-1, 1] (1 = half the box width)
+  parameter_frame: world    # world: theta in the world frame; object: the network outputs (and learns)
+                            #   theta relative to the skill's reference point in the observation, in
+                            #   the relative box of task.yaml's relative_bounds (the skill gets world x, y)
+  input_bounds: workspace   # network input normalisation: workspace (the table's extents) or
+                            #   randomization (the ranges the scene samples: block x/y, handle x/y
+                            #   from cabinet x/y and the drawer opening)
+
+exploration:                # Algorithm 2 (improved, improved-literal)
+  coin: 0.5                 # P(an episode takes the low-exploring branch)
+  high_updates: paper       # paper: no Q update after a low-exploring episode; always: Q every episode
 
 eval:
   every: 500                # env steps between greedy evaluations (0: only at the end)
