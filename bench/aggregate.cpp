@@ -186,7 +186,7 @@ RunData readRun(const std::string& dir) {
   } catch (const YAML::Exception& e) {
     throw Error(cfg + ": " + e.what());
   }
-  const std::string eval_path = dir + "/eval.csv", ep_path = dir + "/episodes.csv";
+  const std::string eval_path = dir + "/eval.csv", ep_path = dir + "/episodes.csv", src_path = dir + "/sources.csv";
   if (fs::exists(eval_path))
     for (const auto& f : readCsv(eval_path)) {
       if (f.size() < 8) throw Error(eval_path + ": short row");
@@ -202,9 +202,20 @@ RunData readRun(const std::string& dir) {
       RunData::Episode e{};
       e.env_steps = static_cast<std::uint64_t>(toD(f[1], ep_path));
       e.ret = toD(f[2], ep_path);
+      e.stage = static_cast<int>(toD(f[3], ep_path));
       for (int k = 0; k < 4; ++k) e.samples[static_cast<std::size_t>(k)] = toD(f[9 + k], ep_path);
+      e.theta_explored.fill(kNaN);
       r.episodes.push_back(e);
     }
+  // sources.csv (runs since it exists): one row per episode, in the same order.
+  if (fs::exists(src_path)) {
+    const auto rows = readCsv(src_path);
+    if (rows.size() != r.episodes.size()) throw Error(src_path + ": row count differs from episodes.csv");
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i].size() < 10) throw Error(src_path + ": short row");
+      for (int k = 0; k < 4; ++k) r.episodes[i].theta_explored[static_cast<std::size_t>(k)] = toD(rows[i][2 + k], src_path);
+    }
+  }
   r.finished = !r.evals.empty() && r.evals.back().env_steps >= r.steps;
   return r;
 }
@@ -228,18 +239,25 @@ std::vector<double> evalCurve(const RunData& run, const std::vector<std::uint64_
   return out;
 }
 
-std::vector<double> samplesCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int stage) {
+namespace {
+
+/// The value of the last episode ended at or before each x (`initial` before the first; NaN past the budget).
+template <typename Value>
+std::vector<double> heldCurve(const RunData& run, const std::vector<std::uint64_t>& grid, double initial,
+                              Value value) {
   std::vector<double> out(grid.size(), 0.0);
   std::size_t i = 0;
-  double held = 0.0;
+  double held = initial;
   for (std::size_t g = 0; g < grid.size(); ++g) {
-    while (i < run.episodes.size() && run.episodes[i].env_steps <= grid[g]) held = run.episodes[i++].samples[static_cast<std::size_t>(stage)];
+    while (i < run.episodes.size() && run.episodes[i].env_steps <= grid[g]) held = value(run.episodes[i++]);
     out[g] = grid[g] > run.steps ? kNaN : held;
   }
   return out;
 }
 
-std::vector<double> returnCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int window) {
+/// Mean of value(episode) over the last `window` episodes ended at or before each x.
+template <typename Value>
+std::vector<double> windowCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int window, Value value) {
   std::vector<double> out(grid.size(), kNaN);
   std::size_t i = 0;  // episodes [0, i) ended at or before grid[g]
   for (std::size_t g = 0; g < grid.size(); ++g) {
@@ -247,10 +265,35 @@ std::vector<double> returnCurve(const RunData& run, const std::vector<std::uint6
     if (i == 0 || grid[g] > run.steps) continue;
     const std::size_t from = i > static_cast<std::size_t>(window) ? i - static_cast<std::size_t>(window) : 0;
     double sum = 0.0;
-    for (std::size_t j = from; j < i; ++j) sum += run.episodes[j].ret;
+    for (std::size_t j = from; j < i; ++j) sum += value(run.episodes[j]);
     out[g] = sum / static_cast<double>(i - from);
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<double> samplesCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int stage) {
+  const auto k = static_cast<std::size_t>(stage);
+  return heldCurve(run, grid, 0.0, [k](const RunData::Episode& e) { return e.samples[k]; });
+}
+
+std::vector<double> sourceCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int stage,
+                                bool from_network) {
+  const auto k = static_cast<std::size_t>(stage);
+  const double initial = !run.episodes.empty() && std::isnan(run.episodes.front().theta_explored[k]) ? kNaN : 0.0;
+  return heldCurve(run, grid, initial, [k, from_network](const RunData::Episode& e) {
+    return from_network ? e.samples[k] - e.theta_explored[k] : e.theta_explored[k];
+  });
+}
+
+std::vector<double> returnCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int window) {
+  return windowCurve(run, grid, window, [](const RunData::Episode& e) { return e.ret; });
+}
+
+std::vector<double> trainSuccessCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int stage,
+                                      int window) {
+  return windowCurve(run, grid, window, [stage](const RunData::Episode& e) { return e.stage > stage ? 1.0 : 0.0; });
 }
 
 std::uint64_t stepsToReach(const std::vector<std::uint64_t>& grid, const std::vector<double>& mean, double threshold) {
@@ -452,16 +495,17 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
     writePlotScript(fd, {"fig4_eval", "fig4_eval_return.csv", "Greedy evaluation return (mean over seeds, band +- 1 std)",
                          "environment steps", 1, 1, {pe}});
   }
-  // Per-stage success panels for a set of variants (Fig. 5, 7, planner).
-  const auto success_figure = [&](const std::string& name, const std::string& title,
-                                  const std::vector<const VariantRuns*>& vs) {
-    Table t(eval_grid);
+  // Per-stage success panels for a set of variants (Fig. 5, 7, planner: the
+  // greedy evaluations; fig5_train: the training episodes themselves).
+  const auto stage_figure = [&](const std::string& name, const std::string& title,
+                                const std::vector<const VariantRuns*>& vs, const std::vector<std::uint64_t>& grid,
+                                const auto& curve) {
+    Table t(grid);
     std::vector<PlotPanel> panels(4);
     for (int k = 0; k < 4; ++k) {
       panels[static_cast<std::size_t>(k)] = {"Stage " + std::to_string(k + 1) + " success", "success rate", {}, 0.0, 1.05, 0.0, 1.0};
       for (const VariantRuns* v : vs) {
-        t.add(v->name + "_s" + std::to_string(k + 1),
-              perRun(*v, [&](const RunData& r) { return evalCurve(r, eval_grid, k); }));
+        t.add(v->name + "_s" + std::to_string(k + 1), perRun(*v, [&](const RunData& r) { return curve(r, k); }));
         panels[static_cast<std::size_t>(k)].series.push_back(
             {v->name, t.meanCol(t.names.size() - 1), t.meanCol(t.names.size() - 1) + 1});
       }
@@ -469,9 +513,17 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
     t.write(fd + "/" + name + ".csv");
     writePlotScript(fd, {name, name + ".csv", title, "environment steps", 2, 2, panels});
   };
+  const auto success_figure = [&](const std::string& name, const std::string& title,
+                                  const std::vector<const VariantRuns*>& vs) {
+    stage_figure(name, title, vs, eval_grid, [&](const RunData& r, int k) { return evalCurve(r, eval_grid, k); });
+  };
   std::vector<const VariantRuns*> all;
   for (const auto& v : variants) all.push_back(&v);
   success_figure("fig5", "Fig. 5: per-stage success of the greedy policy (mean over seeds, band +- 1 std)", all);
+  stage_figure("fig5_train",
+               "Per-stage success of the training episodes (last " + std::to_string(kReturnWindow) +
+                   " episodes; mean over seeds, band +- 1 std)",
+               all, train_grid, [&](const RunData& r, int k) { return trainSuccessCurve(r, train_grid, k, kReturnWindow); });
 
   const auto role = [&](const std::string& r, std::vector<std::string> fallback) {
     for (const auto& [k, names] : index.figures)
@@ -484,7 +536,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
       if (const VariantRuns* v = findVariant(variants, n)) out.push_back(v);
     return out;
   };
-  std::vector<std::string> figures{"fig4", "fig4_eval", "fig5"};
+  std::vector<std::string> figures{"fig4", "fig4_eval", "fig5", "fig5_train"};
   {
     const auto vs = pick(role("samples", {"improved", "traditional"}));
     if (!vs.empty()) {
@@ -504,6 +556,34 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
       writePlotScript(fd, {"fig6", "fig6.csv", "Fig. 6: cumulative positive samples per stage (mean over seeds, band +- 1 std)",
                            "environment steps", 2, 2, panels});
       figures.push_back("fig6");
+      // The same samples split by where their theta came from (runs with sources.csv).
+      const auto has_sources = [](const VariantRuns* v) {
+        for (const RunData& r : v->runs)
+          if (r.episodes.empty() || std::isnan(r.episodes.front().theta_explored[0])) return false;
+        return true;
+      };
+      if (std::all_of(vs.begin(), vs.end(), has_sources)) {
+        Table ts(train_grid);
+        std::vector<PlotPanel> split(4);
+        for (int k = 0; k < 4; ++k) {
+          split[static_cast<std::size_t>(k)] = {"Stage " + std::to_string(k + 1) + " positive samples by theta source",
+                                                "cumulative samples", {}};
+          split[static_cast<std::size_t>(k)].band_min = 0.0;
+          for (const VariantRuns* v : vs)
+            for (const bool net : {true, false}) {
+              ts.add(v->name + (net ? "_net_s" : "_explored_s") + std::to_string(k + 1),
+                     perRun(*v, [&](const RunData& r) { return sourceCurve(r, train_grid, k, net); }));
+              split[static_cast<std::size_t>(k)].series.push_back({v->name + (net ? " network" : " explored"),
+                                                                   ts.meanCol(ts.names.size() - 1),
+                                                                   ts.meanCol(ts.names.size() - 1) + 1});
+            }
+        }
+        ts.write(fd + "/fig6_sources.csv");
+        writePlotScript(fd, {"fig6_sources", "fig6_sources.csv",
+                             "Fig. 6 by source: positive samples whose theta came from the network or an exploratory draw",
+                             "environment steps", 2, 2, split});
+        figures.push_back("fig6_sources");
+      }
     }
   }
   {

@@ -46,7 +46,7 @@ WelchResult welchTTest(const std::vector<double>& a, const std::vector<double>& 
 
 // ---- runs and curves --------------------------------------------------------
 
-/// One training run's files (RUN/eval.csv, RUN/episodes.csv, RUN/config.yaml).
+/// One training run's files (RUN/eval.csv, RUN/episodes.csv, RUN/sources.csv if present, RUN/config.yaml).
 struct RunData {
   std::string variant;
   std::string method;
@@ -63,7 +63,9 @@ struct RunData {
   struct Episode {
     std::uint64_t env_steps;
     double ret;
+    int stage;                             ///< Highest stage the training episode reached.
     std::array<double, 4> samples;
+    std::array<double, 4> theta_explored;  ///< Of samples, theta from exploration (sources.csv; NaN without it).
   };
   std::vector<Eval> evals;
   std::vector<Episode> episodes;
@@ -82,6 +84,13 @@ std::vector<double> evalCurve(const RunData& run, const std::vector<std::uint64_
 std::vector<double> samplesCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int stage);  ///< 0 before the first episode
 /// Mean return of the last `window` training episodes that ended at or before x.
 std::vector<double> returnCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int window);
+/// Fraction of the last `window` training episodes ended at or before x that reached stage + 1.
+std::vector<double> trainSuccessCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int stage,
+                                      int window);
+/// Cumulative positive samples of stage + 1 whose theta came from the network
+/// (from_network) or from exploration, as samplesCurve (NaN without sources.csv).
+std::vector<double> sourceCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int stage,
+                                bool from_network);
 
 /// First grid x where `mean` >= threshold; 0 = not reached.
 std::uint64_t stepsToReach(const std::vector<std::uint64_t>& grid, const std::vector<double>& mean, double threshold);

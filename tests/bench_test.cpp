@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -180,6 +181,36 @@ BOOST_AUTO_TEST_CASE(curves_on_common_grids) {
   BOOST_TEST(stepsToReach({50, 100}, {0.25, 0.5}, 0.8) == 0u);
 }
 
+BOOST_AUTO_TEST_CASE(training_success_and_sample_source_curves) {
+  // Three training episodes: stages 1, 2, 0; stage-1 samples 1, 3, 3 of which
+  // 1 had an explored theta.
+  RunData r;
+  r.steps = 100;
+  r.episodes = {{30, 10, 1, {1, 0, 0, 0}, {1, 0, 0, 0}},
+                {60, 20, 2, {3, 1, 0, 0}, {1, 1, 0, 0}},
+                {100, 30, 0, {3, 1, 0, 0}, {1, 1, 0, 0}}};
+  const std::vector<std::uint64_t> grid{20, 30, 60, 100, 120};
+  const auto s1 = trainSuccessCurve(r, grid, 0, 2), s2 = trainSuccessCurve(r, grid, 1, 2);
+  BOOST_TEST(std::isnan(s1[0]));
+  BOOST_TEST(s1[1] == 1.0);
+  BOOST_TEST(s1[2] == 1.0);
+  BOOST_TEST(s1[3] == 0.5);  // the last two: stage 2 and stage 0
+  BOOST_TEST(std::isnan(s1[4]));  // past the budget
+  BOOST_TEST(s2[1] == 0.0);
+  BOOST_TEST(s2[2] == 0.5);
+  BOOST_TEST(s2[3] == 0.5);
+  const auto net = sourceCurve(r, grid, 0, true), explored = sourceCurve(r, grid, 0, false);
+  BOOST_TEST(net[0] == 0.0);
+  BOOST_TEST(net[1] == 0.0);
+  BOOST_TEST(net[2] == 2.0);
+  BOOST_TEST(explored[2] == 1.0);
+  BOOST_TEST(std::isnan(net[4]));
+  // A run without sources.csv has no split.
+  for (auto& e : r.episodes) e.theta_explored.fill(std::numeric_limits<double>::quiet_NaN());
+  BOOST_TEST(std::isnan(sourceCurve(r, grid, 0, true)[2]));
+  BOOST_TEST(std::isnan(sourceCurve(r, grid, 0, true)[0]));
+}
+
 BOOST_AUTO_TEST_CASE(aggregate_synthetic_runs) {
   const fs::path d = tempDir("aggregate");
   // improved: final stage-4 success 0.5 and 0.7 (mid 0.25, 0.75); traditional: 0.1 and 0.3.
@@ -231,6 +262,9 @@ BOOST_AUTO_TEST_CASE(aggregate_synthetic_runs) {
   // Fig. 6 (samples) data at x = 60: improved mean (4 + 6) / 2.
   const std::string fig6 = readFile(d / "figures/fig6.csv");
   BOOST_TEST(fig6.find("\n60,5,1.41421") != std::string::npos);
+  // The training-episode success beside Fig. 5; no source split without sources.csv.
+  BOOST_TEST(fs::exists(d / "figures/fig5_train.csv"));
+  BOOST_TEST(!fs::exists(d / "figures/fig6_sources.csv"));
   BOOST_TEST(fs::exists(d / "figures/fig4.gp"));
   BOOST_TEST(fs::exists(d / "summary.md"));
   // Bands stay within the quantity's range: success rates in [0, 1], counts >= 0, returns open.
