@@ -73,6 +73,9 @@ bounds:
 # (handle + handle.offset + drawer.depth / 2 along x: the oracle's put target,
 # which the handle alone would place 0.19 m off). Centred where the oracle aims
 # (push 2.1 cm in front of the bar), a few times each skill's tolerance wide.
+# Caveat: centring them there is prior knowledge the world frame does not get
+# (a freshly initialised network outputs about the box centre, i.e. near the
+# oracle); shift a box off its target to measure how much of a gain that explains.
 relative_bounds:
   pull:  {x: [-0.05, 0.05], y: [-0.06, 0.06]}
   grasp: {x: [-0.05, 0.05], y: [-0.05, 0.05]}

@@ -36,7 +36,8 @@ TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
   c.bounds[static_cast<std::size_t>(SkillId::kPush)] = {{0.40, 0.62}, {-0.64, -0.40}};
   c.bounds[static_cast<std::size_t>(SkillId::kPut)] = {{0.56, 0.76}, {-0.64, -0.40}};
   // Relative regions (object frame): centred where the oracle aims (Push 2.1 cm
-  // in front of the bar), a few times each skill's measured tolerance wide.
+  // in front of the bar), a few times each skill's measured tolerance wide. The
+  // centring is prior knowledge (an untrained network outputs about the centre).
   c.relative_bounds[static_cast<std::size_t>(SkillId::kPull)] = {{-0.05, 0.05}, {-0.06, 0.06}};
   c.relative_bounds[static_cast<std::size_t>(SkillId::kGrasp)] = {{-0.05, 0.05}, {-0.05, 0.05}};
   c.relative_bounds[static_cast<std::size_t>(SkillId::kPush)] = {{-0.08, 0.04}, {-0.06, 0.06}};
