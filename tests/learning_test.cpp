@@ -1239,3 +1239,41 @@ BOOST_AUTO_TEST_CASE(new_axes_keys_round_trip_and_reject_bad_values_with_file_li
   std::ofstream(task) << "scene: " << skillseq::world::defaultScenePath() << "\nrelative_bounds:\n  pul: {x: [0, 1]}\n";
   BOOST_CHECK_THROW(skillseq::skills::TaskConfig::load(task), skillseq::ConfigError);
 }
+
+BOOST_AUTO_TEST_CASE(claims_task_shifted_is_task_yaml_but_for_the_relative_boxes) {
+  // data/experiments/claims/task_shifted.yaml must differ from data/task.yaml only
+  // in its comments, its scene path (relative to its folder) and relative_bounds,
+  // or claims/best.yaml's shifted variant would change more than the prior.
+  const auto keys = [](const fs::path& p) {
+    std::vector<std::string> out;
+    std::istringstream in(slurp(p));
+    bool in_relative = false;
+    for (std::string line; std::getline(in, line);) {
+      const std::string body = line.substr(0, line.find('#'));
+      if (body.find_first_not_of(' ') == std::string::npos) continue;
+      if (body.rfind("relative_bounds:", 0) == 0) {
+        in_relative = true;
+        continue;
+      }
+      if (in_relative && body[0] == ' ') continue;
+      in_relative = false;
+      if (body.rfind("scene:", 0) == 0) continue;
+      out.push_back(body.substr(0, body.find_last_not_of(' ') + 1));
+    }
+    return out;
+  };
+  const fs::path data = skillseq::world::dataDir();
+  const fs::path shifted = data / "experiments/claims/task_shifted.yaml";
+  BOOST_TEST(keys(data / "task.yaml") == keys(shifted), boost::test_tools::per_element());
+  const skillseq::skills::TaskConfig a = skillseq::skills::TaskConfig::load((data / "task.yaml").string());
+  const skillseq::skills::TaskConfig b = skillseq::skills::TaskConfig::load(shifted.string());
+  BOOST_TEST(a.scene.drawer.travel == b.scene.drawer.travel);
+  for (SkillId s : skillseq::skills::kAllSkills) {
+    const auto& ra = a.relative_bounds[static_cast<std::size_t>(s)];
+    const auto& rb = b.relative_bounds[static_cast<std::size_t>(s)];
+    // Same size, shifted by a quarter of the width.
+    BOOST_TEST(std::abs((rb.x[1] - rb.x[0]) - (ra.x[1] - ra.x[0])) < 1e-12);
+    BOOST_TEST(std::abs((rb.x[0] - ra.x[0]) - 0.25 * (ra.x[1] - ra.x[0])) < 1e-12);
+    BOOST_TEST(std::abs((rb.y[0] - ra.y[0]) - 0.25 * (ra.y[1] - ra.y[0])) < 1e-12);
+  }
+}

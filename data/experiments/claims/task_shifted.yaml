@@ -1,0 +1,95 @@
+# data/task.yaml with every relative box moved off its target (claims/best.yaml's
+# improved-best-shifted), to measure how much of the object frame's gain is the
+# prior of boxes centred on the oracle's aim points: each box keeps its size and
+# is shifted by a quarter of its width in +x and +y, so an untrained network's
+# output (about the box centre) misses the target by 2.5-3.5 cm per coordinate
+# (Grasp's tolerance: 1.5-2 cm). Everything else must stay a copy of
+# data/task.yaml (the code's defaults differ from it); learning_test checks that.
+scene: ../../scenes/drawer.yaml
+
+planner:                 # OMPL joint-space planning (see planning/planner_config.h)
+  planner: RRTConnect    # any name from `skillseq plan-bench --list`
+  range: 0.0             # 0 = OMPL's default extension
+  goal_bias: 0.05
+  max_checks: 20000      # the budget is validity checks: deterministic
+  time_limit: 0.0        # wall-clock limit, 0 = none (only on request: breaks determinism)
+  check_resolution: 0.001  # 0.012 rad between checked states (the joint box diagonal is 12.4 rad)
+  simplify: true
+
+ik:
+  max_iterations: 100
+  restarts: 24
+  position_tolerance: 1.0e-4
+  orientation_tolerance: 1.0e-3
+
+collision:
+  padding: 0.01         # keeps planned motions 1 cm off obstacles (tracking deviates a little)
+
+cartesian:
+  step: 0.005
+  max_joint_jump: 0.3
+
+motion:
+  velocity_scale: 0.85
+  acceleration: 12.0
+  line_speed: 0.4
+  line_acceleration: 2.0
+  contact_speed: 0.2
+  settle_time: 0.02
+  tracking_limit: 0.08
+  guard_limit: 0.03
+  gripper_close_time: 0.4
+  gripper_open_time: 0.3
+  return_home: false     # true: Pull, Push and Put end back at the home posture
+
+pull:
+  approach: 0.10
+  stroke: 0.19
+  back_off: 0.04
+  lift: 0.10
+
+grasp:
+  mode: friction         # friction | attach
+  pregrasp_height: 0.12
+  grasp_height: 0.02
+  lift_height: 0.15
+  yaw_search_radius: 0.06
+
+push:
+  approach: 0.06
+  stroke: 0.22
+  back_off: 0.08
+
+put:
+  carry_height: 0.2875
+  release_height: 0.2175
+
+# Exploration regions of each skill's (x, y) parameter.
+bounds:
+  pull:  {x: [0.60, 0.80], y: [-0.64, -0.40]}
+  grasp: {x: [0.44, 0.68], y: [-0.26, 0.02]}
+  push:  {x: [0.40, 0.62], y: [-0.64, -0.40]}
+  put:   {x: [0.56, 0.76], y: [-0.64, -0.40]}
+
+# The same regions relative to each skill's reference point, for the learner's
+# low_level.parameter_frame: object (unused in the default world frame).
+# Reference points, read from the observation (block xyz, handle xyz): grasp the
+# block centre; pull and push the handle bar centre; put the drawer box centre
+# (handle + handle.offset + drawer.depth / 2 along x: the oracle's put target,
+# which the handle alone would place 0.19 m off). Centred where the oracle aims
+# (push 2.1 cm in front of the bar), a few times each skill's tolerance wide.
+# Caveat: centring them there is prior knowledge the world frame does not get
+# (a freshly initialised network outputs about the box centre, i.e. near the
+# oracle); shift a box off its target to measure how much of a gain that explains.
+relative_bounds:
+  pull:  {x: [-0.025, 0.075], y: [-0.03, 0.09]}
+  grasp: {x: [-0.025, 0.075], y: [-0.025, 0.075]}
+  push:  {x: [-0.05, 0.07], y: [-0.03, 0.09]}
+  put:   {x: [-0.035, 0.105], y: [-0.035, 0.105]}
+
+env:
+  max_steps: 10
+  rewards:
+    stage: [60, 70, 80, 100]
+    invalid: -2
+    collision: -8
