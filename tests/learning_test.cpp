@@ -61,6 +61,21 @@ sl::LearnerConfig toyConfig(const std::string& method) {
 
 void expectSameFiles(const fs::path& a, const fs::path& b) { skillseq::test::expectSameRunFiles(a, b); }
 
+/// Loads `text` as a learner config file bad.yaml; expects a ConfigError naming every one of `parts`.
+void expectLearnerConfigError(const std::string& text, const std::vector<std::string>& parts) {
+  const fs::path d = freshDir("config");
+  fs::create_directories(d);
+  const std::string path = (d / "bad.yaml").string();
+  std::ofstream(path) << text;
+  try {
+    sl::LearnerConfig::load(path, registry().names());
+    BOOST_ERROR("no error for: " << text);
+  } catch (const skillseq::ConfigError& e) {
+    const std::string what = e.what();
+    for (const auto& p : parts) BOOST_TEST(what.find(p) != std::string::npos, "'" << what << "' lacks '" << p << "'");
+  }
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- high level
@@ -286,22 +301,23 @@ BOOST_AUTO_TEST_CASE(parameter_policy_normalizes_and_clips) {
   BOOST_TEST(per.input(obs, SkillId::kPull).size() == 6);
 }
 
-BOOST_AUTO_TEST_CASE(parameter_policy_learns_the_toy_targets) {
-  // Supervised fit of the toy pull and grasp targets (theta = handle, block):
-  // after training on 200 expert samples the mean error is well inside the
-  // toy's 0.05 tolerance.
+namespace {
+
+/// Trains a toy low level (weights from Rng(2), shuffles from Rng(3)) on
+/// theta = target(env, o, skill) for `skills` in scenes 1..scenes, and returns
+/// the mean inf-norm error of its predictions in scenes 1000..1049.
+template <typename Target>
+double toyFitError(const sl::LowLevelConfig& lc, const std::vector<SkillId>& skills, std::uint64_t scenes,
+                   Target target) {
   sl::ToyEnv env;
-  sl::LowLevelConfig lc;
-  lc.adam.learning_rate = 3e-3;
-  lc.epochs = 150;
   Rng init(2), train(3);
   sl::ParameterPolicy low(lc, env.spec(), init);
   sl::Dataset data;
-  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+  for (std::uint64_t seed = 1; seed <= scenes; ++seed) {
     const sl::Observation o = env.reset(seed);
-    for (SkillId s : {SkillId::kPull, SkillId::kGrasp}) {
-      const auto a = *env.expertParameters(s);
-      data.add({s == SkillId::kPull ? 1 : 2, s, o, a.x, a.y, seed});
+    for (SkillId s : skills) {
+      const std::array<double, 2> a = target(env, o, s);
+      data.add({s == SkillId::kPull ? 1 : 2, s, o, a[0], a[1], seed});
     }
   }
   low.train(data, sl::allIndices(data), train);
@@ -309,15 +325,32 @@ BOOST_AUTO_TEST_CASE(parameter_policy_learns_the_toy_targets) {
   int n = 0;
   for (std::uint64_t seed = 1000; seed < 1050; ++seed) {
     const sl::Observation o = env.reset(seed);
-    for (SkillId s : {SkillId::kPull, SkillId::kGrasp}) {
-      const auto a = *env.expertParameters(s);
+    for (SkillId s : skills) {
+      const std::array<double, 2> a = target(env, o, s);
       const auto p = low.predict(o, s);
-      err += std::max(std::abs(p[0] - a.x), std::abs(p[1] - a.y));
+      err += std::max(std::abs(p[0] - a[0]), std::abs(p[1] - a[1]));
       ++n;
     }
   }
-  BOOST_TEST_MESSAGE("toy targets: mean inf-norm error " << err / n);
-  BOOST_TEST(err / n < 0.02);
+  return err / n;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(parameter_policy_learns_the_toy_targets) {
+  // Supervised fit of the toy pull and grasp targets (theta = handle, block):
+  // after training on 200 expert samples the mean error is well inside the
+  // toy's 0.05 tolerance.
+  sl::LowLevelConfig lc;
+  lc.adam.learning_rate = 3e-3;
+  lc.epochs = 150;
+  const double err = toyFitError(lc, {SkillId::kPull, SkillId::kGrasp}, 100,
+                                 [](const sl::ToyEnv& env, const sl::Observation&, SkillId s) {
+                                   const auto a = *env.expertParameters(s);
+                                   return std::array<double, 2>{a.x, a.y};
+                                 });
+  BOOST_TEST_MESSAGE("toy targets: mean inf-norm error " << err);
+  BOOST_TEST(err < 0.02);
 }
 
 // ---------------------------------------------------------------- data
@@ -541,19 +574,7 @@ BOOST_AUTO_TEST_CASE(learner_yaml_loads_and_round_trips) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_learner_keys_and_values_name_file_line_and_key) {
-  const auto expect = [](const std::string& text, const std::vector<std::string>& parts) {
-    const fs::path d = freshDir("config");
-    fs::create_directories(d);
-    const std::string path = (d / "bad.yaml").string();
-    std::ofstream(path) << text;
-    try {
-      sl::LearnerConfig::load(path, registry().names());
-      BOOST_ERROR("no error for: " << text);
-    } catch (const skillseq::ConfigError& e) {
-      const std::string what = e.what();
-      for (const auto& p : parts) BOOST_TEST(what.find(p) != std::string::npos, "'" << what << "' lacks '" << p << "'");
-    }
-  };
+  const auto expect = expectLearnerConfigError;
   expect("high_level:\n  epsilon: 1.5\n", {"bad.yaml:2:", "high_level.epsilon"});
   expect("low_level:\n  hiden: [3]\n", {"bad.yaml:2:", "low_level.hiden", "unknown"});
   expect("method: ppo2\n", {"bad.yaml:1:", "method", "improved-literal"});
@@ -779,6 +800,19 @@ namespace {
 /// A fixed toy observation: block (0.3, 0.7) on the table, handle (0.7, 0.3).
 const sl::Observation kToyObs{0.3, 0.7, 0.0, 0.7, 0.3, 0.5};
 
+/// A low level for `spec`, its weights drawn from Rng(1).
+sl::ParameterPolicy makePolicy(const sl::LowLevelConfig& config, const sl::EnvSpec& spec) {
+  Rng init(1);
+  return sl::ParameterPolicy(config, spec, init);
+}
+
+/// The toy environment's spec and a default low-level config to vary.
+struct ToyLowLevel {
+  sl::ToyEnv env;
+  const sl::EnvSpec& spec = env.spec();
+  sl::LowLevelConfig lc;
+};
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(rng_normal_has_unit_moments) {
@@ -797,13 +831,10 @@ BOOST_AUTO_TEST_CASE(rng_normal_has_unit_moments) {
   BOOST_TEST(a.normal() == b.normal());
 }
 
-BOOST_AUTO_TEST_CASE(gaussian_exploration_is_centred_on_the_network_and_clipped) {
-  sl::ToyEnv env;
-  sl::LowLevelConfig lc;
+BOOST_FIXTURE_TEST_CASE(gaussian_exploration_is_centred_on_the_network_and_clipped, ToyLowLevel) {
   lc.exploration = "gaussian";
   lc.noise = 0.1;
-  Rng init(1);
-  sl::ParameterPolicy low(lc, env.spec(), init);
+  const sl::ParameterPolicy low = makePolicy(lc, env.spec());
   const SkillId skill = SkillId::kGrasp;
   const Eigen::VectorXd out = low.network(0).forward(low.input(kToyObs, skill));
   // The draws below need the mean 4 std inside the box to be unclipped.
@@ -833,8 +864,7 @@ BOOST_AUTO_TEST_CASE(gaussian_exploration_is_centred_on_the_network_and_clipped)
   BOOST_TEST((greedy == low.predict(kToyObs, skill)));
   // Wide noise: every draw is clipped into the box, about a third onto each edge.
   lc.noise = 5.0;
-  Rng init2(1);
-  sl::ParameterPolicy wide(lc, env.spec(), init2);
+  const sl::ParameterPolicy wide = makePolicy(lc, env.spec());
   const auto& b = env.spec().boundsOf(skill);
   int on_edge = 0;
   for (int i = 0; i < 2000; ++i) {
@@ -846,13 +876,9 @@ BOOST_AUTO_TEST_CASE(gaussian_exploration_is_centred_on_the_network_and_clipped)
   BOOST_TEST(on_edge < 1900);
 }
 
-BOOST_AUTO_TEST_CASE(object_frame_round_trips_to_world_and_explores_in_the_relative_box) {
-  sl::ToyEnv env;
-  const sl::EnvSpec& spec = env.spec();
-  sl::LowLevelConfig lc;
+BOOST_FIXTURE_TEST_CASE(object_frame_round_trips_to_world_and_explores_in_the_relative_box, ToyLowLevel) {
   lc.parameter_frame = "object";
-  Rng init(1);
-  sl::ParameterPolicy low(lc, spec, init);
+  const sl::ParameterPolicy low = makePolicy(lc, spec);
   // Reference points of the toy: handle for pull and push, block for grasp, 0.1 behind the handle for put.
   BOOST_TEST((low.origin(kToyObs, SkillId::kPull) == std::array<double, 2>{0.7, 0.3}));
   BOOST_TEST((low.origin(kToyObs, SkillId::kGrasp) == std::array<double, 2>{0.3, 0.7}));
@@ -891,8 +917,7 @@ BOOST_AUTO_TEST_CASE(object_frame_round_trips_to_world_and_explores_in_the_relat
   }
   // The world frame keeps the world box and the identity.
   sl::LowLevelConfig world;
-  Rng init2(1);
-  sl::ParameterPolicy w(world, spec, init2);
+  const sl::ParameterPolicy w = makePolicy(world, spec);
   BOOST_TEST((w.box(SkillId::kPut).x == spec.boundsOf(SkillId::kPut).x));
   BOOST_TEST((w.box(SkillId::kPut).y == spec.boundsOf(SkillId::kPut).y));
   BOOST_TEST((w.toFrame(kToyObs, SkillId::kPut, 0.61, 0.42) == std::array<double, 2>{0.61, 0.42}));
@@ -902,34 +927,20 @@ BOOST_AUTO_TEST_CASE(object_frame_learns_a_constant_offset_from_the_object) {
   // Samples whose theta is always the block + (0.03, -0.02): in the object frame
   // the target is one constant, learned to well inside the toy's tolerance, and
   // the prediction follows the block to scenes it has not seen.
-  sl::ToyEnv env;
   sl::LowLevelConfig lc;
   lc.parameter_frame = "object";
   lc.adam.learning_rate = 3e-3;
   lc.epochs = 100;
-  Rng init(2), train(3);
-  sl::ParameterPolicy low(lc, env.spec(), init);
-  sl::Dataset data;
-  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
-    const sl::Observation o = env.reset(seed);
-    data.add({2, SkillId::kGrasp, o, o[0] + 0.03, o[1] - 0.02, seed});
-  }
-  low.train(data, sl::allIndices(data), train);
-  for (std::uint64_t seed = 500; seed < 510; ++seed) {
-    const sl::Observation o = env.reset(seed);
-    const auto p = low.predict(o, SkillId::kGrasp);
-    BOOST_TEST(std::abs(p[0] - (o[0] + 0.03)) < 0.01);
-    BOOST_TEST(std::abs(p[1] - (o[1] - 0.02)) < 0.01);
-  }
+  const double err = toyFitError(lc, {SkillId::kGrasp}, 60, [](const sl::ToyEnv&, const sl::Observation& o, SkillId) {
+    return std::array<double, 2>{o[0] + 0.03, o[1] - 0.02};
+  });
+  BOOST_TEST_MESSAGE("object frame, constant offset: mean inf-norm error " << err);
+  BOOST_TEST(err < 0.01);
 }
 
-BOOST_AUTO_TEST_CASE(randomization_input_bounds_map_the_sampled_ranges_to_unit_box) {
-  sl::ToyEnv env;
-  const sl::EnvSpec& spec = env.spec();
-  sl::LowLevelConfig lc;
+BOOST_FIXTURE_TEST_CASE(randomization_input_bounds_map_the_sampled_ranges_to_unit_box, ToyLowLevel) {
   lc.input_bounds = "randomization";
-  Rng init(1);
-  sl::ParameterPolicy low(lc, spec, init);
+  const sl::ParameterPolicy low = makePolicy(lc, spec);
   const Eigen::VectorXd lo = low.input(spec.sampled_low, SkillId::kPull);
   const Eigen::VectorXd hi = low.input(spec.sampled_high, SkillId::kPull);
   for (int i = 0; i < spec.observation_size; ++i) {
@@ -943,14 +954,12 @@ BOOST_AUTO_TEST_CASE(randomization_input_bounds_map_the_sampled_ranges_to_unit_b
   }
   // The workspace default is unchanged: the toy's [0, 1] box.
   sl::LowLevelConfig ws;
-  Rng init2(1);
-  sl::ParameterPolicy w(ws, spec, init2);
+  const sl::ParameterPolicy w = makePolicy(ws, spec);
   BOOST_TEST(w.input(kToyObs, SkillId::kPull)[0] == 2.0 * 0.3 - 1.0);
   // An environment without sampled ranges cannot use them.
   sl::EnvSpec bare = spec;
   bare.sampled_low.clear();
-  Rng init3(1);
-  BOOST_CHECK_THROW(sl::ParameterPolicy(lc, bare, init3), skillseq::ConfigError);
+  BOOST_CHECK_THROW(makePolicy(lc, bare), skillseq::ConfigError);
 }
 
 BOOST_AUTO_TEST_CASE(steps_per_update_takes_exactly_k_adam_steps) {
@@ -1188,17 +1197,7 @@ BOOST_AUTO_TEST_CASE(new_axes_keys_round_trip_and_reject_bad_values_with_file_li
   BOOST_TEST(def.exploration.coin == 0.5);
   BOOST_TEST(def.exploration.high_updates == "paper");
 
-  const auto expect = [&](const std::string& text, const std::vector<std::string>& parts) {
-    const std::string path = (d / "bad.yaml").string();
-    std::ofstream(path) << text;
-    try {
-      sl::LearnerConfig::load(path, registry().names());
-      BOOST_ERROR("no error for: " << text);
-    } catch (const skillseq::ConfigError& e) {
-      const std::string what = e.what();
-      for (const auto& p : parts) BOOST_TEST(what.find(p) != std::string::npos, "'" << what << "' lacks '" << p << "'");
-    }
-  };
+  const auto expect = expectLearnerConfigError;
   expect("low_level:\n  exploration: normal\n", {"bad.yaml:2:", "low_level.exploration", "gaussian"});
   expect("low_level:\n  noise: 0\n", {"bad.yaml:2:", "low_level.noise"});
   expect("low_level:\n  noise: -0.1\n", {"bad.yaml:2:", "low_level.noise"});
