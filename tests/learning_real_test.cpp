@@ -8,6 +8,7 @@
 
 #include "tests/learning_support.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -99,6 +100,37 @@ BOOST_AUTO_TEST_CASE(a_resumed_real_run_equals_an_uninterrupted_one) {
   BOOST_TEST(b.finished);
   BOOST_TEST(b.episodes == a.episodes);
   expectSameFiles(full, o.out_dir);
+}
+
+BOOST_AUTO_TEST_CASE(sampled_ranges_and_reference_points_match_the_real_scene) {
+  // low_level.input_bounds: randomization and parameter_frame: object read the
+  // scene through EnvSpec: every reset lies in the sampled ranges (the closed
+  // drawer's handle in the top `travel` of its x range), and the oracle's
+  // parameters lie in each skill's relative box around its reference point
+  // (exactly on it for Pull, Grasp and Put, whose reference is the oracle's target).
+  const skillseq::skills::TaskConfig task = skillseq::skills::TaskConfig::load(skillseq::skills::defaultTaskPath());
+  sl::TaskEnvironment env(task);
+  const sl::EnvSpec& spec = env.spec();
+  constexpr double kSettle = 1e-3;  // bodies settle a little at reset
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    BOOST_TEST_CONTEXT("seed " << seed) {
+      const sl::Observation o = env.reset(seed);
+      for (std::size_t i : {0u, 1u, 3u, 4u}) {
+        BOOST_TEST(o[i] >= spec.sampled_low[i] - kSettle);
+        BOOST_TEST(o[i] <= spec.sampled_high[i] + kSettle);
+      }
+      BOOST_TEST(o[3] >= spec.sampled_low[3] + task.scene.drawer.travel - kSettle);
+      for (SkillId s : skillseq::skills::kAllSkills) {
+        const auto a = *env.expertParameters(s);
+        const auto ref = spec.referenceOf(s).at(o);
+        const auto& box = spec.relativeBoundsOf(s);
+        const double dx = a.x - ref[0], dy = a.y - ref[1];
+        BOOST_TEST((dx > box.x[0] && dx < box.x[1] && dy > box.y[0] && dy < box.y[1]),
+                   skillseq::skills::toString(s) << " oracle at " << dx << ", " << dy << " from its reference");
+        if (s != SkillId::kPush) BOOST_TEST(std::hypot(dx, dy) < 1e-9);
+      }
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(a_short_run_reaches_stage_2_and_matches_the_golden_values) {
