@@ -61,6 +61,15 @@ sl::LearnerConfig toyConfig(const std::string& method) {
 
 void expectSameFiles(const fs::path& a, const fs::path& b) { skillseq::test::expectSameRunFiles(a, b); }
 
+/// A toy-env agent of `scheme` (root stream Rng(1)) that has begun its first
+/// episode, for tests that drive observe() by hand.
+sl::SkillSeqAgent handDriven(const sl::LearnerConfig& c, sl::ExplorationScheme scheme) {
+  const sl::ToyEnv env;
+  sl::SkillSeqAgent agent(c, env.spec(), scheme, Rng(1));
+  agent.beginEpisode();
+  return agent;
+}
+
 /// Loads `text` as a learner config file bad.yaml; expects a ConfigError naming every one of `parts`.
 void expectLearnerConfigError(const std::string& text, const std::vector<std::string>& parts) {
   const fs::path d = freshDir("config");
@@ -510,9 +519,7 @@ BOOST_AUTO_TEST_CASE(traditional_scheme_explores_and_updates_both_levels_every_e
 BOOST_AUTO_TEST_CASE(positive_steps_save_the_pre_step_observation_and_parameters) {
   // Drive the agent's observe() with a hand-made successful step.
   sl::LearnerConfig c = toyConfig("improved");
-  sl::ToyEnv env;
-  sl::SkillSeqAgent agent(c, env.spec(), sl::ExplorationScheme::kImproved, Rng(1));
-  agent.beginEpisode();
+  sl::SkillSeqAgent agent = handDriven(c, sl::ExplorationScheme::kImproved);
   const sl::Observation before{1, 2, 3, 4, 5, 6};
   sl::Decision d{{SkillId::kPull, 0.7, 0.3}, false, false};
   sl::EnvStep win;
@@ -536,8 +543,7 @@ BOOST_AUTO_TEST_CASE(positive_steps_save_the_pre_step_observation_and_parameters
   // high_level.state: skills_outcomes marks the Pull that finished stage 1, so
   // it and the failed Pull after it are different states (paper's state: "00").
   c.high_level.state = "skills_outcomes";
-  sl::SkillSeqAgent marked(c, env.spec(), sl::ExplorationScheme::kTraditional, Rng(1));  // updates Q every episode
-  marked.beginEpisode();
+  sl::SkillSeqAgent marked = handDriven(c, sl::ExplorationScheme::kTraditional);  // updates Q every episode
   marked.observe(before, d, win);
   marked.observe(win.observation, d, lose);
   BOOST_TEST(marked.history() == "40");
@@ -1076,10 +1082,8 @@ BOOST_AUTO_TEST_CASE(the_coin_sets_the_low_exploring_rate_and_high_updates_alway
 }
 
 BOOST_AUTO_TEST_CASE(positive_samples_record_where_their_theta_and_skill_came_from) {
-  sl::LearnerConfig c = toyConfig("traditional");
-  sl::ToyEnv env;
-  sl::SkillSeqAgent agent(c, env.spec(), sl::ExplorationScheme::kTraditional, Rng(1));
-  agent.beginEpisode();
+  const sl::LearnerConfig c = toyConfig("traditional");
+  sl::SkillSeqAgent agent = handDriven(c, sl::ExplorationScheme::kTraditional);
   const sl::Observation o{1, 2, 3, 4, 5, 6};
   const auto step = [](int stage, double reward) {
     sl::EnvStep s;
@@ -1111,7 +1115,7 @@ BOOST_AUTO_TEST_CASE(positive_samples_record_where_their_theta_and_skill_came_fr
   std::stringstream ck;
   sl::CheckpointWriter w(ck);
   agent.save(w);
-  sl::SkillSeqAgent back(c, env.spec(), sl::ExplorationScheme::kTraditional, Rng(1));
+  sl::SkillSeqAgent back(c, sl::ToyEnv().spec(), sl::ExplorationScheme::kTraditional, Rng(1));
   sl::CheckpointReader r(ck, "test");
   back.load(r);
   const sl::SampleCounts again = back.positiveSampleSources();
@@ -1120,15 +1124,17 @@ BOOST_AUTO_TEST_CASE(positive_samples_record_where_their_theta_and_skill_came_fr
 }
 
 BOOST_AUTO_TEST_CASE(training_writes_sources_csv_beside_episodes_csv) {
-  const fs::path d = freshDir("sources");
-  sl::ToyEnv env;
-  sl::TrainOptions o;
-  o.out_dir = d.string();
-  o.steps = 2000;
   sl::LearnerConfig c = toyConfig("traditional");
   c.low_level.epsilon = 0.5;  // many exploratory draws, so some of them succeed
   c.high_level.epsilon = 0.5;
-  sl::train(c, o, env, registry());
+  const fs::path d = [&c] {
+    sl::TrainOptions o;
+    o.out_dir = freshDir("sources").string();
+    o.steps = 2000;
+    sl::ToyEnv env;
+    sl::train(c, o, env, registry());
+    return fs::path(o.out_dir);
+  }();
   const auto rows = [](const std::string& text) {
     std::vector<std::vector<std::string>> out;
     std::istringstream in(text);
