@@ -15,6 +15,7 @@ option(SKILLSEQ_BUILD_TESTS "Build the Boost.Test suites" ON)
 option(SKILLSEQ_BUILD_BENCH "Build the skillseq command-line program" ON)
 option(SKILLSEQ_WERROR "Treat warnings as errors" OFF)
 option(SKILLSEQ_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SKILLSEQ_BUILD_PYTHON "Build the Python bindings (python/; skipped if pybind11 or Python 3 is missing)" ON)
 
 add_compile_options(-Wall -Wextra)
 if(SKILLSEQ_WERROR)
@@ -43,6 +44,25 @@ target_include_directories(skillseq_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(skillseq_ompl INTERFACE ${SKILLSEQ_OMPL_LIB} Eigen3::Eigen)
 add_library(ompl::ompl ALIAS skillseq_ompl)
 
+# The Python bindings: Debian's interpreter, whose numpy and pytest `make deps`
+# installs (a pyenv or venv python3 may come first on PATH). The static
+# libraries then need -fPIC to go into the extension module.
+if(SKILLSEQ_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "skillseq: Python bindings skipped (need pybind11-dev and python3-dev; run `make deps`)")
+    set(SKILLSEQ_BUILD_PYTHON OFF)
+  endif()
+endif()
+
 # Where the binaries find data/ by default (overridable with --data or SKILLSEQ_DATA).
 set(SKILLSEQ_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 
@@ -56,4 +76,7 @@ endif()
 if(SKILLSEQ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SKILLSEQ_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -1,0 +1,265 @@
+"""skillseq.TaskEnv: the drawer task (skills::TaskEnv) behind the Gymnasium API."""
+
+import json
+import operator
+import os
+
+import numpy as np
+
+from . import _skillseq as _core
+from . import _spaces
+
+_Base = _spaces.gymnasium.Env if _spaces.gymnasium is not None else object
+
+#: Steps end the episode with one of these; only "step_limit" is a truncation.
+TERMINAL_REASONS = ("task_done", "block_off_table", "physics_diverged")
+
+
+def resolve_path(path, default):
+    """None -> `default`; a relative path missing from the working directory is
+    also looked up from the project root (the parent of the data directory)."""
+    if path is None:
+        return default
+    path = os.fspath(path)
+    if not os.path.isabs(path) and not os.path.exists(path):
+        root = os.path.dirname(os.path.normpath(_core.data_dir()))
+        if os.path.exists(os.path.join(root, path)):
+            return os.path.join(root, path)
+    return os.path.abspath(path)
+
+
+def override_list(overrides):
+    """{"planner.planner": "PRM"} -> [("planner.planner", '"PRM"')]: values as
+    YAML (JSON is YAML) for the C++ reader, which validates key and value."""
+    if not overrides:
+        return []
+    if not isinstance(overrides, dict):
+        raise TypeError(f"overrides must be a dict of dotted task keys to values (got {type(overrides).__name__})")
+    out = []
+    for key, value in overrides.items():
+        if isinstance(value, np.generic):
+            value = value.item()
+        elif isinstance(value, np.ndarray):
+            value = value.tolist()
+        out.append((str(key), json.dumps(value)))
+    return out
+
+
+def _skill_of(skill):
+    if isinstance(skill, str):
+        return _core.skill_index(skill)
+    if isinstance(skill, (bool, np.bool_)):
+        raise ValueError(f"action skill must be an int in [0, 4) or a name (got {skill!r})")
+    if isinstance(skill, (float, np.floating)) and float(skill).is_integer():
+        return int(skill)  # a flat float array (skill, x, y)
+    try:
+        return operator.index(skill)
+    except TypeError:
+        raise ValueError(f"action skill must be an int in [0, 4) or a name of {_core.skill_names} "
+                         f"(got {skill!r})") from None
+
+
+def parse_action(action):
+    """(skill, x, y), (skill, [x, y]) or an array [skill, x, y] -> (int, float, float).
+
+    Bounds are not enforced (a parameter outside them usually fails the skill);
+    NaN and infinite parameters are rejected by the C++ layer.
+    """
+    shape_error = ValueError("action must be (skill, x, y) or (skill, [x, y]) with skill an index or name "
+                             f"(got {action!r})")
+    if isinstance(action, dict):
+        try:
+            action = (action["skill"], action["x"], action["y"])
+        except KeyError:
+            raise shape_error from None
+    if isinstance(action, np.ndarray):
+        if action.shape != (3,):
+            raise shape_error
+        action = tuple(action.tolist())
+    if not isinstance(action, (tuple, list)):
+        raise shape_error
+    if len(action) == 2:
+        params = np.asarray(action[1])
+        if params.shape != (2,):
+            raise shape_error
+        skill, x, y = action[0], params[0], params[1]
+    elif len(action) == 3:
+        skill, x, y = action
+    else:
+        raise shape_error
+    try:
+        x, y = float(x), float(y)
+    except (TypeError, ValueError):
+        raise shape_error from None
+    return _skill_of(skill), x, y
+
+
+class TaskEnv(_Base):
+    """The long-horizon drawer task: 4 skills with an (x, y) parameter each.
+
+    Observation: float64 (block x, y, z, handle x, y, z) [m], world frame.
+    Action: (skill, x, y) with skill an index into ``skill_names`` or a name, or
+    (skill, [x, y]) as ``action_space.sample()`` gives it.
+    reset(seed=S) plays the scene of seed S (C++ ``TaskEnv::reset(S)``); without a
+    seed the scene seed is drawn from ``np_random``. ``options={"scene_seed": S}``
+    picks a scene without touching ``np_random``.
+    One env per process: ODE and OMPL keep global state (see VectorEnv).
+
+    ``overrides``: task-file keys in dotted form over ``task`` (e.g.
+    ``{"planner.planner": "PRM", "env.max_steps": 4}``), validated like the file.
+    ``info_timing``: add the skill's wall times (ik_ms, plan_ms, physics_ms,
+    skill_ms, step_ms) to each step's info. Off by default because Gymnasium's
+    env checker wants equal infos from equal seeds; ``last_timing`` always has them.
+    """
+
+    metadata = {"render_modes": []}
+    render_mode = None
+    spec = None
+    skill_names = _core.skill_names
+
+    def __init__(self, task=None, overrides=None, *, info_timing=False):
+        self.task = resolve_path(task, _core.default_task_path())
+        self._core = _core.TaskEnvCore(self.task, override_list(overrides))
+        self._spec = self._core.spec()
+        self.observation_space = _spaces.observation_space(self._spec)
+        self.action_space = _spaces.action_space(self._spec)
+        #: Each skill's exploration region ((x_lo, x_hi), (y_lo, y_hi)) [m], by skill index.
+        self.param_bounds = tuple(tuple(tuple(axis) for axis in b) for b in self._spec["bounds"])
+        self.max_steps = int(self._spec["max_steps"])
+        self.planner = self._spec["planner"]
+        self.info_timing = bool(info_timing)
+        self.last_timing = {}
+        self._np_random = None
+        self._np_random_seed = None
+
+    # -- Gymnasium API -----------------------------------------------------
+    @property
+    def np_random(self):
+        if self._np_random is None:
+            self._np_random, self._np_random_seed = _spaces._generator(None)
+        return self._np_random
+
+    @np_random.setter
+    def np_random(self, value):
+        self._np_random = value
+
+    @property
+    def unwrapped(self):
+        return self
+
+    def reset(self, *, seed=None, options=None):
+        """Starts an episode; returns (observation, info)."""
+        if _Base is not object:
+            super().reset(seed=seed)
+        elif seed is not None:
+            self._np_random, self._np_random_seed = _spaces._generator(seed)
+        options = options or {}
+        if "scene_seed" in options:
+            scene_seed = int(options["scene_seed"])
+        elif seed is not None:
+            scene_seed = int(seed)
+        else:
+            scene_seed = int(self.np_random.integers(0, 2**63))
+        if not 0 <= scene_seed < 2**64:
+            raise ValueError(f"scene seed must be in [0, 2^64) (got {scene_seed})")
+        obs = self._core.reset(scene_seed)
+        return obs, {"stage": 0, "scene_seed": scene_seed, "result_hash": self._core.result_hash}
+
+    def step(self, action):
+        """Runs one skill; returns (observation, reward, terminated, truncated, info).
+
+        Raises ValueError for a malformed action and skillseq.Error after the
+        episode ended (reset first).
+        """
+        skill, x, y = parse_action(action)
+        r = self._core.step(skill, x, y)
+        end = r["end_reason"]
+        self.last_timing = {"ik_ms": r["ik_ms"], "plan_ms": r["plan_ms"], "physics_ms": r["physics_ms"],
+                            "skill_ms": r["ik_ms"] + r["plan_ms"] + r["physics_ms"], "step_ms": r["step_ms"]}
+        info = {
+            "skill": _core.skill_names[skill],
+            "stage": r["stage"],
+            "new_stage": r["new_stage"],
+            "invalid": r["invalid"],
+            "collision": r["collision"],
+            "end_reason": end,
+            "status": r["status"],
+            "reason": r["reason"],
+            "collision_pair": r["collision_pair"],
+            "sim_steps": r["sim_steps"],
+            "result_hash": r["result_hash"],
+        }
+        if self.info_timing:
+            info.update(self.last_timing)
+        return r["observation"], float(r["reward"]), end in TERMINAL_REASONS, end == "step_limit", info
+
+    def render(self):
+        return None
+
+    def close(self):
+        """Writes an open recording; safe to call twice."""
+        if getattr(self, "_core", None) is not None:
+            self._core.stop_recording()
+
+    # -- skillseq extras ---------------------------------------------------
+    def expert_action(self):
+        """The oracle's next action (skill index, x, y) in the current state."""
+        return self._core.expert_action()
+
+    def expert_parameters(self, skill):
+        """The oracle's (x, y) for `skill` (index or name) in the current state."""
+        return self._core.expert_parameters(_skill_of(skill))
+
+    def sample_action(self, rng=None):
+        """A uniform skill with a uniform parameter in that skill's bounds (a numpy
+        Generator, else ``np_random``)."""
+        rng = self.np_random if rng is None else rng
+        skill = int(rng.integers(len(self.param_bounds)))
+        (x_lo, x_hi), (y_lo, y_hi) = self.param_bounds[skill]
+        return skill, float(rng.uniform(x_lo, x_hi)), float(rng.uniform(y_lo, y_hi))
+
+    def state(self):
+        """Block, drawer, cabinet and arm state (nested dicts of float64 arrays),
+        stage flags, contacts, and the world's and the episode's hashes."""
+        return self._core.state()
+
+    def record(self, path, rate_hz=30.0):
+        """Records the episode just reset to `path`, an episode file for
+        ``skillseq viewer``; written when the episode ends (or at the next
+        reset, stop_recording() or close()). Call after reset(), before step()."""
+        path = os.path.abspath(os.fspath(path))
+        self._core.record(path, float(rate_hz))
+        return path
+
+    def stop_recording(self):
+        """Writes an open recording now; returns its path (None if none was open)."""
+        return self._core.stop_recording() or None
+
+    @property
+    def stage(self):
+        return self._core.stage
+
+    @property
+    def steps(self):
+        return self._core.steps
+
+    @property
+    def done(self):
+        return self._core.done
+
+    @property
+    def scene_seed(self):
+        return self._core.seed
+
+    @property
+    def result_hash(self):
+        """FNV-1a over the scene and every step result (C++ TaskEnv::resultHash)."""
+        return self._core.result_hash
+
+    @property
+    def state_hash(self):
+        """The world's state hash now (C++ World::stateHash)."""
+        return self._core.state_hash
+
+    def __repr__(self):
+        return f"<skillseq.TaskEnv task={self.task!r} planner={self.planner!r}>"

@@ -1,0 +1,277 @@
+"""skillseq.VectorEnv: n TaskEnvs in n worker processes.
+
+ODE's and OMPL's process-global state (ODE's dRand seed, OMPL's seed
+generator and RNG construction order) make one env per process the rule, so
+each sub-env lives in its own process, started with the 'spawn' (or
+'forkserver') context and driven over a pipe. Env i sees exactly the calls a
+lone TaskEnv would, so the same seeds and actions give the same results as n
+envs stepped one after another.
+"""
+
+import multiprocessing as mp
+import pickle
+import traceback
+
+import numpy as np
+
+from . import _spaces
+
+
+def _worker(conn, task, overrides, info_timing):
+    from ._env import TaskEnv  # imported in the child: a fresh ODE/OMPL state
+
+    try:
+        env = TaskEnv(task, overrides, info_timing=info_timing)
+    except BaseException as e:  # noqa: BLE001 - sent to the parent, re-raised there
+        conn.send(("error", _pack(e)))
+        conn.close()
+        return
+    conn.send(("ok", None))
+    try:
+        while True:
+            try:
+                cmd, arg = conn.recv()
+            except EOFError:
+                break
+            try:
+                if cmd == "reset":
+                    out = env.reset(**arg)
+                elif cmd == "step":
+                    out = env.step(arg)
+                elif cmd == "call":
+                    name, args, kwargs = arg
+                    attr = getattr(env, name)
+                    out = attr(*args, **kwargs) if callable(attr) else attr
+                elif cmd == "close":
+                    env.close()
+                    conn.send(("ok", None))
+                    break
+                else:
+                    raise ValueError(f"unknown worker command {cmd!r}")
+                conn.send(("ok", out))
+            except Exception as e:  # noqa: BLE001
+                conn.send(("error", _pack(e)))
+    finally:
+        conn.close()
+
+
+def _pack(e):
+    """The exception itself if it pickles (skillseq.Error, ValueError, ...), else its text."""
+    try:
+        blob = pickle.dumps(e)
+        pickle.loads(blob)
+        return ("pickle", blob, traceback.format_exc())
+    except Exception:  # noqa: BLE001
+        return ("text", f"{type(e).__name__}: {e}", traceback.format_exc())
+
+
+def _unpack(packed, index):
+    kind, payload, tb = packed
+    if kind == "pickle":
+        e = pickle.loads(payload)
+        if hasattr(e, "add_note"):  # Python >= 3.11
+            e.add_note(f"(raised in VectorEnv worker {index})")
+        return e
+    return RuntimeError(f"VectorEnv worker {index}: {payload}\n{tb}")
+
+
+def batch_infos(infos):
+    """Gymnasium's vector info layout: key k -> array over envs, "_k" -> bool mask."""
+    n = len(infos)
+    out = {}
+    keys = []
+    for info in infos:
+        keys += [k for k in info if k not in keys]
+    for k in keys:
+        mask = np.array([k in info for info in infos])
+        values = [info[k] for info in infos if k in info]
+        if all(isinstance(v, (bool, np.bool_)) for v in values):
+            arr = np.zeros(n, dtype=bool)
+        elif all(isinstance(v, (int, np.integer)) and not isinstance(v, bool) for v in values) and \
+                all(-2**63 <= int(v) < 2**63 for v in values):
+            arr = np.zeros(n, dtype=np.int64)
+        elif all(isinstance(v, (int, float, np.number)) for v in values):
+            arr = np.zeros(n, dtype=np.float64)
+        else:
+            arr = np.full(n, None, dtype=object)
+        for i, info in enumerate(infos):
+            if k in info:
+                arr[i] = info[k]
+        out[k] = arr
+        out["_" + k] = mask
+    return out
+
+
+class VectorEnv:
+    """n skillseq.TaskEnvs, one per worker process, stepped in parallel.
+
+    ``seeds``: the scene seeds of the first reset() (one per env); later,
+    ``reset(seed=s)`` seeds env i with s + i (Gymnasium's rule) and a list seeds
+    each. step(actions) takes one action per env. Autoreset is Gymnasium's
+    NEXT_STEP mode: after an env's episode ends, its next step() resets it (from
+    its own np_random), ignores its action and returns the reset observation
+    with reward 0 and both flags False.
+    """
+
+    metadata = {"autoreset_mode": "NextStep"}
+
+    def __init__(self, n, task=None, seeds=None, overrides=None, *, info_timing=False, context="spawn"):
+        if int(n) < 1:
+            raise ValueError(f"VectorEnv needs n >= 1 (got {n})")
+        if seeds is not None and len(seeds) != n:
+            raise ValueError(f"VectorEnv: {n} seeds expected (got {len(seeds)})")
+        if context not in ("spawn", "forkserver"):
+            raise ValueError("context must be 'spawn' or 'forkserver' (fork would copy ODE/OMPL state)")
+        self.num_envs = int(n)
+        self._seeds = None if seeds is None else [int(s) for s in seeds]
+        self._closed = False
+        self._conns, self._procs = [], []
+        ctx = mp.get_context(context)
+        for _ in range(self.num_envs):
+            parent, child = ctx.Pipe()
+            proc = ctx.Process(target=_worker, args=(child, task, overrides, info_timing), daemon=True)
+            proc.start()
+            child.close()
+            self._conns.append(parent)
+            self._procs.append(proc)
+        try:
+            self._receive_all()
+            # The spaces of one sub-env (the workers read the same task file).
+            spec = self.call_one(0, "_spec")
+        except BaseException:
+            self.close()
+            raise
+        self.single_observation_space = _spaces.observation_space(spec)
+        self.single_action_space = _spaces.action_space(spec)
+        low = np.broadcast_to(self.single_observation_space.low, (n,) + self.single_observation_space.shape)
+        high = np.broadcast_to(self.single_observation_space.high, (n,) + self.single_observation_space.shape)
+        self.observation_space = _spaces.Box(low, high, dtype=np.float64)
+        self._autoreset = np.zeros(self.num_envs, dtype=bool)
+
+    # -- plumbing ------------------------------------------------------------
+    def _send(self, i, cmd, arg):
+        if self._closed:
+            raise RuntimeError("VectorEnv is closed")
+        self._conns[i].send((cmd, arg))
+
+    def _receive(self, i):
+        try:
+            status, payload = self._conns[i].recv()
+        except EOFError:
+            raise RuntimeError(f"VectorEnv worker {i} died (exit code {self._procs[i].exitcode})") from None
+        if status == "error":
+            return _unpack(payload, i), True
+        return payload, False
+
+    def _receive_all(self, indices=None):
+        results, first_error = [], None
+        for i in (range(self.num_envs) if indices is None else indices):
+            value, failed = self._receive(i)
+            if failed and first_error is None:
+                first_error = value
+            results.append(value)
+        if first_error is not None:
+            raise first_error
+        return results
+
+    def call_one(self, i, name, *args, **kwargs):
+        """Calls method (or reads attribute) `name` of env i."""
+        self._send(i, "call", (name, args, kwargs))
+        return self._receive_all([i])[0]
+
+    def call(self, name, *args, **kwargs):
+        """Calls `name` on every env (in parallel); a list of the results."""
+        for i in range(self.num_envs):
+            self._send(i, "call", (name, args, kwargs))
+        return self._receive_all()
+
+    # -- Gymnasium vector API ------------------------------------------------
+    def reset(self, *, seed=None, options=None):
+        """Resets every env; returns (observations (n, 6), infos)."""
+        if seed is None and self._seeds is not None:
+            seeds, self._seeds = self._seeds, None
+        elif seed is None or isinstance(seed, (list, tuple)):
+            seeds = [None] * self.num_envs if seed is None else list(seed)
+        else:
+            seeds = [int(seed) + i for i in range(self.num_envs)]
+        if len(seeds) != self.num_envs:
+            raise ValueError(f"reset: {self.num_envs} seeds expected (got {len(seeds)})")
+        options = dict(options or {})
+        mask = np.asarray(options.pop("reset_mask", np.ones(self.num_envs, dtype=bool)), dtype=bool)
+        indices = [i for i in range(self.num_envs) if mask[i]]
+        for i in indices:
+            self._send(i, "reset", {"seed": seeds[i], "options": options})
+        results = self._receive_all(indices)
+        obs = np.zeros((self.num_envs,) + self.single_observation_space.shape, dtype=np.float64)
+        infos = [{} for _ in range(self.num_envs)]
+        for i, (o, info) in zip(indices, results):
+            obs[i], infos[i] = o, info
+            self._autoreset[i] = False
+        return obs, batch_infos(infos)
+
+    def step(self, actions):
+        """One action per env; returns (obs (n, 6), rewards (n,), terminated (n,),
+        truncated (n,), infos)."""
+        actions = list(actions)
+        if len(actions) != self.num_envs:
+            raise ValueError(f"step: {self.num_envs} actions expected (got {len(actions)})")
+        for i, a in enumerate(actions):
+            if self._autoreset[i]:
+                self._send(i, "reset", {"seed": None, "options": None})
+            else:
+                self._send(i, "step", a)
+        results = self._receive_all()
+        n = self.num_envs
+        obs = np.zeros((n,) + self.single_observation_space.shape, dtype=np.float64)
+        rewards = np.zeros(n, dtype=np.float64)
+        terminated = np.zeros(n, dtype=bool)
+        truncated = np.zeros(n, dtype=bool)
+        infos = []
+        for i, r in enumerate(results):
+            if self._autoreset[i]:
+                obs[i], info = r
+                self._autoreset[i] = False
+            else:
+                obs[i], rewards[i], terminated[i], truncated[i], info = r
+                self._autoreset[i] = terminated[i] or truncated[i]
+            infos.append(info)
+        return obs, rewards, terminated, truncated, batch_infos(infos)
+
+    def expert_actions(self):
+        """Each env's oracle action, a list of (skill, x, y)."""
+        return self.call("expert_action")
+
+    def close(self):
+        """Stops the workers; safe to call twice."""
+        if self._closed:
+            return
+        for i, conn in enumerate(self._conns):
+            try:
+                conn.send(("close", None))
+                if conn.poll(10):
+                    conn.recv()
+            except (OSError, EOFError, BrokenPipeError):
+                pass
+        for proc in self._procs:
+            proc.join(timeout=10)
+            if proc.is_alive():
+                proc.terminate()
+                proc.join(timeout=5)
+        for conn in self._conns:
+            conn.close()
+        self._closed = True
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:  # noqa: BLE001 - interpreter shutdown
+            pass
+
+    def __repr__(self):
+        return f"<skillseq.VectorEnv num_envs={self.num_envs}>"
