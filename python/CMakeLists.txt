@@ -4,6 +4,9 @@
 # /usr/bin/python3 unless Python3_EXECUTABLE says otherwise).
 set(SKILLSEQ_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "Where the Python package is assembled")
 
+# pybind11 adds -flto unless this is defined; the libraries are not LTO-built,
+# so it only slows the link (and warns about serial LTRANS jobs).
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 # The recorder (`env.record`) comes from bench/, compiled in as recording_test does.
 pybind11_add_module(_skillseq MODULE
   src/module.cpp

@@ -262,4 +262,4 @@ class TaskEnv(_Base):
         return self._core.state_hash
 
     def __repr__(self):
-        return f"<skillseq.TaskEnv task={self.task!r} planner={self.planner!r}>"
+        return f"<skillseq.TaskEnv task={getattr(self, 'task', None)!r} planner={getattr(self, 'planner', None)!r}>"

@@ -25,6 +25,12 @@ def train(method="improved", seed=1, steps=10000, out=None, config=None, *, resu
                        bool(resume), bool(overwrite), bool(progress))
 
 
+# Column types of episodes.csv and eval.csv (learning/trainer.cpp); a column
+# not listed here is typed by its values (int, else float, else str).
+_FLOAT_COLUMNS = {"return", "mean_return", "mean_steps", "success_1", "success_2", "success_3", "success_4"}
+_STR_COLUMNS = {"end_reason", "explored"}
+
+
 def _value(text):
     for kind in (int, float):
         try:
@@ -34,25 +40,31 @@ def _value(text):
     return text
 
 
+def _column_type(name, texts):
+    if name in _FLOAT_COLUMNS:
+        return float
+    if name in _STR_COLUMNS:
+        return str
+    kinds = {type(_value(t)) for t in texts}
+    return int if kinds == {int} else float if kinds <= {int, float} else str
+
+
 def _read_csv(path):
+    """Rows as dicts of typed values, and the column types."""
     if not os.path.exists(path):
-        return []
+        return [], {}
     with open(path, newline="") as f:
-        return [{k: _value(v) for k, v in row.items()} for row in csv.DictReader(f)]
+        reader = csv.DictReader(f)
+        rows = list(reader)
+        names = reader.fieldnames or []
+    types = {k: _column_type(k, [r[k] for r in rows]) for k in names}
+    return [{k: types[k](v) for k, v in r.items()} for r in rows], types
 
 
-def _structured(rows):
-    if not rows:
-        return np.zeros(0)
-    fields = []
-    for key in rows[0]:
-        values = [r[key] for r in rows]
-        if all(isinstance(v, int) for v in values):
-            fields.append((key, np.int64))
-        elif all(isinstance(v, (int, float)) for v in values):
-            fields.append((key, np.float64))
-        else:
-            fields.append((key, f"U{max(len(str(v)) for v in values) or 1}"))
+def _structured(rows, types):
+    dtypes = {int: np.int64, float: np.float64}
+    fields = [(k, dtypes[t] if t in dtypes else f"U{max([len(r[k]) for r in rows] + [1])}")
+              for k, t in types.items()]
     return np.array([tuple(r[k] for k, _ in fields) for r in rows], dtype=fields)
 
 
@@ -79,10 +91,10 @@ def load_run(directory, as_numpy=False):
             m = re.search(rf"^{key}:[ \t]*(.*?)[ \t]*(#.*)?$", block, re.M)
         return _value(m.group(1).strip('"')) if m else None
 
-    episodes = _read_csv(os.path.join(directory, "episodes.csv"))
-    evals = _read_csv(os.path.join(directory, "eval.csv"))
+    (episodes, episode_types), (evals, eval_types) = (_read_csv(os.path.join(directory, name))
+                                                      for name in ("episodes.csv", "eval.csv"))
     if as_numpy:
-        episodes, evals = _structured(episodes), _structured(evals)
+        episodes, evals = _structured(episodes, episode_types), _structured(evals, eval_types)
     return {
         "dir": os.path.abspath(directory),
         "method": top("method"),

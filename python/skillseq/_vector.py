@@ -87,9 +87,10 @@ def batch_infos(infos):
         values = [info[k] for info in infos if k in info]
         if all(isinstance(v, (bool, np.bool_)) for v in values):
             arr = np.zeros(n, dtype=bool)
-        elif all(isinstance(v, (int, np.integer)) and not isinstance(v, bool) for v in values) and \
-                all(-2**63 <= int(v) < 2**63 for v in values):
-            arr = np.zeros(n, dtype=np.int64)
+        elif all(isinstance(v, (int, np.integer)) for v in values):
+            # 64-bit hashes may exceed int64: those keep Python ints (object).
+            fits = all(-2**63 <= int(v) < 2**63 for v in values)
+            arr = np.zeros(n, dtype=np.int64) if fits else np.zeros(n, dtype=object)
         elif all(isinstance(v, (int, float, np.number)) for v in values):
             arr = np.zeros(n, dtype=np.float64)
         else:

@@ -1,0 +1,108 @@
+"""Measures (1) the Python layer's overhead per env step against C++ on the same
+random episode sequence, and (2) VectorEnv(2) throughput against one env.
+
+(1) runs the episodes in TaskEnv, timing each env.step() from Python and, inside
+the binding, the C++ TaskEnvironment::step call alone (info step_ms); overhead =
+the difference, per step. Then it replays the same seeds and actions through
+build/bin/skillseq_replay (C++ only) and checks the result hashes agree.
+(2) steps one TaskEnv N times, then VectorEnv(2) N/2 times (N env steps each way).
+
+    PYTHONPATH=build/python /usr/bin/python3 python/examples/overhead.py [--episodes 4] [--vector-steps 24]
+"""
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import time
+
+import numpy as np
+
+import skillseq
+
+
+def replay_binary():
+    build = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(skillseq.__file__))))
+    return os.environ.get("SKILLSEQ_REPLAY") or os.path.join(build, "bin", "skillseq_replay")
+
+
+def python_episodes(env, seeds, rng):
+    script, wall_ms, inner_ms, hashes = [], [], [], []
+    for seed in seeds:
+        env.reset(seed=seed)
+        script.append(f"reset {seed}")
+        done = False
+        while not done:
+            action = env.sample_action(rng)
+            t0 = time.perf_counter()
+            _, _, terminated, truncated, info = env.step(action)
+            wall_ms.append((time.perf_counter() - t0) * 1e3)
+            inner_ms.append(env.last_timing["step_ms"])
+            hashes.append(info["result_hash"])
+            script.append(f"step {action[0]} {action[1]!r} {action[2]!r}")
+            done = terminated or truncated
+    return script, wall_ms, inner_ms, hashes
+
+
+def cpp_episodes(script):
+    t0 = time.perf_counter()
+    out = subprocess.run([replay_binary()], input="\n".join(script) + "\n", capture_output=True, text=True,
+                         check=True).stdout
+    total_s = time.perf_counter() - t0
+    rows = [json.loads(line) for line in out.splitlines()]
+    steps = [r for r in rows if "step_ms" in r]
+    return [r["step_ms"] for r in steps], [r["result_hash"] for r in steps], total_s
+
+
+def throughput(n_steps, seed):
+    env = skillseq.TaskEnv()
+    rng = np.random.default_rng(seed)
+    env.reset(seed=seed)
+    t0 = time.perf_counter()
+    for _ in range(n_steps):
+        _, _, terminated, truncated, _ = env.step(env.sample_action(rng))
+        if terminated or truncated:
+            env.reset()
+    single = n_steps / (time.perf_counter() - t0)
+    with skillseq.VectorEnv(2, seeds=[seed, seed + 1]) as venv:
+        venv.reset()
+        rngs = [np.random.default_rng(seed + i) for i in range(2)]
+        # Actions drawn from the hull of the bounds per sub-env, as sample_action does.
+        t0 = time.perf_counter()
+        for _ in range(n_steps // 2):
+            venv.step([env.sample_action(r) for r in rngs])
+        vector = 2 * (n_steps // 2) / (time.perf_counter() - t0)
+    return single, vector
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--episodes", type=int, default=4)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--vector-steps", type=int, default=24, help="env steps for the throughput comparison")
+    args = p.parse_args()
+    print(f"load average before: {os.getloadavg()[0]:.2f} ({os.cpu_count()} CPUs)")
+
+    env = skillseq.TaskEnv()
+    script, wall, inner, py_hashes = python_episodes(env, [args.seed + e for e in range(args.episodes)],
+                                                     np.random.default_rng(args.seed))
+    cpp_step, cpp_hashes, cpp_total = cpp_episodes(script)
+    overhead_us = [(w - i) * 1e3 for w, i in zip(wall, inner)]
+    print(f"(1) {len(wall)} env steps in {args.episodes} random episodes from seed {args.seed}")
+    print(f"    Python env.step wall     mean {statistics.mean(wall):8.2f} ms   median {statistics.median(wall):8.2f} ms")
+    print(f"    C++ step inside binding  mean {statistics.mean(inner):8.2f} ms   median {statistics.median(inner):8.2f} ms")
+    print(f"    C++ step, skillseq_replay mean {statistics.mean(cpp_step):7.2f} ms   "
+          f"median {statistics.median(cpp_step):8.2f} ms (separate process, same actions)")
+    print(f"    Python overhead per step  mean {statistics.mean(overhead_us):7.1f} us   "
+          f"median {statistics.median(overhead_us):7.1f} us   max {max(overhead_us):7.1f} us")
+    print(f"    result hashes equal to C++: {py_hashes == cpp_hashes}")
+
+    single, vector = throughput(args.vector_steps, args.seed)
+    print(f"(2) throughput over {args.vector_steps} random env steps: one TaskEnv {single:.2f} steps/s, "
+          f"VectorEnv(2) {vector:.2f} steps/s (x{vector / single:.2f})")
+    print(f"load average after: {os.getloadavg()[0]:.2f}")
+
+
+if __name__ == "__main__":
+    main()

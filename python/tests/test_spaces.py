@@ -1,0 +1,97 @@
+"""The plain-Python spaces (gymnasium.spaces' behaviour without gymnasium) and
+the task's observation and action spaces."""
+
+import numpy as np
+import pytest
+
+import skillseq
+from skillseq import _spaces
+
+
+def test_box_shape_bounds_and_dtype():
+    box = _spaces.Box(np.array([0.0, -1.0]), np.array([1.0, 0.0]), dtype=np.float64)
+    assert box.shape == (2,) and box.dtype == np.float64
+    assert box.low.shape == box.high.shape == box.shape
+    assert _spaces.Box(0.0, 1.0).shape == (1,)  # scalar bounds give shape (1,)
+    with pytest.raises(ValueError):
+        _spaces.Box(1.0, 0.0)
+    with pytest.raises(ValueError):
+        _spaces.Box(np.nan, 1.0)
+
+
+def test_box_contains_needs_dtype_shape_and_bounds():
+    box = _spaces.Box(np.zeros(2), np.ones(2), dtype=np.float32)
+    assert box.contains(np.array([0.5, 0.5], dtype=np.float32))
+    assert not box.contains(np.array([0.5, 0.5]))  # float64 does not cast safely to float32
+    assert not box.contains(np.array([0.5], dtype=np.float32))
+    assert not box.contains(np.array([1.5, 0.5], dtype=np.float32))
+    assert np.array([0.5, 0.5], dtype=np.float32) in box
+
+
+def test_box_sample_is_seeded_and_inside():
+    box = _spaces.Box(np.zeros(3), np.ones(3), dtype=np.float64)
+    box.seed(123)
+    a = [box.sample() for _ in range(5)]
+    box.seed(123)
+    b = [box.sample() for _ in range(5)]
+    assert all(np.array_equal(x, y) for x, y in zip(a, b))
+    assert all(box.contains(x) for x in a)
+    box.seed(124)
+    assert not np.array_equal(box.sample(), a[0])
+    box.seed(np.random.default_rng(5))  # a Generator is taken as the stream
+    assert np.array_equal(box.sample(), np.random.default_rng(5).uniform(np.zeros(3), np.ones(3)))
+
+
+def test_discrete_members_and_samples():
+    d = _spaces.Discrete(4)
+    assert d.shape == () and d.dtype == np.int64
+    assert d.contains(3) and d.contains(np.int64(0)) and d.contains(np.array(2))
+    assert not d.contains(4) and not d.contains(1.0) and not d.contains(np.array([1]))
+    d.seed(7)
+    s = [d.sample() for _ in range(20)]
+    d.seed(7)
+    assert s == [d.sample() for _ in range(20)]
+    assert all(isinstance(x, np.int64) and d.contains(x) for x in s)
+
+
+def test_tuple_seeds_its_subspaces():
+    t = _spaces.Tuple((_spaces.Discrete(4), _spaces.Box(np.zeros(2), np.ones(2), dtype=np.float64)))
+    assert t.shape is None and t.dtype is None and len(t) == 2
+    t.seed(123)
+    a = [t.sample() for _ in range(4)]
+    t.seed(123)
+    b = [t.sample() for _ in range(4)]
+    assert all(x[0] == y[0] and np.array_equal(x[1], y[1]) for x, y in zip(a, b))
+    assert all(t.contains(x) for x in a)
+    assert not t.contains((0,)) and not t.contains((5, np.zeros(2)))
+
+
+def test_task_spaces(env):
+    obs_space, act_space = env.observation_space, env.action_space
+    assert obs_space.shape == (6,) and obs_space.dtype == np.float64
+    assert np.all(obs_space.low < obs_space.high)
+    assert len(act_space) == 2 and act_space[0].n == 4
+    assert act_space[1].shape == (2,) and act_space[1].dtype == np.float64
+    # The parameter box spans each skill's bounds.
+    for (x_lo, x_hi), (y_lo, y_hi) in env.param_bounds:
+        assert act_space[1].low[0] <= x_lo < x_hi <= act_space[1].high[0]
+        assert act_space[1].low[1] <= y_lo < y_hi <= act_space[1].high[1]
+    act_space.seed(123)
+    a = act_space.sample()
+    act_space.seed(123)
+    assert act_space.sample()[0] == a[0] and act_space.contains(a)
+    assert skillseq.parse_action(a)[0] == int(a[0])
+
+
+def test_gymnasium_is_used_when_importable(env):
+    if _spaces.gymnasium is None:
+        assert isinstance(env.observation_space, _spaces.Box)
+        pytest.skip("gymnasium not installed: the plain spaces stand in (checked above)")
+    import gymnasium
+
+    assert isinstance(env, gymnasium.Env)
+    assert isinstance(env.observation_space, gymnasium.spaces.Box)
+    assert isinstance(env.action_space, gymnasium.spaces.Tuple)
+    from gymnasium.utils.env_checker import check_env
+
+    check_env(env, skip_render_check=True)

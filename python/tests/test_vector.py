@@ -1,0 +1,57 @@
+"""skillseq.VectorEnv: n worker processes give the results of n envs stepped
+one after another, with Gymnasium's NEXT_STEP autoreset."""
+
+import numpy as np
+import pytest
+
+import skillseq
+
+SEEDS = [11, 12]
+
+
+def _actions(env, steps):
+    rng = np.random.default_rng(3)
+    return [[env.sample_action(rng) for _ in SEEDS] for _ in range(steps)]
+
+
+def test_vector_env_equals_sequential_envs():
+    env = skillseq.TaskEnv()
+    actions = _actions(env, 2)
+    expected = []
+    for i, seed in enumerate(SEEDS):  # each sub-env alone, one after another
+        obs, _ = env.reset(seed=seed)
+        rows = [obs]
+        for step in actions:
+            obs, reward, terminated, truncated, info = env.step(step[i])
+            rows.append((obs, reward, terminated, truncated, info["result_hash"]))
+        expected.append(rows)
+    with skillseq.VectorEnv(2, seeds=SEEDS) as venv:
+        assert venv.num_envs == 2 and venv.observation_space.shape == (2, 6)
+        obs, infos = venv.reset()
+        assert obs.shape == (2, 6) and obs.dtype == np.float64
+        assert list(infos["scene_seed"]) == SEEDS and infos["_scene_seed"].all()
+        for i in range(2):
+            assert np.array_equal(obs[i], expected[i][0])
+        for t, step in enumerate(actions):
+            obs, rewards, terminated, truncated, infos = venv.step(step)
+            assert rewards.shape == terminated.shape == truncated.shape == (2,)
+            for i in range(2):
+                e_obs, e_reward, e_term, e_trunc, e_hash = expected[i][t + 1]
+                assert np.array_equal(obs[i], e_obs) and rewards[i] == e_reward
+                assert terminated[i] == e_term and truncated[i] == e_trunc
+                assert int(infos["result_hash"][i]) == e_hash
+
+
+def test_next_step_autoreset_and_worker_errors():
+    with skillseq.VectorEnv(2, overrides={"env.max_steps": 1}) as venv:
+        obs0, _ = venv.reset(seed=20)  # seeds 20, 21
+        experts = venv.expert_actions()
+        _, _, terminated, truncated, _ = venv.step(experts)
+        assert (terminated | truncated).all()
+        obs, rewards, terminated, truncated, infos = venv.step(experts)  # actions ignored: resets
+        assert (rewards == 0).all() and not terminated.any() and not truncated.any()
+        assert "scene_seed" in infos and not np.array_equal(obs, obs0)
+        with pytest.raises(ValueError, match="unknown skill 'lift'"):
+            venv.step([("lift", 0.6, -0.5), experts[1]])
+    with pytest.raises(skillseq.ConfigError, match="max_steps"):
+        skillseq.VectorEnv(1, overrides={"env.max_steps": 0})
