@@ -36,7 +36,9 @@ if(SKILLSEQ_BUILD_TESTS)
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/${name}.py
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set(_env "PYTHONPATH=${SKILLSEQ_PYTHON_DIR}" "SKILLSEQ_REPLAY=$<TARGET_FILE:skillseq_replay>")
+    # No __pycache__ in the source tree (the tests run from python/tests).
+    set(_env "PYTHONPATH=${SKILLSEQ_PYTHON_DIR}" "PYTHONDONTWRITEBYTECODE=1"
+             "SKILLSEQ_REPLAY=$<TARGET_FILE:skillseq_replay>")
     if(TARGET skillseq)
       list(APPEND _env "SKILLSEQ_CLI=$<TARGET_FILE:skillseq>")
     endif()

@@ -53,7 +53,7 @@ skills::TaskConfig loadTaskConfig(const std::string& path, const std::vector<Tas
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
       YAML::Node child = node[parts[i]];
       if (child.IsDefined() && !child.IsNull() && !child.IsMap())
-        throw ConfigError("override '" + key + "': " + parts[i] + " is not a section");
+        throw ConfigError("override '" + key + "': '" + parts[i] + "' holds a value, not a section of keys");
       if (!child.IsDefined() || child.IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
       node.reset(node[parts[i]]);
     }

@@ -5,6 +5,8 @@ import json
 import math
 import os
 import subprocess
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -192,3 +194,26 @@ def test_world_steps_deterministically_and_follows_targets():
     w.reset(9)
     assert w.state_hash != h0
     assert "block" in w.part_names()
+
+
+def test_the_gil_is_released_while_a_skill_runs(env):
+    # A Python thread keeps running in the middle of a step only if the C++
+    # skill runs without the GIL.
+    env.reset(seed=1)
+    stamps, stop = [], threading.Event()
+
+    def spin():
+        while not stop.is_set():
+            stamps.append(time.perf_counter())
+            time.sleep(0.0005)
+
+    thread = threading.Thread(target=spin)
+    thread.start()
+    time.sleep(0.01)
+    t0 = time.perf_counter()
+    env.step(env.expert_action())  # Pull: tens of milliseconds of IK, planning and physics
+    t1 = time.perf_counter()
+    stop.set()
+    thread.join()
+    assert t1 - t0 > 0.03
+    assert any(t0 + 0.01 < t < t1 - 0.01 for t in stamps)

@@ -95,3 +95,63 @@ def test_gymnasium_is_used_when_importable(env):
     from gymnasium.utils.env_checker import check_env
 
     check_env(env, skip_render_check=True)
+
+
+_STUB = '''
+import numpy as np
+
+class Env:
+    reset_seeds = []
+
+    def reset(self, *, seed=None, options=None):
+        Env.reset_seeds.append(seed)
+        if seed is not None:
+            self._np_random = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed)))
+'''
+_STUB_SPACES = '''
+import numpy as np
+
+class Box:
+    def __init__(self, low, high, shape=None, dtype=np.float32, seed=None):
+        self.low, self.high = np.asarray(low, dtype), np.asarray(high, dtype)
+        self.shape, self.dtype = self.low.shape, np.dtype(dtype)
+
+class Discrete:
+    def __init__(self, n, seed=None, start=0):
+        self.n = n
+
+class Tuple:
+    def __init__(self, spaces, seed=None):
+        self.spaces = tuple(spaces)
+'''
+_STUB_CHECK = '''
+import numpy as np
+import gymnasium, gymnasium.spaces
+import skillseq
+env = skillseq.TaskEnv()
+assert isinstance(env, gymnasium.Env)
+assert isinstance(env.observation_space, gymnasium.spaces.Box)
+assert isinstance(env.action_space, gymnasium.spaces.Tuple)
+assert isinstance(env.action_space.spaces[0], gymnasium.spaces.Discrete)
+obs, info = env.reset(seed=3)
+assert gymnasium.Env.reset_seeds == [3] and info["scene_seed"] == 3
+expected = np.random.Generator(np.random.PCG64(np.random.SeedSequence(3)))
+assert env.np_random.bit_generator.state == expected.bit_generator.state
+print("ok")
+'''
+
+
+def test_with_gymnasium_the_env_and_spaces_are_gymnasiums(tmp_path):
+    # A stand-in gymnasium package (the real one need not be installed): TaskEnv
+    # must subclass its Env, call Env.reset(seed=...) and build its spaces.
+    import os
+    import subprocess
+    import sys
+
+    (tmp_path / "gymnasium" / "spaces").mkdir(parents=True)
+    (tmp_path / "gymnasium" / "__init__.py").write_text(_STUB)
+    (tmp_path / "gymnasium" / "spaces" / "__init__.py").write_text(_STUB_SPACES)
+    package_dir = os.path.dirname(os.path.dirname(os.path.abspath(skillseq.__file__)))
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), package_dir]))
+    r = subprocess.run([sys.executable, "-c", _STUB_CHECK], env=env, capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.strip() == "ok", r.stderr
