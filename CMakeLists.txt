@@ -47,6 +47,11 @@ add_library(ompl::ompl ALIAS skillseq_ompl)
 # The Python bindings: Debian's interpreter, whose numpy and pytest `make deps`
 # installs (a pyenv or venv python3 may come first on PATH). The static
 # libraries then need -fPIC to go into the extension module.
+if(SKILLSEQ_BUILD_PYTHON AND SKILLSEQ_SANITIZE)
+  # An ASan-instrumented extension does not load into an uninstrumented interpreter.
+  message(STATUS "skillseq: Python bindings skipped in the sanitizer build")
+  set(SKILLSEQ_BUILD_PYTHON OFF)
+endif()
 if(SKILLSEQ_BUILD_PYTHON)
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python3_EXECUTABLE /usr/bin/python3)
