@@ -153,12 +153,15 @@ class VectorEnv:
     def _send(self, i, cmd, arg):
         if self._closed:
             raise RuntimeError("VectorEnv is closed")
-        self._conns[i].send((cmd, arg))
+        try:
+            self._conns[i].send((cmd, arg))
+        except (BrokenPipeError, ConnectionResetError):
+            raise RuntimeError(f"VectorEnv worker {i} died (exit code {self._procs[i].exitcode})") from None
 
     def _receive(self, i):
         try:
             status, payload = self._conns[i].recv()
-        except EOFError:
+        except (EOFError, ConnectionResetError):
             raise RuntimeError(f"VectorEnv worker {i} died (exit code {self._procs[i].exitcode})") from None
         if status == "error":
             return _unpack(payload, i), True

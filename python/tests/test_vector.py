@@ -55,3 +55,13 @@ def test_next_step_autoreset_and_worker_errors():
             venv.step([("lift", 0.6, -0.5), experts[1]])
     with pytest.raises(skillseq.ConfigError, match="max_steps"):
         skillseq.VectorEnv(1, overrides={"env.max_steps": 0})
+
+
+def test_a_dead_worker_is_reported_not_hung():
+    venv = skillseq.VectorEnv(1)
+    venv._procs[0].kill()
+    venv._procs[0].join()
+    with pytest.raises(RuntimeError, match="worker 0 died"):
+        venv.reset(seed=1)
+    venv.close()
+    venv.close()  # safe twice
