@@ -14,13 +14,13 @@ from . import _skillseq
 from ._env import TERMINAL_REASONS, TaskEnv, parse_action
 from ._runs import load_run, train
 from ._skillseq import ConfigError, Error
-from ._spaces import Box, Discrete, Tuple
+from ._spaces import Box, Discrete, MultiDiscrete, Tuple
 from ._vector import VectorEnv
 from ._world import World
 
 __all__ = [
     "TaskEnv", "VectorEnv", "World", "train", "load_run", "planners", "methods", "skill_names",
-    "Error", "ConfigError", "Box", "Discrete", "Tuple", "parse_action", "TERMINAL_REASONS",
+    "Error", "ConfigError", "Box", "Discrete", "MultiDiscrete", "Tuple", "parse_action", "TERMINAL_REASONS",
     "default_task_path", "data_dir", "git_revision",
 ]
 

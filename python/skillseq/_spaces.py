@@ -1,6 +1,6 @@
 """Observation and action spaces: gymnasium.spaces when gymnasium is importable,
 else small plain-Python stand-ins with the same constructor, attributes and
-behaviour for what skillseq uses (Box, Discrete, Tuple)."""
+behaviour for what skillseq uses (Box, Discrete, MultiDiscrete, Tuple)."""
 
 import numpy as np
 
@@ -139,6 +139,29 @@ class Discrete(Space):
         return isinstance(other, Discrete) and self.n == other.n and self.start == other.start
 
 
+class MultiDiscrete(Space):
+    """A vector of Discrete values: entry i in [0, nvec[i])."""
+
+    def __init__(self, nvec, dtype=np.int64, seed=None):
+        self.nvec = np.asarray(nvec, dtype=np.int64)
+        if np.any(self.nvec <= 0):
+            raise ValueError(f"MultiDiscrete nvec must be > 0 (got {self.nvec})")
+        super().__init__(self.nvec.shape, dtype, seed)
+
+    def sample(self):
+        return self.np_random.integers(self.nvec).astype(self.dtype)
+
+    def contains(self, x):
+        x = np.asarray(x)
+        return bool(x.shape == self.shape and x.dtype.kind in "iu" and np.all(x >= 0) and np.all(x < self.nvec))
+
+    def __repr__(self):
+        return f"MultiDiscrete({self.nvec})"
+
+    def __eq__(self, other):
+        return isinstance(other, MultiDiscrete) and np.array_equal(self.nvec, other.nvec)
+
+
 class Tuple(Space):
     """A product of spaces; samples and members are tuples."""
 
@@ -183,7 +206,7 @@ class Tuple(Space):
 
 
 if gymnasium is not None:  # pragma: no cover - depends on the machine
-    from gymnasium.spaces import Box, Discrete, Tuple  # noqa: F811  (the real ones win)
+    from gymnasium.spaces import Box, Discrete, MultiDiscrete, Tuple  # noqa: F811  (the real ones win)
 
 
 def observation_space(spec):
@@ -204,3 +227,11 @@ def action_space(spec):
     low = bounds[:, :, 0].min(axis=0)
     high = bounds[:, :, 1].max(axis=0)
     return Tuple((Discrete(len(bounds)), Box(low, high, dtype=np.float64)))
+
+
+def batch_action_space(single, n):
+    """Gymnasium's batching of Tuple(Discrete(k), Box(2)): Tuple(MultiDiscrete([k] * n), Box((n, 2)))."""
+    skills, params = single.spaces
+    low = np.broadcast_to(params.low, (n,) + params.shape)
+    high = np.broadcast_to(params.high, (n,) + params.shape)
+    return Tuple((MultiDiscrete([int(skills.n)] * n), Box(low, high, dtype=params.dtype)))

@@ -106,6 +106,10 @@ def batch_infos(infos):
 class VectorEnv:
     """n skillseq.TaskEnvs, one per worker process, stepped in parallel.
 
+    ``single_observation_space`` / ``single_action_space`` are a TaskEnv's;
+    ``observation_space`` (Box (n, 6)) and ``action_space`` (Tuple(MultiDiscrete,
+    Box (n, 2))) are batched as Gymnasium batches them.
+
     ``seeds``: the scene seeds of the first reset() (one per env); later,
     ``reset(seed=s)`` seeds env i with s + i (Gymnasium's rule) and a list seeds
     each. step(actions) takes one action per env. Autoreset is Gymnasium's
@@ -147,6 +151,7 @@ class VectorEnv:
         low = np.broadcast_to(self.single_observation_space.low, (n,) + self.single_observation_space.shape)
         high = np.broadcast_to(self.single_observation_space.high, (n,) + self.single_observation_space.shape)
         self.observation_space = _spaces.Box(low, high, dtype=np.float64)
+        self.action_space = _spaces.batch_action_space(self.single_action_space, self.num_envs)
         self._autoreset = np.zeros(self.num_envs, dtype=bool)
 
     # -- plumbing ------------------------------------------------------------
@@ -214,8 +219,12 @@ class VectorEnv:
         return obs, batch_infos(infos)
 
     def step(self, actions):
-        """One action per env; returns (obs (n, 6), rewards (n,), terminated (n,),
-        truncated (n,), infos)."""
+        """One action per env (a list), or a batched action as ``action_space``
+        samples it (skills (n,), params (n, 2)); returns (obs (n, 6), rewards (n,),
+        terminated (n,), truncated (n,), infos)."""
+        if (isinstance(actions, tuple) and len(actions) == 2 and isinstance(actions[0], np.ndarray)
+                and actions[0].shape == (self.num_envs,) and np.shape(actions[1]) == (self.num_envs, 2)):
+            actions = [(skill, params) for skill, params in zip(actions[0], np.asarray(actions[1]))]
         actions = list(actions)
         if len(actions) != self.num_envs:
             raise ValueError(f"step: {self.num_envs} actions expected (got {len(actions)})")

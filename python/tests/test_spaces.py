@@ -66,6 +66,14 @@ def test_tuple_seeds_its_subspaces():
     assert not t.contains((0,)) and not t.contains((5, np.zeros(2)))
 
 
+def test_multi_discrete_samples_and_members():
+    m = _spaces.MultiDiscrete([4, 4, 4])
+    m.seed(1)
+    s = m.sample()
+    assert s.shape == (3,) and s.dtype == np.int64 and m.contains(s)
+    assert not m.contains(np.array([4, 0, 0])) and not m.contains(np.array([0.0, 0.0, 0.0]))
+
+
 def test_task_spaces(env):
     obs_space, act_space = env.observation_space, env.action_space
     assert obs_space.shape == (6,) and obs_space.dtype == np.float64
@@ -119,6 +127,10 @@ class Box:
 class Discrete:
     def __init__(self, n, seed=None, start=0):
         self.n = n
+
+class MultiDiscrete:
+    def __init__(self, nvec, dtype=np.int64, seed=None):
+        self.nvec = np.asarray(nvec)
 
 class Tuple:
     def __init__(self, spaces, seed=None):

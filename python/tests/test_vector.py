@@ -51,6 +51,10 @@ def test_next_step_autoreset_and_worker_errors():
         obs, rewards, terminated, truncated, infos = venv.step(experts)  # actions ignored: resets
         assert (rewards == 0).all() and not terminated.any() and not truncated.any()
         assert "scene_seed" in infos and not np.array_equal(obs, obs0)
+        assert venv.action_space.contains(batched := venv.action_space.sample())
+        _, rewards, terminated, truncated, _ = venv.step(batched)  # Gymnasium's batched form
+        assert rewards.shape == (2,) and (terminated | truncated).all()
+        venv.step(experts)  # autoresets both again
         with pytest.raises(ValueError, match="unknown skill 'lift'"):
             venv.step([("lift", 0.6, -0.5), experts[1]])
     with pytest.raises(skillseq.ConfigError, match="max_steps"):
