@@ -53,10 +53,13 @@ def _skill_of(skill):
     if isinstance(skill, (float, np.floating)) and float(skill).is_integer():
         return int(skill)  # a flat float array (skill, x, y)
     try:
-        return operator.index(skill)
+        index = operator.index(skill)
     except TypeError:
         raise ValueError(f"action skill must be an int in [0, 4) or a name of {_core.skill_names} "
                          f"(got {skill!r})") from None
+    if not -2**31 <= index < 2**31:  # beyond a C int: the C++ check's message, not pybind11's TypeError
+        raise ValueError(f"unknown skill index {index}; known: 0 pull, 1 grasp, 2 push, 3 put")
+    return index
 
 
 def parse_action(action):

@@ -124,6 +124,12 @@ def test_oracle_solves_a_scene_and_a_second_env_repeats_it(env):
 
 # -- Overrides, planners ------------------------------------------------------------
 
+def test_task_paths_resolve_from_the_project_root(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # data/task.yaml is not here: found from the project root
+    assert skillseq.TaskEnv(task="data/task.yaml").task == os.path.normpath(skillseq.default_task_path())
+    assert skillseq.TaskEnv().task == skillseq.default_task_path()
+
+
 def test_planners_lists_the_registry():
     names = skillseq.planners()
     assert "RRTConnect" in names and "PRM" in names and names == sorted(names)

@@ -20,6 +20,7 @@ def started():
     (("lift", 0.6, -0.5), r"unknown skill 'lift'; known: pull, grasp, push, put"),
     ((7, 0.6, -0.5), r"unknown skill index 7"),
     ((-1, 0.6, -0.5), r"unknown skill index -1"),
+    ((2**40, 0.6, -0.5), r"unknown skill index 1099511627776"),
     ((0, math.nan, -0.5), r"action parameter x must be finite"),
     ((0, 0.6, math.inf), r"action parameter y must be finite"),
     ((0, 0.6), r"action must be \(skill, x, y\)"),
