@@ -17,6 +17,10 @@ pybind11_add_module(_skillseq MODULE
 target_include_directories(_skillseq PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(_skillseq PRIVATE skillseq::learning skillseq::skills skillseq::world yaml-cpp)
 set_target_properties(_skillseq PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SKILLSEQ_PYTHON_DIR}/skillseq)
+# The static libraries' symbols stay inside the module: calls between them bind
+# directly (no PLT or interposition), as in the executables, and cannot clash
+# with another extension's.
+target_link_options(_skillseq PRIVATE -Wl,--exclude-libs,ALL)
 
 # Plain-Python files: copied at configure time (CMake re-runs when one changes).
 set(_py_files __init__.py _spaces.py _env.py _world.py _vector.py _runs.py)

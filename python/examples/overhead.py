@@ -5,7 +5,8 @@ random episode sequence, and (2) VectorEnv(2) throughput against one env.
 the binding, the C++ TaskEnvironment::step call alone (info step_ms); overhead =
 the difference, per step. Then it replays the same seeds and actions through
 build/bin/skillseq_replay (C++ only) and checks the result hashes agree.
-(2) steps one TaskEnv N times, then VectorEnv(2) N/2 times (N env steps each way).
+(2) runs two random streams (seeds S and S + 1, N/2 steps each) one after the
+other in one TaskEnv, then side by side in VectorEnv(2): the same N env steps.
 
     PYTHONPATH=build/python /usr/bin/python3 python/examples/overhead.py [--episodes 4] [--vector-steps 24]
 """
@@ -55,25 +56,40 @@ def cpp_episodes(script):
     return [r["step_ms"] for r in steps], [r["result_hash"] for r in steps], total_s
 
 
-def throughput(n_steps, seed):
-    env = skillseq.TaskEnv()
+def _stream(env, seed, n_steps):
+    """What sub-env i of VectorEnv(seeds=[..., seed, ...]) runs, alone: n_steps
+    iterations of a random action from Generator(seed), an ended episode
+    resetting at the next one (NEXT_STEP autoreset)."""
     rng = np.random.default_rng(seed)
     env.reset(seed=seed)
-    t0 = time.perf_counter()
+    ended = False
     for _ in range(n_steps):
-        _, _, terminated, truncated, _ = env.step(env.sample_action(rng))
-        if terminated or truncated:
+        action = env.sample_action(rng)
+        if ended:
             env.reset()
-    single = n_steps / (time.perf_counter() - t0)
+            ended = False
+        else:
+            _, _, terminated, truncated, _ = env.step(action)
+            ended = terminated or truncated
+    return env.result_hash
+
+
+def throughput(n_steps, seed):
+    """The same work both ways: streams seed and seed + 1, n_steps // 2 each."""
+    half = n_steps // 2
+    env = skillseq.TaskEnv()
+    t0 = time.perf_counter()
+    single_hashes = [_stream(env, seed + i, half) for i in range(2)]
+    single = time.perf_counter() - t0
     with skillseq.VectorEnv(2, seeds=[seed, seed + 1]) as venv:
         venv.reset()
         rngs = [np.random.default_rng(seed + i) for i in range(2)]
-        # Actions drawn from the hull of the bounds per sub-env, as sample_action does.
         t0 = time.perf_counter()
-        for _ in range(n_steps // 2):
+        for _ in range(half):
             venv.step([env.sample_action(r) for r in rngs])
-        vector = 2 * (n_steps // 2) / (time.perf_counter() - t0)
-    return single, vector
+        vector = time.perf_counter() - t0
+        vector_hashes = venv.call("result_hash")
+    return 2 * half / single, 2 * half / vector, single_hashes == vector_hashes
 
 
 def main():
@@ -98,9 +114,9 @@ def main():
           f"median {statistics.median(overhead_us):7.1f} us   max {max(overhead_us):7.1f} us")
     print(f"    result hashes equal to C++: {py_hashes == cpp_hashes}")
 
-    single, vector = throughput(args.vector_steps, args.seed)
-    print(f"(2) throughput over {args.vector_steps} random env steps: one TaskEnv {single:.2f} steps/s, "
-          f"VectorEnv(2) {vector:.2f} steps/s (x{vector / single:.2f})")
+    single, vector, same = throughput(args.vector_steps, args.seed)
+    print(f"(2) {args.vector_steps} random env steps (2 streams): one TaskEnv {single:.2f} steps/s, "
+          f"VectorEnv(2) {vector:.2f} steps/s (x{vector / single:.2f}); same results: {same}")
     print(f"load average after: {os.getloadavg()[0]:.2f}")
 
 
