@@ -8,7 +8,7 @@ build/bin/skillseq_replay (C++ only) and checks the result hashes agree.
 (2) runs two random streams (seeds S and S + 1, N/2 steps each) one after the
 other in one TaskEnv, then side by side in VectorEnv(2): the same N env steps.
 
-    PYTHONPATH=build/python /usr/bin/python3 python/examples/overhead.py [--episodes 4] [--vector-steps 24]
+    PYTHONPATH=build/python /usr/bin/python3 python/examples/overhead.py [--episodes 4] [--vector-steps 24] [--repeat 1]
 """
 
 import argparse
@@ -59,37 +59,48 @@ def cpp_episodes(script):
 def _stream(env, seed, n_steps):
     """What sub-env i of VectorEnv(seeds=[..., seed, ...]) runs, alone: n_steps
     iterations of a random action from Generator(seed), an ended episode
-    resetting at the next one (NEXT_STEP autoreset)."""
+    resetting at the next one (NEXT_STEP autoreset). Returns the result hash
+    and each iteration's wall time [s]."""
     rng = np.random.default_rng(seed)
     env.reset(seed=seed)
-    ended = False
+    ended, times = False, []
     for _ in range(n_steps):
         action = env.sample_action(rng)
+        t0 = time.perf_counter()
         if ended:
             env.reset()
             ended = False
         else:
             _, _, terminated, truncated, _ = env.step(action)
             ended = terminated or truncated
-    return env.result_hash
+        times.append(time.perf_counter() - t0)
+    return env.result_hash, times
 
 
 def throughput(n_steps, seed):
-    """The same work both ways: streams seed and seed + 1, n_steps // 2 each."""
+    """The same work both ways: streams seed and seed + 1, n_steps // 2 each.
+    Also the bound of lockstep stepping on two idle cores: each VectorEnv step
+    waits for the slower sub-env, so at best sum(a + b) / sum(max(a, b))."""
     half = n_steps // 2
     env = skillseq.TaskEnv()
     t0 = time.perf_counter()
-    single_hashes = [_stream(env, seed + i, half) for i in range(2)]
+    (hash_a, a), (hash_b, b) = (_stream(env, seed + i, half) for i in range(2))
     single = time.perf_counter() - t0
-    with skillseq.VectorEnv(2, seeds=[seed, seed + 1]) as venv:
+    bound = (sum(a) + sum(b)) / sum(max(x, y) for x, y in zip(a, b))
+    inner = np.zeros(2)  # the sub-envs' own C++ step time [s] (resets not counted)
+    with skillseq.VectorEnv(2, seeds=[seed, seed + 1], info_timing=True) as venv:
         venv.reset()
         rngs = [np.random.default_rng(seed + i) for i in range(2)]
         t0 = time.perf_counter()
         for _ in range(half):
-            venv.step([env.sample_action(r) for r in rngs])
+            _, _, _, _, infos = venv.step([env.sample_action(r) for r in rngs])
+            if "step_ms" in infos:
+                inner += np.where(infos["_step_ms"], infos["step_ms"], 0.0) / 1e3
         vector = time.perf_counter() - t0
-        vector_hashes = venv.call("result_hash")
-    return 2 * half / single, 2 * half / vector, single_hashes == vector_hashes
+        same = venv.call("result_hash") == [hash_a, hash_b]
+    # > 1: a worker's steps took longer than the same steps alone (CPU contention).
+    slowdown = inner.sum() / (sum(a) + sum(b))
+    return 2 * half / single, 2 * half / vector, same, bound, slowdown
 
 
 def main():
@@ -97,6 +108,7 @@ def main():
     p.add_argument("--episodes", type=int, default=4)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--vector-steps", type=int, default=24, help="env steps for the throughput comparison")
+    p.add_argument("--repeat", type=int, default=1, help="throughput comparisons to run")
     args = p.parse_args()
     print(f"load average before: {os.getloadavg()[0]:.2f} ({os.cpu_count()} CPUs)")
 
@@ -114,9 +126,16 @@ def main():
           f"median {statistics.median(overhead_us):7.1f} us   max {max(overhead_us):7.1f} us")
     print(f"    result hashes equal to C++: {py_hashes == cpp_hashes}")
 
-    single, vector, same = throughput(args.vector_steps, args.seed)
-    print(f"(2) {args.vector_steps} random env steps (2 streams): one TaskEnv {single:.2f} steps/s, "
-          f"VectorEnv(2) {vector:.2f} steps/s (x{vector / single:.2f}); same results: {same}")
+    ratios = []
+    for rep in range(args.repeat):  # alternating, as other load on the machine comes and goes
+        single, vector, same, bound, slowdown = throughput(args.vector_steps, args.seed)
+        ratios.append(vector / single)
+        print(f"(2) {args.vector_steps} random env steps (2 streams): one TaskEnv {single:.2f} steps/s, "
+              f"VectorEnv(2) {vector:.2f} steps/s (x{vector / single:.2f}); same results: {same}")
+        print(f"    lockstep bound on 2 idle cores x{bound:.2f}; the workers' steps took x{slowdown:.2f} "
+              "their time alone")
+    if args.repeat > 1:
+        print(f"    VectorEnv(2) / one env: median x{statistics.median(ratios):.2f} over {args.repeat} runs")
     print(f"load average after: {os.getloadavg()[0]:.2f}")
 
 
