@@ -6,8 +6,9 @@
     obs, reward, terminated, truncated, info = env.step(env.expert_action())
 
 TaskEnv is a gymnasium.Env (with gymnasium.spaces) when gymnasium is
-importable, and needs only numpy otherwise. One TaskEnv per process (ODE and
-OMPL keep global state); VectorEnv runs n of them in worker processes.
+importable, and needs only numpy otherwise. For parallel rollouts, one TaskEnv
+per process (ODE and OMPL keep global state): VectorEnv runs n of them in
+worker processes.
 """
 
 from . import _skillseq

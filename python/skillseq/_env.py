@@ -106,7 +106,10 @@ class TaskEnv(_Base):
     reset(seed=S) plays the scene of seed S (C++ ``TaskEnv::reset(S)``); without a
     seed the scene seed is drawn from ``np_random``. ``options={"scene_seed": S}``
     picks a scene without touching ``np_random``.
-    One env per process: ODE and OMPL keep global state (see VectorEnv).
+    Envs used in turn in one process give the results each gives alone (the
+    parity tests run after other episodes); for parallel rollouts use processes
+    (VectorEnv), as ODE and OMPL keep process-global state. Calls from several
+    threads are serialized by a process-wide lock (the GIL is released meanwhile).
 
     ``overrides``: task-file keys in dotted form over ``task`` (e.g.
     ``{"planner.planner": "PRM", "env.max_steps": 4}``), validated like the file.
