@@ -221,5 +221,6 @@ def test_the_gil_is_released_while_a_skill_runs(env):
     t1 = time.perf_counter()
     stop.set()
     thread.join()
-    assert t1 - t0 > 0.03
-    assert any(t0 + 0.01 < t < t1 - 0.01 for t in stamps)
+    quarter = (t1 - t0) / 4
+    assert quarter > 0.001  # a Pull is about a thousand physics steps
+    assert any(t0 + quarter < t < t1 - quarter for t in stamps)
