@@ -146,6 +146,17 @@ def test_overrides_swap_the_planner_and_the_step_limit():
         env.step(env.expert_action())
 
 
+def test_overrides_equal_to_the_file_change_nothing(env):
+    # The merged YAML is re-read: every number must come back bit for bit.
+    same = skillseq.TaskEnv(overrides={"planner.planner": "RRTConnect", "env.max_steps": 10})
+    hashes = []
+    for e in (env, same):
+        e.reset(seed=6)
+        e.step(e.expert_action())
+        hashes.append(e.result_hash)
+    assert hashes[0] == hashes[1]
+
+
 # -- State, recording, World --------------------------------------------------------
 
 def test_state_has_block_drawer_arm_and_hashes(env):
