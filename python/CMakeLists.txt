@@ -15,6 +15,7 @@ pybind11_add_module(_skillseq MODULE
   ${PROJECT_SOURCE_DIR}/bench/json_writer.cpp
 )
 target_include_directories(_skillseq PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(_skillseq PRIVATE SKILLSEQ_VERSION="${PROJECT_VERSION}")
 target_link_libraries(_skillseq PRIVATE skillseq::learning skillseq::skills skillseq::world yaml-cpp)
 set_target_properties(_skillseq PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SKILLSEQ_PYTHON_DIR}/skillseq)
 # The static libraries' symbols stay inside the module: calls between them bind
@@ -53,4 +54,5 @@ if(SKILLSEQ_BUILD_TESTS)
   skillseq_add_pytest(test_errors)
   skillseq_add_pytest(test_vector)
   skillseq_add_pytest(test_train)
+  skillseq_add_pytest(test_examples)
 endif()

@@ -25,6 +25,7 @@ __all__ = [
     "default_task_path", "data_dir", "git_revision",
 ]
 
+__version__ = _skillseq.__version__
 skill_names = _skillseq.skill_names
 default_task_path = _skillseq.default_task_path
 data_dir = _skillseq.data_dir

@@ -401,6 +401,7 @@ PYBIND11_MODULE(_skillseq, m) {
     }
   });
 
+  m.attr("__version__") = SKILLSEQ_VERSION;
   m.attr("skill_names") = py::make_tuple("pull", "grasp", "push", "put");
   m.attr("observation_size") = skills::kObservationSize;
   m.def("skill_index", &skillIndex, "Skill name -> index; ValueError naming the known ones.");

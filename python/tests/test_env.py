@@ -131,6 +131,7 @@ def test_task_paths_resolve_from_the_project_root(tmp_path, monkeypatch):
 
 
 def test_planners_lists_the_registry():
+    assert skillseq.__version__.count(".") == 2 and "improved" in skillseq.methods()
     names = skillseq.planners()
     assert "RRTConnect" in names and "PRM" in names and names == sorted(names)
 
