@@ -8,7 +8,7 @@ CONFIG     ?= data/experiments/quick.yaml
 DEB_PACKAGES := cmake g++ make pkg-config \
 	libode-dev libompl-dev libfcl-dev libccd-dev libeigen3-dev \
 	libboost-test-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev \
-	gnuplot-nox ompl-demos \
+	gnuplot-nox ompl-demos parallel \
 	pybind11-dev python3-dev python3-numpy python3-pytest
 
 # The replay viewer's tools, as COMMAND:DEBIAN_PACKAGE: installed only when the

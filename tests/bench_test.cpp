@@ -330,6 +330,18 @@ BOOST_AUTO_TEST_CASE(compare_is_independent_of_jobs_and_resumes_after_a_kill) {
   requireSameCsvs(d / "j1", d / "j2");
   BOOST_TEST(readFile(d / "j1/summary.csv").find("improved,improved,2,") != std::string::npos);
 
+  // The same study as a jobs file run by GNU parallel (Debian `parallel`, from
+  // make deps), then aggregated: the same CSVs as compare's.
+  const fs::path p = d / "parallel";
+  const fs::path jobs = d / "jobs.txt";
+  BOOST_REQUIRE_EQUAL(run(kCli + " sweep --config " + kSmoke + " --out " + p.string() + " --emit-jobs " +
+                          jobs.string() + " 2> " + (d / "sweep.log").string()),
+                      0);
+  BOOST_REQUIRE_MESSAGE(run("command -v parallel > /dev/null") == 0, "GNU parallel is missing: make deps installs it");
+  BOOST_REQUIRE_EQUAL(run("parallel --will-cite -j 2 < " + jobs.string() + " > " + (d / "parallel.log").string() + " 2>&1"), 0);
+  BOOST_REQUIRE_EQUAL(run(kCli + " aggregate " + p.string() + " --no-plots > " + (d / "aggregate.log").string() + " 2>&1"), 0);
+  requireSameCsvs(d / "j1", p);
+
   // Kill the whole process group once the first run is done, then restart.
   const fs::path k = d / "killed";
   const pid_t pid = fork();

@@ -15,6 +15,7 @@ planner:                 # OMPL joint-space planning (see planning/planner_confi
   time_limit: 0.0        # wall-clock limit, 0 = none (only on request: breaks determinism)
   check_resolution: 0.001  # 0.012 rad between checked states (the joint box diagonal is 12.4 rad)
   simplify: true
+  simplify_max_checks: 300 # validity checks shortcutting may spend (README, Performance); 0 = simplifyMax, no limit
 
 ik:
   max_iterations: 100
@@ -40,6 +41,8 @@ motion:
   guard_limit: 0.03
   gripper_close_time: 0.4
   gripper_open_time: 0.3
+  gripper_settle: 0.04   # a gripper action ends once both fingers stay slower than
+  gripper_still_speed: 0.002  #   this [m/s] for gripper_settle [s]; 0: wait the times above out
   return_home: false     # true: Pull, Push and Put end back at the home posture
 
 pull:
