@@ -18,7 +18,7 @@ struct PlannerConfig {
   std::string planner{"RRTConnect"};  ///< Key in PlannerRegistry (OMPL class name).
   double range{0.0};                  ///< Max extension per step [rad]; 0 = OMPL's default; >= 0.
   double goal_bias{0.05};             ///< Goal-sampling probability, for planners that have one; in [0, 1].
-  std::uint64_t max_checks{20000};    ///< State-validity checks the planner may spend; > 0.
+  std::uint64_t max_checks{5000};     ///< State-validity checks the planner may spend; > 0.
   std::uint64_t max_iterations{0};    ///< Termination-condition evaluations (~planner iterations); 0 = no limit.
   double time_limit{0.0};             ///< Wall-clock limit [s]; 0 = none. Makes results timing-dependent.
   double check_resolution{0.005};     ///< Motion-check step as a fraction of the space's extent; in (0, 1].

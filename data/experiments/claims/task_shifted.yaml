@@ -11,7 +11,7 @@ planner:                 # OMPL joint-space planning (see planning/planner_confi
   planner: RRTConnect    # any name from `skillseq plan-bench --list`
   range: 0.0             # 0 = OMPL's default extension
   goal_bias: 0.05
-  max_checks: 20000      # the budget is validity checks: deterministic
+  max_checks: 5000       # the budget is validity checks: deterministic; 100/100 of plan-bench at 5000 (README, Performance)
   time_limit: 0.0        # wall-clock limit, 0 = none (only on request: breaks determinism)
   check_resolution: 0.001  # 0.012 rad between checked states (the joint box diagonal is 12.4 rad)
   simplify: true
