@@ -9,6 +9,7 @@ add_executable(skillseq
   cmd_learning.cpp
   cmd_skills.cpp
   aggregate.cpp
+  statistics.cpp
   plots.cpp
   cmd_compare.cpp
   cmd_perf.cpp

@@ -18,125 +18,23 @@ namespace fs = std::filesystem;
 
 namespace skillseq::bench {
 
-// ---- statistics -------------------------------------------------------------
-
 namespace {
-
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// Continued fraction of I_x(a, b) (modified Lentz; Numerical Recipes' betacf).
-double betaContinuedFraction(double a, double b, double x) {
-  constexpr double kTiny = 1e-300, kEps = 1e-15;
-  const double qab = a + b, qap = a + 1.0, qam = a - 1.0;
-  double c = 1.0, d = 1.0 - qab * x / qap;
-  if (std::fabs(d) < kTiny) d = kTiny;
-  d = 1.0 / d;
-  double h = d;
-  for (int m = 1; m <= 1000; ++m) {
-    const double m2 = 2.0 * m;
-    double aa = m * (b - m) * x / ((qam + m2) * (a + m2));
-    d = 1.0 + aa * d;
-    if (std::fabs(d) < kTiny) d = kTiny;
-    c = 1.0 + aa / c;
-    if (std::fabs(c) < kTiny) c = kTiny;
-    d = 1.0 / d;
-    h *= d * c;
-    aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2));
-    d = 1.0 + aa * d;
-    if (std::fabs(d) < kTiny) d = kTiny;
-    c = 1.0 + aa / c;
-    if (std::fabs(c) < kTiny) c = kTiny;
-    d = 1.0 / d;
-    const double del = d * c;
-    h *= del;
-    if (std::fabs(del - 1.0) < kEps) break;
-  }
-  return h;
-}
-
 }  // namespace
-
-double incompleteBeta(double a, double b, double x) {
-  if (!(a > 0 && b > 0)) throw Error("incompleteBeta: a and b must be > 0");
-  if (x <= 0.0) return 0.0;
-  if (x >= 1.0) return 1.0;
-  const double ln_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
-  const double front = std::exp(ln_front);
-  // The continued fraction converges fast for x < (a + 1) / (a + b + 2); else use the symmetry.
-  if (x < (a + 1.0) / (a + b + 2.0)) return front * betaContinuedFraction(a, b, x) / a;
-  return 1.0 - front * betaContinuedFraction(b, a, 1.0 - x) / b;
-}
-
-double studentTCdf(double t, double df) {
-  if (!(df > 0)) throw Error("studentTCdf: df must be > 0");
-  if (std::isinf(t)) return t > 0 ? 1.0 : 0.0;
-  const double tail = 0.5 * incompleteBeta(df / 2.0, 0.5, df / (df + t * t));  // P(T > |t|)
-  return t > 0 ? 1.0 - tail : tail;
-}
-
-double studentTQuantile(double p, double df) {
-  if (!(p > 0 && p < 1)) throw Error("studentTQuantile: p must be in (0, 1)");
-  double lo = -1.0, hi = 1.0;
-  while (studentTCdf(lo, df) > p) lo *= 2.0;
-  while (studentTCdf(hi, df) < p) hi *= 2.0;
-  for (int i = 0; i < 200 && hi - lo > 1e-13 * std::max(1.0, std::fabs(hi)); ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (studentTCdf(mid, df) < p ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
-Moments moments(const std::vector<double>& v) {
-  Moments m;
-  double sum = 0.0;
-  for (double x : v)
-    if (!std::isnan(x)) {
-      sum += x;
-      ++m.n;
-    }
-  if (m.n == 0) {
-    m.mean = kNaN;
-    return m;
-  }
-  m.mean = sum / m.n;
-  if (m.n >= 2) {
-    double ss = 0.0;
-    for (double x : v)
-      if (!std::isnan(x)) ss += (x - m.mean) * (x - m.mean);
-    m.std = std::sqrt(ss / (m.n - 1));
-  }
-  return m;
-}
-
-Interval tInterval95(const std::vector<double>& v) {
-  const Moments m = moments(v);
-  if (m.n < 2) return {m.mean, m.mean};
-  const double half = studentTQuantile(0.975, m.n - 1) * m.std / std::sqrt(static_cast<double>(m.n));
-  return {m.mean - half, m.mean + half};
-}
-
-WelchResult welchTTest(const std::vector<double>& a, const std::vector<double>& b) {
-  const Moments ma = moments(a), mb = moments(b);
-  if (ma.n < 2 || mb.n < 2) throw Error("welchTTest: each sample needs at least 2 values");
-  const double va = ma.std * ma.std / ma.n, vb = mb.std * mb.std / mb.n;
-  WelchResult r;
-  const double diff = ma.mean - mb.mean;
-  if (va + vb == 0.0) {
-    r.df = ma.n + mb.n - 2;
-    if (diff == 0.0) return {0.0, r.df, 1.0};
-    return {diff > 0 ? INFINITY : -INFINITY, r.df, 0.0};
-  }
-  r.t = diff / std::sqrt(va + vb);
-  r.df = (va + vb) * (va + vb) / (va * va / (ma.n - 1) + vb * vb / (mb.n - 1));
-  r.p = incompleteBeta(r.df / 2.0, 0.5, r.df / (r.df + r.t * r.t));  // = 2 P(T > |t|)
-  return r;
-}
 
 // ---- run files --------------------------------------------------------------
 
 namespace {
 
-std::vector<std::vector<std::string>> readCsv(const std::string& path) {
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) f.push_back(cell);
+  return f;
+}
+
+std::vector<std::vector<std::string>> readCsv(const std::string& path, std::vector<std::string>* header_out = nullptr) {
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open");
   std::vector<std::vector<std::string>> rows;
@@ -145,6 +43,7 @@ std::vector<std::vector<std::string>> readCsv(const std::string& path) {
   while (std::getline(in, line)) {
     if (header) {
       header = false;
+      if (header_out) *header_out = splitCsvLine(line);
       continue;
     }
     if (line.empty()) continue;
@@ -183,6 +82,13 @@ RunData readRun(const std::string& dir) {
     r.steps = y["run"]["steps"].as<std::uint64_t>();
     r.method = y["method"].as<std::string>();
     r.eval_every = y["eval"]["every"].as<std::uint64_t>();
+    if (y["run"]["git_revision"]) r.git_revision = y["run"]["git_revision"].as<std::string>();
+    if (y["run"]["git_dirty"]) r.git_dirty = y["run"]["git_dirty"].as<bool>();
+    if (const YAML::Node in = y["run"]["inputs"]; in && in.IsMap())
+      for (const auto& kv : in)
+        r.inputs[kv.first.as<std::string>()] = {kv.second["fnv1a"].as<std::string>(), kv.second["path"].as<std::string>()};
+    if (y["eval"]["episodes"]) r.eval_episodes = y["eval"]["episodes"].as<int>();
+    if (y["eval"]["seed_base"]) r.eval_seed_base = y["eval"]["seed_base"].as<std::uint64_t>();
   } catch (const YAML::Exception& e) {
     throw Error(cfg + ": " + e.what());
   }
@@ -196,15 +102,33 @@ RunData readRun(const std::string& dir) {
       e.mean_return = toD(f[6], eval_path);
       r.evals.push_back(e);
     }
-  if (fs::exists(ep_path))
-    for (const auto& f : readCsv(ep_path)) {
-      if (f.size() < 13) throw Error(ep_path + ": short row");
+  if (fs::exists(ep_path)) {
+    // Columns by name (others may be added); the physics ones are optional (older runs).
+    std::vector<std::string> header;
+    const auto rows = readCsv(ep_path, &header);
+    const auto column = [&](const std::string& name, bool required) -> int {
+      for (std::size_t i = 0; i < header.size(); ++i)
+        if (header[i] == name) return static_cast<int>(i);
+      if (required) throw Error(ep_path + ": no column '" + name + "'");
+      return -1;
+    };
+    const int c_steps = column("env_steps", true), c_ret = column("return", true);
+    int c_samples[4];
+    for (int k = 0; k < 4; ++k) c_samples[k] = column("samples_" + std::to_string(k + 1), true);
+    const int c_msgs = column("solver_messages", false), c_div = column("diverged", false);
+    r.has_physics_columns = c_msgs >= 0 && c_div >= 0;
+    for (const auto& f : rows) {
+      if (f.size() < header.size()) throw Error(ep_path + ": short row");
       RunData::Episode e{};
-      e.env_steps = static_cast<std::uint64_t>(toD(f[1], ep_path));
-      e.ret = toD(f[2], ep_path);
-      for (int k = 0; k < 4; ++k) e.samples[static_cast<std::size_t>(k)] = toD(f[9 + k], ep_path);
+      e.env_steps = static_cast<std::uint64_t>(toD(f[static_cast<std::size_t>(c_steps)], ep_path));
+      e.ret = toD(f[static_cast<std::size_t>(c_ret)], ep_path);
+      for (int k = 0; k < 4; ++k)
+        e.samples[static_cast<std::size_t>(k)] = toD(f[static_cast<std::size_t>(c_samples[k])], ep_path);
+      if (c_msgs >= 0) e.solver_messages = static_cast<int>(toD(f[static_cast<std::size_t>(c_msgs)], ep_path));
+      if (c_div >= 0) e.diverged = toD(f[static_cast<std::size_t>(c_div)], ep_path) != 0.0;
       r.episodes.push_back(e);
     }
+  }
   r.finished = !r.evals.empty() && r.evals.back().env_steps >= r.steps;
   return r;
 }
@@ -418,6 +342,39 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
     if (!v.runs.empty()) variants.push_back(std::move(v));
   }
   if (variants.empty()) throw Error(results_dir + ": no finished runs to aggregate");
+
+  // Provenance: one revision and one scene and URDF for all runs, one learner
+  // and task file per variant, unless --allow-mixed.
+  const auto revision_of = [](const RunData& r) {
+    return r.git_revision.empty() ? std::string("(not recorded)") : r.git_revision + (r.git_dirty ? " (dirty tree)" : "");
+  };
+  const auto input_of = [](const RunData& r, const std::string& role) {
+    const auto it = r.inputs.find(role);
+    return it == r.inputs.end() ? std::string("(not recorded)") : it->second.first;
+  };
+  const auto run_name = [](const RunData& r) { return "runs/" + r.variant + "/seed" + std::to_string(r.seed); };
+  std::string mixed;
+  {
+    const RunData& first = variants.front().runs.front();
+    for (const VariantRuns& v : variants)
+      for (const RunData& r : v.runs) {
+        if (!mixed.empty()) break;
+        if (revision_of(r) != revision_of(first))
+          mixed = "git revision: " + run_name(first) + " " + revision_of(first) + ", " + run_name(r) + " " + revision_of(r);
+        for (const char* role : {"scene", "urdf"})
+          if (mixed.empty() && input_of(r, role) != input_of(first, role))
+            mixed = std::string(role) + " file: " + run_name(first) + " " + input_of(first, role) + ", " + run_name(r) +
+                    " " + input_of(r, role);
+        for (const char* role : {"learner", "task"})
+          if (mixed.empty() && input_of(r, role) != input_of(v.runs.front(), role))
+            mixed = std::string(role) + " file of variant " + v.name + ": " + run_name(v.runs.front()) + " " +
+                    input_of(v.runs.front(), role) + ", " + run_name(r) + " " + input_of(r, role);
+      }
+  }
+  if (!mixed.empty() && !options.allow_mixed)
+    throw Error(results_dir + ": the runs differ in their " + mixed +
+                "; aggregate runs of one revision and one set of inputs (rerun the stale ones with "
+                "`compare --rerun-stale`), or pass --allow-mixed to aggregate them anyway");
   if (skipped) std::fprintf(stderr, "aggregate: %d unfinished run(s) left out\n", skipped);
 
   const fs::path fig_dir = fs::path(results_dir) / "figures";
@@ -533,44 +490,150 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
     for (const RunData& r : v.runs) x.push_back(what < 4 ? r.evals.back().success[static_cast<std::size_t>(what)] : r.evals.back().mean_return);
     return x;
   };
+  const BootstrapOptions boot;  // B = 10 000, 95 %, fixed seed (stated in summary.md)
+  char boot_seed[32];
+  std::snprintf(boot_seed, sizeof boot_seed, "0x%016llx", static_cast<unsigned long long>(boot.seed));
+  const auto interval = [](const Interval& i, int prec = 3) { return "[" + cell(i.lo, prec) + ", " + cell(i.hi, prec) + "]"; };
+
   std::ostringstream csv, md, wall;
   csv << "variant,method,seeds";
-  for (int k = 1; k <= 4; ++k) csv << ",success_" << k << ",success_" << k << "_ci_lo,success_" << k << "_ci_hi";
-  csv << ",mean_return,mean_return_ci_lo,mean_return_ci_hi,steps_to_50,steps_to_80";
+  for (int k = 1; k <= 4; ++k)
+    csv << ",success_" << k << ",success_" << k << "_ci_lo,success_" << k << "_ci_hi,success_" << k << "_t_lo,success_"
+        << k << "_t_hi,success_" << k << "_pooled_k,success_" << k << "_pooled_n,success_" << k << "_wilson_lo,success_"
+        << k << "_wilson_hi";
+  csv << ",mean_return,mean_return_ci_lo,mean_return_ci_hi,mean_return_t_lo,mean_return_t_hi,steps_to_50,steps_to_80";
   for (std::uint64_t m : sample_marks)
     for (int k = 1; k <= 4; ++k) csv << ",samples_" << k << "_at_" << m;
-  csv << ",welch_t_vs_" << reference->name << ",welch_df,welch_p\n";
+  csv << ",welch_t_vs_" << reference->name << ",welch_df,welch_p,paired,paired_n,paired_mean_diff,signflip_p,paired_t,"
+      << "paired_t_p,test,test_p,holm_p,holm_m,train_episodes,solver_message_episodes,solver_messages,diverged_episodes\n";
 
   md << "# Summary: " << results_dir << "\n\n"
      << used << " finished runs; budget " << budget << " environment steps; evaluation every " << every
      << " steps (greedy policy on fixed scenes).\n\n"
-     << "Final per-stage success (last evaluation) as mean over seeds with a 95 % t-interval over seeds "
-        "(mean ± t(0.975, n−1) · s/√n, s the sample standard deviation, n the seeds; not clipped to [0, 1]; n = 1 gives the mean alone).\n\n"
+     << "Final per-stage success (last evaluation): the mean over training seeds (the unit is one seed's success "
+        "rate on its evaluation scenes) with a 95 % percentile bootstrap interval over seeds (B = "
+     << boot.resamples << " resamples of the seeds with replacement, quantiles by linear interpolation, "
+     << "skillseq::Rng seeded " << boot_seed << "; it stays inside [0, 1] for rates; n = 1 gives the value alone). "
+     << "With few seeds the percentile bootstrap is too narrow (about 85 % coverage at 5 seeds), so summary.csv also "
+        "has the t-interval over seeds, mean ± t(0.975, n−1)·s/√n, clipped to [0, 1] for rates "
+        "(`success_K_t_lo/hi`).\n\n"
      << "| variant | method | seeds | stage 1 | stage 2 | stage 3 | stage 4 | mean return |\n"
      << "|---|---|---|---|---|---|---|---|\n";
-  std::ostringstream md2, md3, md4;
+  std::ostringstream md_pool, md2, md3, md4, md_phys;
+  md_phys << "\nPhysics warnings during training (episodes.csv `solver_messages`: ODE solver messages such as "
+             "Dantzig's LCP errors, counted per episode; `diverged`: NaN, runaway speed or more than "
+             "physics.max_solver_messages messages, which ends the episode). Greedy evaluations are not included.\n\n"
+          << "| variant | training episodes | episodes with solver messages | solver messages | diverged episodes |\n"
+          << "|---|---|---|---|---|\n";
+  md_pool << "\nPooled per-episode success of the final evaluation: k successes of N = seeds × scenes episodes with a "
+             "95 % Wilson score interval (always inside [0, 1]). It treats every episode as independent and so ignores "
+             "the spread between seeds; read it as per-episode, not as a between-seed interval.\n\n"
+          << "| variant | N | stage 1 | stage 2 | stage 3 | stage 4 |\n|---|---|---|---|---|---|\n";
   md2 << "\nEnvironment steps until the mean (over seeds) stage-4 success of the evaluation curve first reaches a threshold:\n\n"
       << "| variant | 50 % | 80 % | wall time per run (mean) |\n|---|---|---|---|\n";
-  md3 << "\nCumulative positive samples per stage (mean over seeds; n/a beyond the budget; the last column is the budget):\n\n| variant |";
-  for (std::uint64_t m : sample_marks) md3 << " at " << m << " (s1/s2/s3/s4) |";
+  md3 << "\nCumulative positive samples per stage, s1/s2/s3/s4, mean over seeds (\"beyond budget\": the mark is past "
+         "the runs' step budget; the last column is the budget):\n\n| variant |";
+  for (std::uint64_t m : sample_marks) md3 << " at " << m << " |";
   md3 << "\n|---|";
   for (std::size_t i = 0; i < sample_marks.size(); ++i) md3 << "---|";
   md3 << "\n";
-  md4 << "\nWelch's t-test (two-sided, unequal variances) of `" << reference->name
-      << "` against each other variant on final stage-4 success:\n\n"
-      << "| variant | mean " << reference->name << " | mean other | t | df | p |\n|---|---|---|---|---|---|\n";
+
+  // Tests of `reference` against every other variant on final stage-4 success.
+  // Paired when both have the same training seeds and the same evaluation scenes
+  // (the pairs share the scene list and the seed's training-scene sequence):
+  // exact sign-flip permutation test on the per-seed differences. Otherwise
+  // Welch's t-test. Holm–Bonferroni over the family of these comparisons.
+  struct Comparison {
+    const VariantRuns* v;
+    bool paired{false};
+    WelchResult welch;
+    bool has_welch{false};
+    TestResult flip, paired_t;
+    bool has_paired_t{false};
+    std::string test;  // "sign-flip", "welch" or "" (too few seeds)
+    double p{kNaN};
+    double holm{kNaN};
+  };
+  std::vector<Comparison> comparisons;
+  const auto same_design = [](const VariantRuns& a, const VariantRuns& b) {
+    if (a.runs.size() != b.runs.size()) return false;
+    for (std::size_t i = 0; i < a.runs.size(); ++i)
+      if (a.runs[i].seed != b.runs[i].seed || a.runs[i].eval_episodes != b.runs[i].eval_episodes ||
+          a.runs[i].eval_seed_base != b.runs[i].eval_seed_base)
+        return false;
+    return true;
+  };
+  for (const VariantRuns& v : variants) {
+    if (&v == reference) continue;
+    Comparison c;
+    c.v = &v;
+    const std::vector<double> a = final_of(*reference, 3), b = final_of(v, 3);
+    if (a.size() >= 2 && b.size() >= 2) {
+      c.welch = welchTTest(a, b);
+      c.has_welch = true;
+      c.test = "welch";
+      c.p = c.welch.p;
+    }
+    if (same_design(*reference, v) && !a.empty()) {
+      c.paired = true;
+      c.flip = signFlipTest(a, b);
+      c.test = "sign-flip";
+      c.p = c.flip.p;
+      if (a.size() >= 2) {
+        c.paired_t = pairedTTest(a, b);
+        c.has_paired_t = true;
+      }
+    }
+    comparisons.push_back(c);
+  }
+  {
+    std::vector<double> ps;
+    for (const Comparison& c : comparisons)
+      if (!c.test.empty()) ps.push_back(c.p);
+    const std::vector<double> adjusted = holmAdjust(ps);
+    std::size_t i = 0;
+    for (Comparison& c : comparisons)
+      if (!c.test.empty()) c.holm = adjusted[i++];
+  }
+  int holm_m = 0;
+  for (const Comparison& c : comparisons) holm_m += c.test.empty() ? 0 : 1;
+  md4 << "\nTests of `" << reference->name << "` against each other variant on final stage-4 success (two-sided). "
+      << "Where both variants ran the same training seeds on the same evaluation scenes the comparison is paired by seed: "
+         "an exact sign-flip permutation test on the per-seed differences (all 2^n sign patterns; with n seeds the "
+         "smallest possible p is 2/2^n), with the paired t-test beside it. Otherwise Welch's unequal-variance t-test. "
+         "The test marked in the `test` column is the one corrected: Holm–Bonferroni over the m = "
+      << holm_m << " comparison(s) of this table (reject at 5 % when the Holm p ≤ 0.05). Welch is shown for every pair.\n\n"
+      << "| variant | mean " << reference->name << " | mean other | Δ (paired mean) | test | p | Holm p (m = " << holm_m
+      << ") | paired t (df), p | Welch t (df), p |\n|---|---|---|---|---|---|---|---|---|\n";
 
   for (const VariantRuns& v : variants) {
     csv << v.name << "," << v.method << "," << v.runs.size();
     md << "| " << v.name << " | " << v.method << " | " << v.runs.size() << " |";
+    md_pool << "| " << v.name << " |";
+    std::uint64_t pooled_n_shown = 0;
+    std::ostringstream pool_cells;
     for (int k = 0; k < 5; ++k) {
       const std::vector<double> x = final_of(v, k);
       const Moments m = moments(x);
-      const Interval ci = tInterval95(x);
-      csv << "," << fmt(m.mean) << "," << fmt(ci.lo) << "," << fmt(ci.hi);
-      md << " " << cell(m.mean) << " [" << cell(ci.lo) << ", " << cell(ci.hi) << "] |";
+      const Interval ci = bootstrapMeanCi(x, boot);
+      const Interval ti = k < 4 ? clipped(tInterval95(x), 0.0, 1.0) : tInterval95(x);
+      csv << "," << fmt(m.mean) << "," << fmt(ci.lo) << "," << fmt(ci.hi) << "," << fmt(ti.lo) << "," << fmt(ti.hi);
+      md << " " << cell(m.mean) << " " << interval(ci) << " |";
+      if (k < 4) {
+        std::uint64_t kk = 0, nn = 0;
+        for (const RunData& r : v.runs) {
+          const auto scenes = static_cast<std::uint64_t>(std::max(0, r.eval_episodes));
+          kk += static_cast<std::uint64_t>(std::llround(r.evals.back().success[static_cast<std::size_t>(k)] * scenes));
+          nn += scenes;
+        }
+        const Interval w = wilsonInterval(std::min(kk, nn), nn);
+        csv << "," << kk << "," << nn << "," << fmt(w.lo) << "," << fmt(w.hi);
+        pool_cells << " " << kk << "/" << nn << " " << interval(w) << " |";
+        pooled_n_shown = nn;
+      }
     }
     md << "\n";
+    md_pool << " " << pooled_n_shown << " |" << pool_cells.str() << "\n";
     std::vector<double> mean4;
     {
       Table t(eval_grid);
@@ -584,34 +647,106 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
       if (r.wall_seconds >= 0) walls.push_back(r.wall_seconds);
     const Moments wm = moments(walls);
     md2 << "| " << v.name << " | " << (s50 ? std::to_string(s50) : "not reached") << " | "
-        << (s80 ? std::to_string(s80) : "not reached") << " | " << (wm.n ? fmt(wm.mean, 4) + " s" : "n/a") << " |\n";
+        << (s80 ? std::to_string(s80) : "not reached") << " | " << (wm.n ? fmt(wm.mean, 4) + " s" : "not recorded") << " |\n";
     wall << v.name << "," << wm.n << "," << fmt(wm.mean) << "," << fmt(wm.n ? wm.std : kNaN) << "\n";
     md3 << "| " << v.name << " |";
     for (std::uint64_t m : sample_marks) {
       const std::vector<std::uint64_t> g{m};
-      md3 << " ";
+      std::string text;
+      bool any = false;
       for (int k = 0; k < 4; ++k) {
         std::vector<double> x;
         for (const RunData& r : v.runs) x.push_back(samplesCurve(r, g, k)[0]);
         const double mean = moments(x).mean;
+        any = any || !std::isnan(mean);
         csv << "," << fmt(mean);
-        md3 << (k ? "/" : "") << cell(mean, 4);
+        text += (k ? "/" : "") + (std::isnan(mean) ? std::string("–") : fmt(mean, 4));
       }
-      md3 << " |";
+      md3 << " " << (any ? text : "beyond budget") << " |";
     }
     md3 << "\n";
-    if (&v != reference && v.runs.size() >= 2 && reference->runs.size() >= 2) {
-      const WelchResult w = welchTTest(final_of(*reference, 3), final_of(v, 3));
-      csv << "," << fmt(w.t) << "," << fmt(w.df) << "," << fmt(w.p);
+    const Comparison* c = nullptr;
+    for (const Comparison& x : comparisons)
+      if (x.v == &v) c = &x;
+    if (c) {
+      if (c->has_welch) csv << "," << fmt(c->welch.t) << "," << fmt(c->welch.df) << "," << fmt(c->welch.p);
+      else csv << ",,,";
+      if (c->paired)
+        csv << ",yes," << c->flip.n << "," << fmt(c->flip.statistic) << "," << fmt(c->flip.p) << ","
+            << (c->has_paired_t ? fmt(c->paired_t.statistic) + "," + fmt(c->paired_t.p) : std::string(","));
+      else csv << ",no,,,,,";
+      csv << "," << c->test << "," << fmt(c->p) << "," << fmt(c->holm) << "," << holm_m;
       md4 << "| " << v.name << " | " << cell(moments(final_of(*reference, 3)).mean) << " | "
-          << cell(moments(final_of(v, 3)).mean) << " | " << cell(w.t) << " | " << cell(w.df) << " | " << cell(w.p, 4) << " |\n";
+          << cell(moments(final_of(v, 3)).mean) << " | " << (c->paired ? cell(c->flip.statistic) : std::string("unpaired"))
+          << " | " << (c->test.empty() ? std::string("none (fewer than 2 seeds)") : c->test) << " | "
+          << (c->test.empty() ? std::string("–") : cell(c->p, 4)) << " | "
+          << (c->test.empty() ? std::string("–") : cell(c->holm, 4)) << " | "
+          << (c->has_paired_t ? cell(c->paired_t.statistic) + " (" + cell(c->paired_t.df) + "), " + cell(c->paired_t.p, 4)
+                              : std::string("–"))
+          << " | "
+          << (c->has_welch ? cell(c->welch.t) + " (" + cell(c->welch.df) + "), " + cell(c->welch.p, 4) : std::string("–"))
+          << " |\n";
     } else {
-      csv << ",,,";
-      if (&v != reference) md4 << "| " << v.name << " | (fewer than 2 seeds) | | | | |\n";
+      csv << ",,,,,,,,,,,,,";
+    }
+    {
+      std::uint64_t eps = 0, with = 0, msgs = 0, div = 0;
+      bool recorded = true;
+      for (const RunData& r : v.runs) {
+        recorded = recorded && r.has_physics_columns;
+        for (const RunData::Episode& e : r.episodes) {
+          ++eps;
+          with += e.solver_messages > 0 ? 1 : 0;
+          msgs += static_cast<std::uint64_t>(std::max(0, e.solver_messages));
+          div += e.diverged ? 1 : 0;
+        }
+      }
+      if (recorded) {
+        csv << "," << eps << "," << with << "," << msgs << "," << div;
+        char frac[32];
+        std::snprintf(frac, sizeof frac, "%.2f %%", eps ? 100.0 * static_cast<double>(div) / static_cast<double>(eps) : 0.0);
+        md_phys << "| " << v.name << " | " << eps << " | " << with << " | " << msgs << " | " << div << " (" << frac
+                << ") |\n";
+      } else {
+        csv << "," << eps << ",,,";
+        md_phys << "| " << v.name << " | " << eps << " | not recorded (older runs) | | |\n";
+      }
     }
     csv << "\n";
   }
-  md << md2.str() << md3.str() << md4.str();
+  md << md_pool.str() << md2.str() << md3.str() << md4.str() << md_phys.str();
+  // Provenance: revisions and input hashes (FNV-1a 64 of the file bytes, from each run's config.yaml).
+  {
+    std::map<std::string, int> revisions;
+    for (const VariantRuns& v : variants)
+      for (const RunData& r : v.runs) ++revisions[revision_of(r)];
+    md << "\nProvenance (each run's config.yaml): git revision";
+    md << (revisions.size() > 1 ? "s " : " ");
+    bool first = true;
+    for (const auto& [rev, n] : revisions) {
+      md << (first ? "" : ", ") << "`" << rev << "` (" << n << " run" << (n == 1 ? "" : "s") << ")";
+      first = false;
+    }
+    md << ".";
+    if (!mixed.empty()) md << " **Mixed runs (--allow-mixed): " << mixed << ".**";
+    md << " Input files by FNV-1a 64 content hash (a cell lists every distinct hash among the variant's runs):\n\n"
+       << "| variant | learner | task | scene | urdf |\n|---|---|---|---|---|\n";
+    for (const VariantRuns& v : variants) {
+      md << "| " << v.name << " |";
+      for (const char* role : {"learner", "task", "scene", "urdf"}) {
+        std::vector<std::string> hashes;
+        for (const RunData& r : v.runs)
+          if (std::find(hashes.begin(), hashes.end(), input_of(r, role)) == hashes.end()) hashes.push_back(input_of(r, role));
+        md << " ";
+        for (std::size_t i = 0; i < hashes.size(); ++i) md << (i ? ", " : "") << "`" << hashes[i] << "`";
+        md << " |";
+      }
+      md << "\n";
+    }
+    const std::string sidecar = results_dir + "/plan_bench.csv.provenance";
+    if (fs::exists(results_dir + "/plan_bench.csv"))
+      md << "\n`plan_bench.csv` provenance: " << (fs::exists(sidecar) ? "`plan_bench.csv.provenance`" : "not recorded") << ".\n";
+  }
   // Planner ablation: compare's plan-bench of each planner variant beside what it learned.
   const std::string plan_bench = results_dir + "/plan_bench.csv";
   if (fs::exists(plan_bench)) {

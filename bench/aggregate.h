@@ -1,48 +1,19 @@
 // Aggregation of a compare/sweep results directory: per-run curves on common
 // step grids, means and ±1 std bands over seeds, the summary tables (final
-// success with t-intervals, steps to thresholds, positive samples, Welch's
-// t-test against `improved`) and the figures (bench/plots.h).
+// success with bootstrap and Wilson intervals, steps to thresholds, positive
+// samples, paired or Welch tests against `improved` with Holm's correction;
+// bench/statistics.h) and the figures (bench/plots.h).
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "bench/statistics.h"
+
 namespace skillseq::bench {
-
-// ---- statistics (exposed for unit testing) ---------------------------------
-
-/// Regularized incomplete beta I_x(a, b), a, b > 0, x in [0, 1] (continued fraction, Lentz).
-double incompleteBeta(double a, double b, double x);
-/// CDF of Student's t distribution with `df` > 0 degrees of freedom.
-double studentTCdf(double t, double df);
-/// Quantile of Student's t (p in (0, 1)), by bisection on studentTCdf.
-double studentTQuantile(double p, double df);
-
-struct Moments {
-  int n{0};
-  double mean{0.0};
-  double std{0.0};  ///< Sample standard deviation (n - 1); 0 for n < 2.
-};
-/// Ignores NaN entries.
-Moments moments(const std::vector<double>& v);
-
-/// mean ± t_{0.975, n-1} · s / sqrt(n); lo = hi = mean for n < 2.
-struct Interval {
-  double lo{0.0};
-  double hi{0.0};
-};
-Interval tInterval95(const std::vector<double>& v);
-
-struct WelchResult {
-  double t{0.0};
-  double df{0.0};
-  double p{1.0};  ///< Two-sided.
-};
-/// Welch's unequal-variance t-test of mean(a) vs mean(b); each needs n >= 2.
-/// Both variances zero: p = 1 if the means are equal, else 0 (t = ±inf).
-WelchResult welchTTest(const std::vector<double>& a, const std::vector<double>& b);
 
 // ---- runs and curves --------------------------------------------------------
 
@@ -53,8 +24,14 @@ struct RunData {
   std::uint64_t seed{0};
   std::uint64_t steps{0};       ///< Budget (config.yaml run.steps).
   std::uint64_t eval_every{0};  ///< config.yaml eval.every.
+  int eval_episodes{10};        ///< config.yaml eval.episodes: scenes per evaluation.
+  std::uint64_t eval_seed_base{1000000000};  ///< config.yaml eval.seed_base: which scenes.
   bool finished{false};         ///< Its last evaluation is at the budget.
   double wall_seconds{-1.0};    ///< From the done marker; < 0 unknown.
+  std::string git_revision;     ///< config.yaml run.git_revision ("" if not recorded).
+  bool git_dirty{false};        ///< config.yaml run.git_dirty.
+  /// config.yaml run.inputs: role (learner, task, scene, urdf) -> (hash hex, path).
+  std::map<std::string, std::pair<std::string, std::string>> inputs;
   struct Eval {
     std::uint64_t env_steps;
     std::array<double, 4> success;
@@ -64,7 +41,10 @@ struct RunData {
     std::uint64_t env_steps;
     double ret;
     std::array<double, 4> samples;
+    int solver_messages{0};  ///< ODE solver messages in the episode (episodes.csv solver_messages).
+    bool diverged{false};    ///< The physics diverged (episodes.csv diverged).
   };
+  bool has_physics_columns{false};  ///< episodes.csv has solver_messages and diverged.
   std::vector<Eval> evals;
   std::vector<Episode> episodes;
 };
@@ -97,10 +77,16 @@ void writeExperimentIndex(const std::string& results_dir, const ExperimentIndex&
 
 struct AggregateOptions {
   bool plots{true};  ///< Run gnuplot (the .gp and data files are written regardless).
+  /// Aggregate runs of different git revisions, or (within a variant) different
+  /// input files; otherwise that is an Error naming the first difference.
+  bool allow_mixed{false};
 };
 
 /// Builds RESULTS/figures/* and RESULTS/summary.{md,csv} from every finished run
 /// under RESULTS/runs/VARIANT/seedS. Returns the number of runs used.
+/// @throws Error if the runs mix git revisions (or dirty and clean builds),
+/// scene or URDF files, or, within one variant, learner or task files, unless
+/// options.allow_mixed; summary.md lists the revisions and input hashes.
 int aggregate(const std::string& results_dir, const AggregateOptions& options = {});
 
 }  // namespace skillseq::bench

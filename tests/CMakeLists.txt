@@ -69,9 +69,13 @@ skillseq_add_test(baselines_test)
 target_link_libraries(baselines_test PRIVATE skillseq::learning)
 set_tests_properties(baselines_test PROPERTIES TIMEOUT 300)
 
-# bench: experiment aggregation and statistics, and `skillseq compare` on
+# bench: the statistics module against known values (fast; in `make asan` too)
+skillseq_add_test(statistics_test ${PROJECT_SOURCE_DIR}/bench/statistics.cpp)
+
+# bench: experiment aggregation, and `skillseq compare` on
 # data/experiments/smoke.yaml (-j 1 vs -j 2, kill + resume, config errors)
-skillseq_add_test(bench_test ${PROJECT_SOURCE_DIR}/bench/aggregate.cpp ${PROJECT_SOURCE_DIR}/bench/plots.cpp)
+skillseq_add_test(bench_test ${PROJECT_SOURCE_DIR}/bench/aggregate.cpp ${PROJECT_SOURCE_DIR}/bench/plots.cpp
+                  ${PROJECT_SOURCE_DIR}/bench/statistics.cpp)
 target_link_libraries(bench_test PRIVATE yaml-cpp)
 target_compile_definitions(bench_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>"
                            SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

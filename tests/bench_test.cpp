@@ -1,6 +1,6 @@
 // bench: aggregation of experiment runs (curves on common grids, means, std
-// bands, t-intervals, steps to thresholds), the t distribution and Welch's
-// test against known values, and `skillseq compare` end to end on
+// bands, intervals, tests, steps to thresholds; the statistics themselves are
+// in statistics_test), and `skillseq compare` end to end on
 // data/experiments/smoke.yaml (-j 1 vs -j 2, kill and resume, config errors).
 #include <signal.h>
 #include <sys/wait.h>
@@ -110,51 +110,6 @@ void requireSameCsvs(const fs::path& a, const fs::path& b) {
 
 }  // namespace
 
-BOOST_AUTO_TEST_SUITE(statistics)
-
-BOOST_AUTO_TEST_CASE(incomplete_beta_closed_forms) {
-  // I_x(2, 3) = sum_{j=2..4} C(4, j) x^j (1-x)^(4-j); at 0.4: 0.3456 + 0.1536 + 0.0256.
-  BOOST_TEST(incompleteBeta(2, 3, 0.4) == 0.5248, boost::test_tools::tolerance(1e-12));
-  BOOST_TEST(incompleteBeta(1, 1, 0.3) == 0.3, boost::test_tools::tolerance(1e-12));
-  BOOST_TEST(incompleteBeta(0.5, 0.5, 0.5) == 0.5, boost::test_tools::tolerance(1e-12));
-  BOOST_TEST(incompleteBeta(3, 2, 0.9) == 1.0 - incompleteBeta(2, 3, 0.1), boost::test_tools::tolerance(1e-12));
-}
-
-BOOST_AUTO_TEST_CASE(student_t_known_values) {
-  const auto tol = boost::test_tools::tolerance(1e-9);
-  BOOST_TEST(studentTCdf(1.0, 1.0) == 0.75, tol);                            // Cauchy
-  BOOST_TEST(studentTCdf(1.0, 2.0) == 0.5 + 1.0 / (2.0 * std::sqrt(3.0)), tol);  // df 2 closed form
-  BOOST_TEST(studentTCdf(0.0, 7.0) == 0.5, tol);
-  BOOST_TEST(studentTCdf(2.228138851986, 10.0) == 0.975, tol);   // table value t_{0.975,10}
-  BOOST_TEST(studentTCdf(-2.015048372669, 5.0) == 0.05, tol);    // t_{0.95,5}
-  BOOST_TEST(studentTCdf(1.0, 3.0) == 0.8044988905221, tol);     // numerical integration of the pdf
-  BOOST_TEST(studentTQuantile(0.975, 4.0) == 2.776445105198, boost::test_tools::tolerance(1e-8));
-  BOOST_TEST(studentTQuantile(0.975, 1.0) == 12.70620473617, boost::test_tools::tolerance(1e-8));
-}
-
-BOOST_AUTO_TEST_CASE(welch_known_values) {
-  // a = 1..5, b = 2, 4, .., 10: t = -3 / sqrt(0.5 + 2), df = 6.25 / 1.0625,
-  // p = 0.10753119 (scipy.stats.ttest_ind(a, b, equal_var=False) gives the same).
-  const WelchResult w = welchTTest({1, 2, 3, 4, 5}, {2, 4, 6, 8, 10});
-  BOOST_TEST(w.t == -3.0 / std::sqrt(2.5), boost::test_tools::tolerance(1e-12));
-  BOOST_TEST(w.df == 6.25 / 1.0625, boost::test_tools::tolerance(1e-12));
-  BOOST_TEST(w.p == 0.1075311949302, boost::test_tools::tolerance(1e-8));
-  BOOST_TEST(welchTTest({0.5, 0.5}, {0.5, 0.5}).p == 1.0);
-  BOOST_TEST(welchTTest({1, 1}, {0, 0}).p == 0.0);
-}
-
-BOOST_AUTO_TEST_CASE(moments_and_t_interval) {
-  const Moments m = moments({1, 2, 3, 4, std::nan("")});
-  BOOST_TEST(m.n == 4);
-  BOOST_TEST(m.mean == 2.5);
-  BOOST_TEST(m.std == std::sqrt(5.0 / 3.0), boost::test_tools::tolerance(1e-12));
-  // n = 2, values 0.2 and 0.6: s = 0.2 sqrt(2), half width t_{0.975,1} s / sqrt(2) = 12.7062 * 0.2.
-  const Interval ci = tInterval95({0.2, 0.6});
-  BOOST_TEST(ci.lo == 0.4 - 12.70620473617 * 0.2, boost::test_tools::tolerance(1e-8));
-  BOOST_TEST(ci.hi == 0.4 + 12.70620473617 * 0.2, boost::test_tools::tolerance(1e-8));
-}
-
-BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_CASE(curves_on_common_grids) {
   const fs::path d = tempDir("curves");
@@ -216,8 +171,25 @@ BOOST_AUTO_TEST_CASE(aggregate_synthetic_runs) {
   BOOST_TEST(imp[0] == "improved");
   BOOST_TEST(imp[col("seeds")] == "2");
   BOOST_TEST(std::stod(imp[col("success_4")]) == 0.6, boost::test_tools::tolerance(1e-9));
-  BOOST_TEST(std::stod(imp[col("success_4_ci_lo")]) == 0.6 - 12.70620473617 * 0.1, boost::test_tools::tolerance(1e-5));
-  BOOST_TEST(std::stod(imp[col("success_4_ci_hi")]) == 0.6 + 12.70620473617 * 0.1, boost::test_tools::tolerance(1e-5));
+  // The bootstrap over two seeds {0.5, 0.7}: resampled means 0.5, 0.6, 0.7, so the
+  // 2.5 % and 97.5 % quantiles are the extremes; the t-interval
+  // 0.6 ± 12.7062 · 0.1 is clipped to [0, 1].
+  BOOST_TEST(std::stod(imp[col("success_4_ci_lo")]) == 0.5, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(std::stod(imp[col("success_4_ci_hi")]) == 0.7, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(std::stod(imp[col("success_4_t_lo")]) == 0.0);
+  BOOST_TEST(std::stod(imp[col("success_4_t_hi")]) == 1.0);
+  BOOST_TEST(std::stod(imp[col("mean_return_t_lo")]) == 200.0);  // returns are not clipped (both 200)
+  // Pooled: 5 + 7 of 2 x 10 scenes (eval.episodes defaults to 10), Wilson(12, 20).
+  BOOST_TEST(imp[col("success_4_pooled_k")] == "12");
+  BOOST_TEST(imp[col("success_4_pooled_n")] == "20");
+  BOOST_TEST(std::stod(imp[col("success_4_wilson_lo")]) == wilsonInterval(12, 20).lo, boost::test_tools::tolerance(1e-5));
+  // Same seeds and scenes: paired sign-flip, differences 0.4 and 0.4, p = 2/4; Holm over m = 1.
+  BOOST_TEST(trad[col("paired")] == "yes");
+  BOOST_TEST(trad[col("test")] == "sign-flip");
+  BOOST_TEST(std::stod(trad[col("signflip_p")]) == 0.5);
+  BOOST_TEST(std::stod(trad[col("holm_p")]) == 0.5);
+  BOOST_TEST(trad[col("holm_m")] == "1");
+  for (const auto& v : imp) BOOST_TEST(v != "n/a");
   BOOST_TEST(imp[col("steps_to_50")] == "50");  // mean at 50 is 0.5
   BOOST_TEST(imp[col("steps_to_80")] == "not reached");
   BOOST_TEST(trad[col("steps_to_50")] == "not reached");
@@ -233,6 +205,15 @@ BOOST_AUTO_TEST_CASE(aggregate_synthetic_runs) {
   BOOST_TEST(fig6.find("\n60,5,1.41421") != std::string::npos);
   BOOST_TEST(fs::exists(d / "figures/fig4.gp"));
   BOOST_TEST(fs::exists(d / "summary.md"));
+  {
+    const std::string md = readFile(d / "summary.md");
+    BOOST_TEST(md.find("n/a/n/a") == std::string::npos, md);
+    BOOST_TEST(md.find("beyond budget") != std::string::npos);  // samples at 2000 of a 100-step budget
+    BOOST_TEST(md.find("percentile bootstrap") != std::string::npos);
+    BOOST_TEST(md.find("Wilson") != std::string::npos);
+    BOOST_TEST(md.find("Holm") != std::string::npos);
+    BOOST_TEST(md.find("| 0.6 [0.5, 0.7] |") != std::string::npos, md);
+  }
   // Bands stay within the quantity's range: success rates in [0, 1], counts >= 0, returns open.
   const std::string fig5_gp = readFile(d / "figures/fig5.gp"), fig6_gp = readFile(d / "figures/fig6.gp");
   BOOST_TEST(fig5_gp.find("(($14-$15) < 0 ? 0 : ($14-$15)) > 1 ? 1 :") != std::string::npos, fig5_gp);
