@@ -6,6 +6,7 @@ add_executable(skillseq
   episode_recorder.cpp
   cmd_record.cpp
   cmd_viewer.cpp
+  episode_schema.cpp
   cmd_learning.cpp
   cmd_skills.cpp
   aggregate.cpp

@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/commands.h"
+#include "bench/episode_schema.h"
 #include "world/error.h"
 
 #ifndef SKILLSEQ_VIEWER_BUNDLE_PATH
@@ -47,9 +48,8 @@ std::string bundlePath() {
 
 void runViewer(const std::string& episode_path, const std::string& out_path) {
   std::string episode = readFile(episode_path, "episode file");
-  if (episode.substr(0, 256).find("\"format\":\"skillseq-episode\"") == std::string::npos)
-    throw Error("'" + episode_path + "' is not a skillseq episode file (no \"format\":\"skillseq-episode\"); " +
-                "write one with `skillseq record`");
+  // The whole schema, before anything is written: a bad file names its first bad field.
+  validateEpisode(episode, episode_path);
 
   const std::string bundle_path = bundlePath();
   std::ifstream probe(bundle_path);

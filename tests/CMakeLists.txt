@@ -23,8 +23,13 @@ add_dependencies(determinism_test skillseq)
 
 # bench: episode recording and the replay viewer
 skillseq_add_test(recording_test ${PROJECT_SOURCE_DIR}/bench/episode_recorder.cpp
-                  ${PROJECT_SOURCE_DIR}/bench/json_writer.cpp ${PROJECT_SOURCE_DIR}/bench/sweep_script.cpp)
+                  ${PROJECT_SOURCE_DIR}/bench/json_writer.cpp ${PROJECT_SOURCE_DIR}/bench/sweep_script.cpp
+                  ${PROJECT_SOURCE_DIR}/bench/episode_schema.cpp)
 target_link_libraries(recording_test PRIVATE skillseq::planning)
+if(TARGET skillseq)
+  target_compile_definitions(recording_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
+  add_dependencies(recording_test skillseq)
+endif()
 if(TARGET skillseq)
   # Headless Chromium render of a recorded episode; exits 77 (skipped) without
   # chromium, python3 or the viewer bundle.

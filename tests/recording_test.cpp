@@ -1,10 +1,15 @@
 // Episode recording (bench/episode_recorder): the written file's schema, its
 // frame rate in simulated time, the geometry it stores, and that recording
-// leaves the simulation unchanged.
+// leaves the simulation unchanged; the schema check `skillseq viewer` runs
+// (bench/episode_schema) on a recorded file, on broken copies of it and
+// through the CLI.
 #define BOOST_TEST_MODULE recording_test
 #include <boost/test/unit_test.hpp>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +21,7 @@
 #include <vector>
 
 #include "bench/episode_recorder.h"
+#include "bench/episode_schema.h"
 #include "bench/json_writer.h"
 #include "bench/sweep_script.h"
 #include "world/error.h"
@@ -389,6 +395,89 @@ BOOST_AUTO_TEST_CASE(skill_segments_must_nest_properly) {
   BOOST_TEST(json.find("\"status\":\"unfinished\"") != std::string::npos);
   BOOST_TEST(json.find("\"t_end\":0.08") != std::string::npos);
   BOOST_CHECK_THROW(EpisodeRecorder(0.0), skillseq::Error);
+}
+
+// `skillseq viewer` used to check only that the first 256 bytes said
+// "format":"skillseq-episode"; a file with {"t":"x"} frames became a page
+// that failed in the browser. It now validates the whole schema first.
+BOOST_AUTO_TEST_CASE(viewer_schema_accepts_recordings_and_names_the_first_bad_field) {
+  World w(config);
+  w.reset(3);
+  EpisodeRecorder rec;
+  rec.setMeta("policy", "sim");
+  rec.attach(w);
+  sweep(w, static_cast<int>(std::lround(1.0 / config.physics.dt)), &rec);
+  rec.detach();
+  const std::string good = rec.json();
+  BOOST_CHECK_NO_THROW(skillseq::bench::validateEpisode(good, "good.json"));
+
+  const auto message = [](const std::string& text) -> std::string {
+    try {
+      skillseq::bench::validateEpisode(text, "ep.json");
+    } catch (const skillseq::Error& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const auto at = s.find(from);
+    BOOST_REQUIRE_MESSAGE(at != std::string::npos, from);
+    return s.replace(at, from.size(), to);
+  };
+  const struct {
+    std::string text;
+    const char* expect;
+  } cases[] = {
+      {R"({"format":"skillseq-episode","version":1,"frames":[{"t":"x"}]})", "ep.json:1: meta: required field is missing"},
+      {R"({"format":"skillseq-episode","version":1,"meta":{},"robot":{"name":"r","links":[]},"geometry":[],)"
+       R"("frames":[{"t":"x"}],"skills":[]})",
+       "ep.json:1: frames[0].t: expected a number (got a string \"x\")"},
+      {R"({"format":"other","version":1})", "format: expected \"skillseq-episode\""},
+      {R"({"format":"skillseq-episode","version":2})", "version: expected an integer in [1, 1] (got a number 2)"},
+      {"[1, 2]", "(top level): expected an object"},
+      {"{\"format\":\"skillseq-episode\",\n\"version\":1,", "ep.json:2: malformed JSON"},
+      {R"({"format":"skillseq-episode","format":"x"})", "duplicate key"},
+      {replaced("\"stage\":0}", "\"stage\":7}"), "frames[0].stage: expected an integer in [0, 4]"},
+      {replaced(",\"drawer_opening\":", ",\"drawer_openin\":"), "frames[0].drawer_opening: required field is missing"},
+      {replaced("\"step\":0,", "\"step\":0.5,"), "frames[0].step: expected an integer"},
+      {replaced("\"body\":\"link\"", "\"body\":\"limb\""), "geometry[0].body: expected one of link, world, drawer, block"},
+      {replaced("\"type\":", "\"kind\":"), "geometry[0].shapes[0].type: required field is missing"},
+      {replaced("\"t_start\":0,", "\"t_start\":true,"), "skills[0].t_start: expected a number (got a boolean)"},
+      {replaced("\"drawer\":[", "\"drawer\":[1,"), "frames[0].drawer: expected 7 numbers (got 8)"},
+  };
+  for (const auto& c : cases) {
+    const std::string m = message(c.text);
+    BOOST_TEST(m.find(c.expect) != std::string::npos, "expected '" << c.expect << "' in: " << m);
+  }
+  // Frame order: the second frame's step moved before the first's.
+  {
+    std::string s = good;
+    const auto second_frame = s.find("\n{\"t\":", s.find("\"frames\":[") + 12);
+    BOOST_REQUIRE(second_frame != std::string::npos);
+    const auto at = s.find("\"step\":", second_frame);
+    const auto end = s.find(',', at);
+    s.replace(at, end - at, "\"step\":0");
+    const std::string m = message(s);
+    BOOST_TEST(m.find("frames[1].step: frames out of order") != std::string::npos, m);
+  }
+
+#ifdef SKILLSEQ_CLI
+  // Through the CLI: exit 2, the message on stderr, no page written.
+  const std::string dir = tempPath("viewer_cli");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/bad.json") << R"({"format":"skillseq-episode","version":1,"frames":[{"t":"x"}]})";
+  const int rc = std::system((std::string(SKILLSEQ_CLI) + " viewer " + dir + "/bad.json --out " + dir +
+                              "/bad.html > " + dir + "/log 2>&1").c_str());
+  BOOST_TEST(WIFEXITED(rc));
+  BOOST_TEST(WEXITSTATUS(rc) == 2);
+  std::ifstream log(dir + "/log");
+  std::stringstream text;
+  text << log.rdbuf();
+  BOOST_TEST(text.str().find("bad.json:1: meta: required field is missing") != std::string::npos, text.str());
+  BOOST_TEST(!std::filesystem::exists(dir + "/bad.html"));
+#endif
 }
 
 BOOST_AUTO_TEST_SUITE_END()
