@@ -27,8 +27,10 @@ void CartesianConfig::validate() const {
               max_joint_jump, "must be > 0");
 }
 
-CartesianConfig CartesianConfig::read(ConfigMap& map) {
-  CartesianConfig c;
+CartesianConfig CartesianConfig::read(ConfigMap& map) { return read(map, CartesianConfig{}); }
+
+CartesianConfig CartesianConfig::read(ConfigMap& map, const CartesianConfig& defaults) {
+  CartesianConfig c = defaults;
   map.read("step", c.step, 1e-6, 1.0);
   map.read("rotation_step", c.rotation_step, 1e-6, 3.2);
   map.read("max_joint_jump", c.max_joint_jump, 1e-6, 6.3);

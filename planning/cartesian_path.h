@@ -28,8 +28,9 @@ struct CartesianConfig {
 
   /// @throws ConfigError naming the first bad field and its value.
   void validate() const;
-  /// Reads the keys of `map` over the defaults, then validates. @throws ConfigError.
-  static CartesianConfig read(ConfigMap& map);
+  /// Reads the keys of `map` over `defaults`, then validates. @throws ConfigError.
+  static CartesianConfig read(ConfigMap& map, const CartesianConfig& defaults);
+  static CartesianConfig read(ConfigMap& map);  ///< Over the built-in defaults.
 };
 
 struct CartesianPath {

@@ -160,8 +160,10 @@ void CollisionConfig::validate() const {
   }
 }
 
-CollisionConfig CollisionConfig::read(ConfigMap& map) {
-  CollisionConfig c;
+CollisionConfig CollisionConfig::read(ConfigMap& map) { return read(map, CollisionConfig{}); }
+
+CollisionConfig CollisionConfig::read(ConfigMap& map, const CollisionConfig& defaults) {
+  CollisionConfig c = defaults;
   map.read("padding", c.padding, 0.0, 0.05);
   if (map.has("allowed_self_pairs")) {
     std::string text;

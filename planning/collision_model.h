@@ -56,8 +56,9 @@ struct CollisionConfig {
 
   /// @throws ConfigError naming the first bad field and its value.
   void validate() const;
-  /// Reads the keys of `map` over the defaults and validates. @throws ConfigError.
-  static CollisionConfig read(ConfigMap& map);
+  /// Reads the keys of `map` over `defaults` and validates. @throws ConfigError.
+  static CollisionConfig read(ConfigMap& map, const CollisionConfig& defaults);
+  static CollisionConfig read(ConfigMap& map);  ///< Over the built-in defaults.
 };
 
 /// Contact that is not a collision in the current motion phase: any of

@@ -104,8 +104,10 @@ void IkConfig::validate() const {
   requireThat(preferred.allFinite(), "ik.preferred", preferred.transpose(), "must be finite");
 }
 
-IkConfig IkConfig::read(ConfigMap& map) {
-  IkConfig c;
+IkConfig IkConfig::read(ConfigMap& map) { return read(map, IkConfig{}); }
+
+IkConfig IkConfig::read(ConfigMap& map, const IkConfig& defaults) {
+  IkConfig c = defaults;
   map.read("max_iterations", c.max_iterations, 1, 100000);
   map.read("restarts", c.restarts, 0, 100000);
   map.read("position_tolerance", c.position_tolerance, 1e-12, 1.0);

@@ -31,13 +31,16 @@ struct IkConfig {
   /// convergence; in [0, 1]. 0 disables the posture pull.
   double nullspace_gain{0.1};
   /// Posture the null-space term pulls toward (s0 s1 e0 e1 w0 w1 w2) [rad]; the
-  /// default is the scene's home posture (tool down above the table).
+  /// default is the drawer scene's home posture (tool down above the table).
+  /// skills::TaskConfig::read sets it from the scene's control.home unless the
+  /// task file gives ik.preferred.
   Vector7d preferred{(Vector7d() << 0.177, -1.441, 0.024, 1.849, -0.003, 1.162, 0.203).finished()};
 
   /// @throws ConfigError naming the first bad field and its value.
   void validate() const;
-  /// Reads the keys of `map` over the defaults, then validates. @throws ConfigError.
-  static IkConfig read(ConfigMap& map);
+  /// Reads the keys of `map` over `defaults`, then validates. @throws ConfigError.
+  static IkConfig read(ConfigMap& map, const IkConfig& defaults);
+  static IkConfig read(ConfigMap& map);  ///< Over the built-in defaults.
 };
 
 /// kSolved: converged, accepted, no joint pinned at a limit. kLimits: the only

@@ -37,7 +37,8 @@ struct PlannerConfig {
   /// A mapping's keys are matched against the parameters of the default planners;
   /// other keys stay unread, so `finish()` reports them.
   /// @throws skillseq::ConfigError with file:line.
-  static PlannerConfig read(ConfigMap& map);
+  static PlannerConfig read(ConfigMap& map, const PlannerConfig& defaults);
+  static PlannerConfig read(ConfigMap& map);  ///< Over the built-in defaults.
 };
 
 }  // namespace skillseq::planning

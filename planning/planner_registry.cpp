@@ -109,8 +109,10 @@ void PlannerConfig::validate() const {
     throw ConfigError("planning." + problem->field + " " + problem->message);
 }
 
-PlannerConfig PlannerConfig::read(ConfigMap& map) {
-  PlannerConfig c;
+PlannerConfig PlannerConfig::read(ConfigMap& map) { return read(map, PlannerConfig{}); }
+
+PlannerConfig PlannerConfig::read(ConfigMap& map, const PlannerConfig& defaults) {
+  PlannerConfig c = defaults;
   map.read("planner", c.planner);
   map.read("range", c.range);
   map.read("goal_bias", c.goal_bias);

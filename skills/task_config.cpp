@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "planning/planner_registry.h"
 #include "world/config_reader.h"
 #include "world/error.h"
 
@@ -27,27 +28,55 @@ std::string resolve(const std::string& dir, const std::string& path) {
 
 }  // namespace
 
+planning::PlannerConfig defaultTaskPlanner() {
+  planning::PlannerConfig p;
+  p.check_resolution = 0.001;
+  return p;
+}
+
+planning::CollisionConfig defaultTaskCollision() {
+  planning::CollisionConfig c;
+  c.padding = 0.01;
+  return c;
+}
+
+std::array<ParamBounds, kNumSkills> defaultTaskBounds() {
+  std::array<ParamBounds, kNumSkills> b{};
+  b[static_cast<std::size_t>(SkillId::kPull)] = {{0.60, 0.80}, {-0.64, -0.40}};
+  b[static_cast<std::size_t>(SkillId::kGrasp)] = {{0.44, 0.68}, {-0.26, 0.02}};
+  b[static_cast<std::size_t>(SkillId::kPush)] = {{0.40, 0.62}, {-0.64, -0.40}};
+  b[static_cast<std::size_t>(SkillId::kPut)] = {{0.56, 0.76}, {-0.64, -0.40}};
+  return b;
+}
+
 TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
   TaskConfig c;
-  // Default exploration regions: a margin around where each skill can succeed
-  // over the scene's randomization (see README, "Parameter bounds").
-  c.bounds[static_cast<std::size_t>(SkillId::kPull)] = {{0.60, 0.80}, {-0.64, -0.40}};
-  c.bounds[static_cast<std::size_t>(SkillId::kGrasp)] = {{0.44, 0.68}, {-0.26, 0.02}};
-  c.bounds[static_cast<std::size_t>(SkillId::kPush)] = {{0.40, 0.62}, {-0.64, -0.40}};
-  c.bounds[static_cast<std::size_t>(SkillId::kPut)] = {{0.56, 0.76}, {-0.64, -0.40}};
-
   std::string scene = "scenes/drawer.yaml";
   top.read("scene", scene);
+  if (!std::filesystem::is_regular_file(resolve(dir, scene)))
+    top.fail("scene", "no such scene file '" + resolve(dir, scene) + "'");
   c.scene = world::SceneConfig::load(resolve(dir, scene));
 
   ConfigMap planner = top.section("planner");
-  c.planner = planning::PlannerConfig::read(planner);
+  c.planner = planning::PlannerConfig::read(planner, c.planner);
+  {
+    // An unknown planner would otherwise surface only when the first skill plans.
+    planning::PlannerRegistry registry;
+    planning::addDefaultPlanners(registry);
+    if (!registry.contains(c.planner.planner)) {
+      std::string known;
+      for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
+      planner.fail("planner", "unknown planner '" + c.planner.planner + "'; known: " + known);
+    }
+  }
+  // The posture IK prefers is the scene's home posture unless ik.preferred says otherwise.
+  c.ik.preferred = Eigen::Map<const planning::Vector7d>(c.scene.control.home.data());
   ConfigMap ik = top.section("ik");
-  c.ik = planning::IkConfig::read(ik);
+  c.ik = planning::IkConfig::read(ik, c.ik);
   ConfigMap collision = top.section("collision");
-  c.collision = planning::CollisionConfig::read(collision);
+  c.collision = planning::CollisionConfig::read(collision, c.collision);
   ConfigMap cartesian = top.section("cartesian");
-  c.cartesian = planning::CartesianConfig::read(cartesian);
+  c.cartesian = planning::CartesianConfig::read(cartesian, c.cartesian);
 
   ConfigMap m = top.section("motion");
   m.read("velocity_scale", c.motion.velocity_scale, 0.01, 1.0);

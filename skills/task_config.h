@@ -20,18 +20,19 @@ struct ParamBounds {
   std::array<double, 2> y{-1.0, 0.0};
 };
 
-/// How skills move the arm.
+/// How skills move the arm. The defaults are data/task.yaml's (config_test
+/// checks that every built-in default equals the shipped file).
 struct MotionConfig {
-  double velocity_scale{0.8};       ///< Fraction of the URDF joint velocity limits; in (0, 1].
-  double acceleration{6.0};         ///< Joint acceleration limit [rad/s^2].
-  double line_speed{0.25};          ///< Cartesian segment top speed [m/s].
-  double line_acceleration{1.5};    ///< [m/s^2]
-  double contact_speed{0.12};       ///< Top speed of strokes in contact (pull, push) [m/s].
-  double settle_time{0.05};         ///< Wait after each segment [s].
+  double velocity_scale{0.85};      ///< Fraction of the URDF joint velocity limits; in (0, 1].
+  double acceleration{12.0};        ///< Joint acceleration limit [rad/s^2].
+  double line_speed{0.4};           ///< Cartesian segment top speed [m/s].
+  double line_acceleration{2.0};    ///< [m/s^2]
+  double contact_speed{0.2};        ///< Top speed of strokes in contact (pull, push) [m/s].
+  double settle_time{0.02};         ///< Wait after each segment [s].
   double tracking_limit{0.08};      ///< Max |q_ref - q| (inf-norm) before a segment fails [rad].
   double guard_limit{0.03};         ///< Tracking error that ends a guarded push stroke [rad].
-  double gripper_close_time{0.5};   ///< [s]
-  double gripper_open_time{0.35};   ///< [s]
+  double gripper_close_time{0.4};   ///< [s]
+  double gripper_open_time{0.3};    ///< [s]
   /// Pull, Push and Put end with a planned move back to the home posture
   /// (slower; every skill then starts from the same posture). Off: each skill
   /// ends at its retreat pose and the next one plans from there.
@@ -78,19 +79,31 @@ struct EnvConfig {
   RewardConfig rewards;
 };
 
+/// The task's planner settings where they differ from the planning library's
+/// generic defaults: finer motion checks (check_resolution 0.001).
+planning::PlannerConfig defaultTaskPlanner();
+/// The task's collision settings: 1 cm padding (tracking deviates a little).
+planning::CollisionConfig defaultTaskCollision();
+/// Default exploration regions: a margin around where each skill can succeed
+/// over the scene's randomization (see README, "Parameter bounds").
+std::array<ParamBounds, kNumSkills> defaultTaskBounds();
+
+/// Every default equals data/task.yaml's value (config_test checks it), so an
+/// empty task file and the shipped one run the same task. ik.preferred is not a
+/// default of its own: unless the file sets it, it is the scene's control.home.
 struct TaskConfig {
   std::string source;  ///< The file this came from.
   world::SceneConfig scene;
-  planning::PlannerConfig planner;
+  planning::PlannerConfig planner{defaultTaskPlanner()};
   planning::IkConfig ik;
-  planning::CollisionConfig collision;
+  planning::CollisionConfig collision{defaultTaskCollision()};
   planning::CartesianConfig cartesian;
   MotionConfig motion;
   PullConfig pull;
   GraspConfig grasp;
   PushConfig push;
   PutConfig put;
-  std::array<ParamBounds, kNumSkills> bounds;  ///< Indexed by SkillId.
+  std::array<ParamBounds, kNumSkills> bounds{defaultTaskBounds()};  ///< Indexed by SkillId.
   EnvConfig env;
 
   const ParamBounds& boundsOf(SkillId skill) const { return bounds[static_cast<std::size_t>(skill)]; }

@@ -1,5 +1,7 @@
 #include "world/config_reader.h"
 
+#include <cmath>
+#include <exception>
 #include <fstream>
 #include <sstream>
 
@@ -15,6 +17,9 @@ struct ConfigMap::Impl {
   std::string path;  // dotted
   std::set<std::string> used;
   std::vector<std::shared_ptr<Impl>> children;
+  // Shared by a file's map and all its sections: (dotted key, value) per read.
+  std::shared_ptr<std::vector<std::pair<std::string, std::string>>> log =
+      std::make_shared<std::vector<std::pair<std::string, std::string>>>();
 };
 
 namespace {
@@ -26,6 +31,37 @@ std::string location(const std::string& file, const YAML::Mark& mark) {
 
 std::string dotted(const std::string& path, std::string_view key) {
   return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+std::string text(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+std::string text(int v) { return std::to_string(v); }
+std::string text(std::uint64_t v) { return std::to_string(v); }
+std::string text(bool v) { return v ? "true" : "false"; }
+std::string text(const std::string& v) { return "\"" + v + "\""; }
+std::string text(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + text(v[i]);
+  return s + "]";
+}
+
+// yaml-cpp keeps both entries of a repeated key and node[key] finds the first;
+// the file then says two things and one is silently dropped.
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& file) {
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(non-scalar key)");
+      if (!seen.insert(key).second) throw ConfigError(location(file, kv.first.Mark()) + ": duplicate key '" + key + "'");
+      rejectDuplicateKeys(kv.second, file);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) rejectDuplicateKeys(item, file);
+  }
 }
 
 }  // namespace
@@ -48,6 +84,7 @@ ConfigMap ConfigMap::fromString(const std::string& text, const std::string& orig
   } catch (const YAML::Exception& e) {
     throw ConfigError(location(origin, e.mark) + ": malformed YAML: " + e.msg);
   }
+  rejectDuplicateKeys(impl->node, origin);
   if (impl->node.IsNull()) impl->node = YAML::Node(YAML::NodeType::Map);
   if (!impl->node.IsMap()) throw ConfigError(origin + ": expected a mapping at the top level");
   return ConfigMap(impl);
@@ -72,6 +109,7 @@ ConfigMap ConfigMap::section(std::string_view key) {
   auto impl = std::make_shared<Impl>();
   impl->file = impl_->file;
   impl->path = dotted(impl_->path, key);
+  impl->log = impl_->log;
   impl_->used.insert(std::string(key));
   if (has(key)) {
     impl->node = impl_->node[std::string(key)];
@@ -95,22 +133,44 @@ T scalarAs(const ConfigMap& map, const YAML::Node& node, std::string_view key, c
   }
 }
 
+// Appends (key, value) to the file's log when the read ends, whether the key
+// was present or not; a read that throws logs nothing.
+template <typename T>
+struct Logged {
+  std::vector<std::pair<std::string, std::string>>& log;
+  const std::string& path;
+  std::string_view key;
+  const T& value;
+  ~Logged() {
+    if (std::uncaught_exceptions() == 0) log.emplace_back(dotted(path, key), text(value));
+  }
+};
+template <typename T>
+Logged(std::vector<std::pair<std::string, std::string>>&, const std::string&, std::string_view, const T&) -> Logged<T>;
+
 }  // namespace
+
+std::vector<std::pair<std::string, std::string>> ConfigMap::resolved() const { return *impl_->log; }
 
 void ConfigMap::read(std::string_view key, double& value) {
   impl_->used.insert(std::string(key));
+  Logged logged{*impl_->log, impl_->path, key, value};
   if (!has(key)) return;
   value = scalarAs<double>(*this, impl_->node[std::string(key)], key, "a number");
+  // No key means anything by .nan or .inf; they would pass unchecked into the physics or the learner.
+  if (!std::isfinite(value)) fail(key, "expected a finite number (got '" + impl_->node[std::string(key)].Scalar() + "')");
 }
 
 void ConfigMap::read(std::string_view key, int& value) {
   impl_->used.insert(std::string(key));
+  Logged logged{*impl_->log, impl_->path, key, value};
   if (!has(key)) return;
   value = scalarAs<int>(*this, impl_->node[std::string(key)], key, "an integer");
 }
 
 void ConfigMap::read(std::string_view key, std::uint64_t& value) {
   impl_->used.insert(std::string(key));
+  Logged logged{*impl_->log, impl_->path, key, value};
   if (!has(key)) return;
   const YAML::Node node = impl_->node[std::string(key)];
   if (node.IsScalar() && !node.Scalar().empty() && node.Scalar()[0] == '-')
@@ -120,23 +180,29 @@ void ConfigMap::read(std::string_view key, std::uint64_t& value) {
 
 void ConfigMap::read(std::string_view key, bool& value) {
   impl_->used.insert(std::string(key));
+  Logged logged{*impl_->log, impl_->path, key, value};
   if (!has(key)) return;
   value = scalarAs<bool>(*this, impl_->node[std::string(key)], key, "true or false");
 }
 
 void ConfigMap::read(std::string_view key, std::string& value) {
   impl_->used.insert(std::string(key));
+  Logged logged{*impl_->log, impl_->path, key, value};
   if (!has(key)) return;
   value = scalarAs<std::string>(*this, impl_->node[std::string(key)], key, "a string");
 }
 
 void ConfigMap::read(std::string_view key, std::vector<double>& value) {
   impl_->used.insert(std::string(key));
+  Logged logged{*impl_->log, impl_->path, key, value};
   if (!has(key)) return;
   const YAML::Node node = impl_->node[std::string(key)];
   if (!node.IsSequence()) fail(key, "expected a list of numbers");
   std::vector<double> out;
-  for (const auto& item : node) out.push_back(scalarAs<double>(*this, item, key, "a list of numbers"));
+  for (const auto& item : node) {
+    out.push_back(scalarAs<double>(*this, item, key, "a list of numbers"));
+    if (!std::isfinite(out.back())) fail(key, "expected a list of finite numbers (got '" + item.Scalar() + "')");
+  }
   value = std::move(out);
 }
 

@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace skillseq {
@@ -33,9 +34,9 @@ class ConfigMap {
   void read(std::string_view key, std::vector<double>& value);
   template <std::size_t N>
   void read(std::string_view key, std::array<double, N>& value) {
-    if (!has(key)) return;
-    std::vector<double> v;
+    std::vector<double> v(value.begin(), value.end());  // logged (resolved()) even when absent
     read(key, v);
+    if (!has(key)) return;
     if (v.size() != N) fail(key, "expected a list of " + std::to_string(N) + " numbers");
     for (std::size_t i = 0; i < N; ++i) value[i] = v[i];
   }
@@ -49,6 +50,12 @@ class ConfigMap {
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
   /// Rejects unread keys, here and in every section taken from this map.
   void finish() const;
+
+  /// Every key read so far through this map, its sections and the map it was
+  /// taken from, in read order, as (dotted key, resolved value as text); keys
+  /// absent from the file show the default the reader kept. Lets a test
+  /// compare what an empty file and a shipped file resolve to, field by field.
+  std::vector<std::pair<std::string, std::string>> resolved() const;
 
   /// "file:line" of `key` (or of this map).
   std::string where(std::string_view key = {}) const;
