@@ -13,6 +13,7 @@ add_executable(skillseq
   statistics.cpp
   plots.cpp
   cmd_compare.cpp
+  experiment_config.cpp
   cmd_perf.cpp
   plan_bench.cpp
   cmd_plan_bench.cpp

@@ -25,6 +25,7 @@
 
 #include "bench/aggregate.h"
 #include "bench/commands.h"
+#include "bench/experiment_config.h"
 #include "bench/planner_ablation.h"
 #include "learning/agent.h"
 #include "learning/learner_config.h"
@@ -36,164 +37,6 @@ namespace fs = std::filesystem;
 
 namespace skillseq::bench {
 namespace {
-
-// ---- experiment config ------------------------------------------------------
-
-struct Variant {
-  std::string name;     ///< Directory name under runs/ and the label in figures.
-  std::string method;   ///< Agent registry name.
-  YAML::Node learner;   ///< Overrides of the base learner config (deep-merged).
-  std::string planner;  ///< Overrides the task file's planner.planner ("" = keep).
-};
-
-struct Experiment {
-  std::string path;
-  std::string learner;  ///< Base learner config (absolute).
-  std::uint64_t steps{10000};
-  std::vector<std::uint64_t> seeds;
-  YAML::Node eval;      ///< Overrides of the learner's eval: section.
-  int jobs{1};
-  std::vector<Variant> variants;
-  ExperimentIndex index;
-};
-
-[[noreturn]] void failAt(const std::string& file, const YAML::Node& n, const std::string& msg) {
-  const YAML::Mark m = n.Mark();
-  throw ConfigError(file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": " + msg);
-}
-
-void checkKeys(const std::string& file, const YAML::Node& map, const std::string& where,
-               const std::set<std::string>& known) {
-  if (!map.IsMap()) failAt(file, map, where + ": expected a mapping");
-  for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
-    if (!known.count(k)) {
-      std::string list;
-      for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;
-      failAt(file, kv.first, "unknown key '" + (where.empty() ? "" : where + ".") + k + "'; known: " + list);
-    }
-  }
-}
-
-template <typename T>
-T scalar(const std::string& file, const YAML::Node& n, const std::string& key) {
-  try {
-    return n.as<T>();
-  } catch (const YAML::Exception&) {
-    failAt(file, n, key + ": bad value '" + (n.IsScalar() ? n.Scalar() : std::string("(not a scalar)")) + "'");
-  }
-}
-
-bool validName(const std::string& s) {
-  if (s.empty()) return false;
-  for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) return false;
-  return true;
-}
-
-Experiment loadExperiment(const std::string& path, const learning::AgentRegistry& agents) {
-  Experiment x;
-  x.path = fs::absolute(path).lexically_normal().string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path + ": cannot open");
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
-  checkKeys(path, root, "", {"learner", "steps", "seeds", "eval", "methods", "figures", "jobs"});
-  const fs::path dir = fs::path(x.path).parent_path();
-  x.learner = root["learner"] ? (dir / scalar<std::string>(path, root["learner"], "learner")).lexically_normal().string()
-                              : learning::defaultLearnerConfigPath();
-  if (root["steps"]) {
-    const auto s = scalar<long long>(path, root["steps"], "steps");
-    if (s <= 0) failAt(path, root["steps"], "steps: must be > 0 (got " + std::to_string(s) + ")");
-    x.steps = static_cast<std::uint64_t>(s);
-  }
-  if (!root["seeds"]) failAt(path, root, "seeds: missing (a list of run seeds)");
-  if (!root["seeds"].IsSequence() || root["seeds"].size() == 0) failAt(path, root["seeds"], "seeds: expected a non-empty list");
-  for (const auto& s : root["seeds"]) {
-    const auto v = scalar<long long>(path, s, "seeds");
-    if (v < 0) failAt(path, s, "seeds: must be >= 0");
-    if (std::find(x.seeds.begin(), x.seeds.end(), static_cast<std::uint64_t>(v)) != x.seeds.end())
-      failAt(path, s, "seeds: duplicate " + std::to_string(v));
-    x.seeds.push_back(static_cast<std::uint64_t>(v));
-  }
-  if (root["eval"]) {
-    checkKeys(path, root["eval"], "eval", {"every", "episodes", "seed_base"});
-    x.eval = root["eval"];
-  }
-  if (root["jobs"]) {
-    x.jobs = scalar<int>(path, root["jobs"], "jobs");
-    if (x.jobs < 1) failAt(path, root["jobs"], "jobs: must be >= 1");
-  }
-  if (!root["methods"] || !root["methods"].IsSequence() || root["methods"].size() == 0)
-    failAt(path, root["methods"] ? root["methods"] : root, "methods: expected a non-empty list");
-  planning::PlannerRegistry planners;
-  planning::addDefaultPlanners(planners);
-  for (const auto& m : root["methods"]) {
-    Variant v;
-    if (m.IsScalar()) {
-      v.name = v.method = m.as<std::string>();
-    } else {
-      checkKeys(path, m, "methods[]", {"name", "method", "learner", "planner"});
-      if (!m["name"] && !m["method"]) failAt(path, m, "methods[]: needs name or method");
-      v.method = scalar<std::string>(path, m["method"] ? m["method"] : m["name"], "method");
-      v.name = m["name"] ? scalar<std::string>(path, m["name"], "name") : v.method;
-      if (m["learner"]) {
-        if (!m["learner"].IsMap()) failAt(path, m["learner"], "learner: expected a mapping of learner-config overrides");
-        if (m["learner"]["method"]) failAt(path, m["learner"]["method"], "learner.method: use the variant's method: key");
-        v.learner = m["learner"];
-      }
-      if (m["planner"]) {
-        v.planner = scalar<std::string>(path, m["planner"], "planner");
-        if (!planners.contains(v.planner)) {
-          std::string list;
-          for (const auto& n : planners.names()) list += (list.empty() ? "" : ", ") + n;
-          failAt(path, m["planner"], "unknown planner '" + v.planner + "'; known: " + list);
-        }
-      }
-    }
-    const YAML::Node at = m.IsMap() && m["method"] ? m["method"] : (m.IsMap() && m["name"] ? m["name"] : m);
-    if (!agents.has(v.method)) {
-      std::string list;
-      for (const auto& n : agents.names()) list += (list.empty() ? "" : ", ") + n;
-      failAt(path, at, "unknown method '" + v.method + "'; known: " + list);
-    }
-    if (!validName(v.name)) failAt(path, at, "name '" + v.name + "': use letters, digits, '-', '_', '.'");
-    for (const auto& o : x.variants)
-      if (o.name == v.name) failAt(path, at, "duplicate variant name '" + v.name + "'");
-    x.variants.push_back(v);
-    x.index.variants.emplace_back(v.name, v.method);
-  }
-  if (root["figures"]) {
-    checkKeys(path, root["figures"], "figures", {"samples", "undersampling", "planner"});
-    for (const auto& kv : root["figures"]) {
-      std::vector<std::string> names;
-      if (!kv.second.IsSequence()) failAt(path, kv.second, "figures." + kv.first.as<std::string>() + ": expected a list of variant names");
-      for (const auto& n : kv.second) {
-        const std::string s = scalar<std::string>(path, n, "figures");
-        if (std::none_of(x.variants.begin(), x.variants.end(), [&](const Variant& v) { return v.name == s; }))
-          failAt(path, n, "figures: unknown variant '" + s + "'");
-        names.push_back(s);
-      }
-      x.index.figures.emplace_back(kv.first.as<std::string>(), names);
-    }
-  }
-  x.index.steps = x.steps;
-  // The base learner config must load on its own.
-  learning::LearnerConfig::load(x.learner, agents.names());
-  return x;
-}
-
-void merge(YAML::Node dst, const YAML::Node& src) {
-  for (const auto& kv : src) {
-    const std::string k = kv.first.as<std::string>();
-    if (kv.second.IsMap() && dst[k] && dst[k].IsMap()) merge(dst[k], kv.second);
-    else dst[k] = YAML::Clone(kv.second);
-  }
-}
 
 void writeText(const std::string& path, const std::string& text) {
   // Unchanged files are left alone (a resumed compare rewrites the same bytes).
@@ -221,9 +64,9 @@ std::string writeVariantConfig(const Experiment& x, const Variant& v, const std:
   if (!y || y.IsNull()) y = YAML::Node(YAML::NodeType::Map);
   if (x.eval) {
     if (!y["eval"]) y["eval"] = YAML::Node(YAML::NodeType::Map);
-    merge(y["eval"], x.eval);
+    mergeYaml(y["eval"], x.eval);
   }
-  if (v.learner) merge(y, v.learner);
+  if (v.learner) mergeYaml(y, v.learner);
   y["method"] = v.method;
   // environment.task: absolute, or a rewritten copy for a planner variant.
   std::string task = base.taskPath();

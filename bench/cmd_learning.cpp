@@ -200,7 +200,7 @@ void addLearningCommands(CLI::App& app) {
   t->config_opt = train->add_option("--config", t->config, "Learner config (YAML)");
   t->method_opt = train->add_option("--method", t->method,
                                     "traditional | improved | improved-literal | random (default: the config's)");
-  t->seed_opt = train->add_option("--seed", t->seed, "Run seed");
+  t->seed_opt = train->add_option("--seed", t->seed, "Run seed")->check(CLI::NonNegativeNumber);
   t->steps_opt = train->add_option("--steps", t->steps, "Budget of environment steps (skill executions)")
                      ->check(CLI::PositiveNumber);
   train->add_option("--out", t->out, "Run directory")->required();
@@ -208,6 +208,7 @@ void addLearningCommands(CLI::App& app) {
   train->add_flag("--overwrite", t->overwrite, "Start over even if --out holds a run");
   train->add_flag("-q,--quiet", t->quiet, "No progress lines on stderr");
   train->add_option("--stop-after-episodes", t->stop_after, "Stop as if killed after N episodes (for tests)")
+      ->check(CLI::NonNegativeNumber)
       ->group("");  // hidden
   train->callback([t] { runTrain(*t); });
 
@@ -215,7 +216,7 @@ void addLearningCommands(CLI::App& app) {
   CLI::App* eval = app.add_subcommand("eval", "Run a trained agent's greedy policy on fixed scenes");
   eval->add_option("run", e->run, "Run directory")->required();
   eval->add_option("--episodes", e->episodes, "Scenes (default: the run's eval.episodes)")->check(CLI::PositiveNumber);
-  e->seed_opt = eval->add_option("--seed-base", e->seed_base, "First scene seed (default: the run's eval.seed_base)");
+  e->seed_opt = eval->add_option("--seed-base", e->seed_base, "First scene seed (default: the run's eval.seed_base)")->check(CLI::NonNegativeNumber);
   eval->add_flag("--json", e->json, "One JSON object on stdout");
   eval->callback([e] { runEval(*e); });
 
@@ -224,7 +225,7 @@ void addLearningCommands(CLI::App& app) {
   inspect->add_option("run", i->run, "Run directory")->required();
   inspect->add_option("--episodes", i->episodes, "Scenes (default: the run's eval.episodes)")
       ->check(CLI::PositiveNumber);
-  i->seed_opt = inspect->add_option("--seed-base", i->seed_base, "First scene seed (default: the run's eval.seed_base)");
+  i->seed_opt = inspect->add_option("--seed-base", i->seed_base, "First scene seed (default: the run's eval.seed_base)")->check(CLI::NonNegativeNumber);
   inspect->callback([i] { runInspect(*i); });
 }
 

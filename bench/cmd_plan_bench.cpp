@@ -182,7 +182,7 @@ void addPlanBenchCommands(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("plan-bench", "Benchmark the OMPL planners on seeded queries from the real scene");
   cmd->add_option("--planners", o->planners, "'all' or a comma-separated list of planner names (see --list)");
   cmd->add_option("--queries", o->queries, "Number of queries")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "Bench seed: query i uses scene seed (seed + i)");
+  cmd->add_option("--seed", o->seed, "Bench seed: query i uses scene seed (seed + i)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--task", o->task, "Task config (YAML): planner, ik and collision settings");
   cmd->add_flag("--json", o->json, "One JSON object on stdout");
   cmd->add_flag("--list", o->list, "Print the registry's planner names and exit");

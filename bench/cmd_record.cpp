@@ -208,7 +208,7 @@ void addRecordCommands(CLI::App& app) {
       ->capture_default_str();
   record->add_option("--scene", o->scene_path, "Scene config (YAML), policy sim");
   record->add_option("--task", o->task_path, "Task config (YAML), policy oracle (a run uses its own)");
-  record->add_option("--seed", o->seed, "Episode seed")->capture_default_str();
+  record->add_option("--seed", o->seed, "Episode seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   record->add_option("--steps", o->steps, "Physics steps (policy sim)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

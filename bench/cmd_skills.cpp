@@ -191,7 +191,7 @@ void addSkillCommands(CLI::App& app) {
   CLI::App* oracle = app.add_subcommand("oracle", "Run the scripted expert and report per-stage success");
   oracle->add_option("--task", o->task, "Task config (YAML)");
   oracle->add_option("--episodes", o->episodes, "Episodes")->check(CLI::PositiveNumber);
-  oracle->add_option("--seed", o->seed, "First episode seed");
+  oracle->add_option("--seed", o->seed, "First episode seed")->check(CLI::NonNegativeNumber);
   oracle->add_flag("--json", o->json, "One JSON object on stdout");
   oracle->add_flag("-v,--verbose", o->verbose, "A line per step on stderr");
   oracle->callback([o] { runOracle(*o); });
@@ -202,7 +202,7 @@ void addSkillCommands(CLI::App& app) {
   tol->add_option("--skill", t->skill, "pull, grasp, push or put")
       ->check(CLI::IsMember({"pull", "grasp", "push", "put"}));
   tol->add_option("--episodes", t->episodes, "Scenes per distance")->check(CLI::PositiveNumber);
-  tol->add_option("--seed", t->seed, "First scene seed");
+  tol->add_option("--seed", t->seed, "First scene seed")->check(CLI::NonNegativeNumber);
   tol->add_option("--distances", t->distances, "Parameter errors to test [m]");
   tol->add_flag("--json", t->json, "One JSON object on stdout");
   tol->add_flag("-v,--verbose", t->verbose, "A line per trial on stderr (direction, outcome, failure reason)");

@@ -128,13 +128,13 @@ void addWorldCommands(CLI::App& app) {
 
   CLI::App* scene = app.add_subcommand("scene", "Print the sampled scene of a seed");
   scene->add_option("--scene", o->scene_path, "Scene config (YAML)");
-  scene->add_option("--seed", o->seed, "Episode seed");
+  scene->add_option("--seed", o->seed, "Episode seed")->check(CLI::NonNegativeNumber);
   scene->add_flag("--json", o->json, "One JSON object on stdout");
   scene->callback([o] { runScene(o->scene_path, o->seed, o->json); });
 
   CLI::App* sim = app.add_subcommand("sim", "Step a scripted arm sweep and print the state hash");
   sim->add_option("--scene", o->scene_path, "Scene config (YAML)");
-  sim->add_option("--seed", o->seed, "Episode seed");
+  sim->add_option("--seed", o->seed, "Episode seed")->check(CLI::NonNegativeNumber);
   sim->add_option("--steps", o->steps, "Physics steps")->check(CLI::PositiveNumber);
   sim->add_flag("--json", o->json, "One JSON object on stdout");
   sim->callback([o] { runSim(o->scene_path, o->seed, o->steps, o->json); });

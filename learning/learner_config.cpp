@@ -85,6 +85,8 @@ LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const 
   env.readChoice("kind", c.environment.kind, {"task", "toy"});
   env.read("task", c.environment.task);
   if (!c.environment.task.empty()) c.environment.task = resolve(dir, c.environment.task);
+  if (c.environment.kind == "task" && !c.environment.task.empty() && !std::filesystem::is_regular_file(c.environment.task))
+    env.fail("task", "no such task file '" + c.environment.task + "'");
   ConfigMap toy = env.section("toy");
   c.environment.toy = ToyConfig::read(toy);
 

@@ -62,6 +62,14 @@ skillseq_add_test(learning_test)
 target_link_libraries(learning_test PRIVATE skillseq::learning)
 target_compile_definitions(learning_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
 add_dependencies(learning_test skillseq)
+# every key of every shipped YAML mutated, and every subcommand with bad arguments
+skillseq_add_test(config_fuzz_test ${PROJECT_SOURCE_DIR}/bench/experiment_config.cpp)
+target_link_libraries(config_fuzz_test PRIVATE skillseq::learning yaml-cpp)
+target_compile_definitions(config_fuzz_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>"
+                           SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(config_fuzz_test skillseq)
+set_tests_properties(config_fuzz_test PROPERTIES TIMEOUT 900)
+
 # the built-in defaults equal the shipped YAML files (scene, task, learner)
 skillseq_add_test(defaults_test)
 target_link_libraries(defaults_test PRIVATE skillseq::learning)
