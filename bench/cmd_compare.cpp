@@ -29,6 +29,8 @@
 #include "bench/planner_ablation.h"
 #include "learning/agent.h"
 #include "learning/learner_config.h"
+#include "learning/provenance.h"
+#include "learning/trainer.h"
 #include "planning/planner_registry.h"
 #include "skills/task_config.h"
 #include "world/error.h"
@@ -117,36 +119,59 @@ std::string selfExe() {
 /// plan-bench of the planner figure's variants, once per results directory
 /// (again only if that list of variants changes): RESULTS/plan_bench.csv.
 void writePlannerVariantsBench(const Experiment& x, const std::vector<std::string>& configs, const std::string& out,
-                               const learning::AgentRegistry& agents) {
+                               const learning::AgentRegistry& agents, bool rerun_stale) {
   std::vector<std::pair<std::string, std::string>> tasks;
+  // Its provenance: the revision and each variant's task, scene and URDF hashes.
+  std::string provenance;
   for (const auto& [role, names] : x.index.figures) {
     if (role != "planner") continue;
     for (const std::string& n : names)
       for (std::size_t i = 0; i < x.variants.size(); ++i)
-        if (x.variants[i].name == n) tasks.emplace_back(n, learning::LearnerConfig::load(configs[i], agents.names()).taskPath());
+        if (x.variants[i].name == n) {
+          const learning::LearnerConfig lc = learning::LearnerConfig::load(configs[i], agents.names());
+          tasks.emplace_back(n, lc.taskPath());
+          const learning::Provenance p = learning::currentProvenance(lc);
+          if (provenance.empty())
+            provenance = "git_revision " + p.git_revision + (p.git_dirty ? " dirty" : " clean") + "\n";
+          for (const learning::InputFile& f : p.inputs)
+            if (f.role != "learner") provenance += n + " " + f.role + " " + learning::hashHex(f.fnv1a) + " " + f.path + "\n";
+        }
   }
   if (tasks.size() < 2) return;
   const fs::path csv = fs::path(out) / kPlanBenchFile;
-  {
+  const fs::path sidecar = fs::path(out) / (std::string(kPlanBenchFile) + ".provenance");
+  if (fs::exists(csv)) {
     std::ifstream in(csv);
     std::string line, listed;
     std::getline(in, line);
     while (std::getline(in, line)) listed += line.substr(0, line.find(',')) + ",";
     std::string wanted;
     for (const auto& t : tasks) wanted += t.first + ",";
-    if (listed == wanted) return;
+    if (listed == wanted) {
+      std::ifstream p(sidecar, std::ios::binary);
+      std::stringstream recorded;
+      recorded << p.rdbuf();
+      if (recorded.str() == provenance) return;
+      if (!rerun_stale)
+        throw Error(csv.string() + " was made with another revision or other task/scene/URDF files (" +
+                    (p ? "see " + sidecar.string() : std::string("no provenance recorded")) +
+                    "); rerun with --rerun-stale to redo it");
+      std::fprintf(stderr, "compare: %s is stale; running plan-bench again\n", csv.string().c_str());
+    }
   }
   std::fprintf(stderr, "plan-bench of the planner variants -> %s\n", csv.string().c_str());
   writePlanBench(out, tasks);
+  writeText(sidecar.string(), provenance);
 }
 
-std::vector<RunSpec> prepare(const Experiment& x, const std::string& out, const learning::AgentRegistry& agents) {
+std::vector<RunSpec> prepare(const Experiment& x, const std::string& out, const learning::AgentRegistry& agents,
+                             bool rerun_stale) {
   fs::create_directories(out);
   const std::string abs_out = fs::absolute(out).lexically_normal().string();
   std::vector<std::string> configs;
   for (const Variant& v : x.variants) configs.push_back(writeVariantConfig(x, v, abs_out, agents));
   writeExperimentIndex(abs_out, x.index);
-  writePlannerVariantsBench(x, configs, abs_out, agents);
+  writePlannerVariantsBench(x, configs, abs_out, agents, rerun_stale);
   // Seed-major, so a study stopped early has every variant at the same seeds.
   std::vector<RunSpec> runs;
   for (std::uint64_t seed : x.seeds)
@@ -215,14 +240,48 @@ struct CompareCli {
   int jobs = 0;
   bool no_aggregate = false;
   bool no_plots = false;
+  bool rerun_stale = false;
 };
+
+/// Runs (done or started) whose recorded revision or input hashes differ from
+/// what they would run now: removed with `rerun_stale`, else an Error listing them.
+void checkStaleRuns(const std::vector<RunSpec>& runs, bool rerun_stale, const learning::AgentRegistry& agents) {
+  std::map<std::string, learning::Provenance> now;  // per variant config
+  std::vector<std::string> stale;
+  for (const RunSpec& r : runs) {
+    if (!startedRun(r)) continue;
+    if (!now.count(r.config))
+      now[r.config] = learning::currentProvenance(learning::LearnerConfig::load(r.config, agents.names()));
+    std::string why;
+    try {
+      why = learning::provenanceDifference(learning::readRunInfo(r.dir, agents.names()).provenance, now[r.config]);
+    } catch (const Error& e) {
+      why = std::string("unreadable config.yaml: ") + e.what();
+    }
+    if (why.empty()) continue;
+    if (rerun_stale) {
+      std::fprintf(stderr, "compare: %s seed %llu is stale (%s); running it again\n", r.variant.c_str(),
+                   static_cast<unsigned long long>(r.seed), why.c_str());
+      fs::remove_all(r.dir);
+      fs::remove(r.marker);
+      continue;
+    }
+    stale.push_back(r.variant + " seed " + std::to_string(r.seed) + " (" + r.dir + "): " + why);
+  }
+  if (stale.empty()) return;
+  std::string list;
+  for (const auto& s : stale) list += "\n  " + s;
+  throw Error(std::to_string(stale.size()) + " run(s) were made with another revision or other inputs and cannot be "
+              "resumed or counted; rerun them with --rerun-stale (or use another --out):" + list);
+}
 
 void runCompare(const CompareCli& c) {
   learning::AgentRegistry agents;
   learning::addDefaultAgents(agents);
   const Experiment x = loadExperiment(c.config, agents);  // every config error stops here
   const std::string out = c.out.empty() ? "results/" + fs::path(c.config).stem().string() : c.out;
-  const std::vector<RunSpec> runs = prepare(x, out, agents);
+  const std::vector<RunSpec> runs = prepare(x, out, agents, c.rerun_stale);
+  checkStaleRuns(runs, c.rerun_stale, agents);
   const int jobs = c.jobs > 0 ? c.jobs : x.jobs;
   const std::string exe = selfExe();
 
@@ -344,7 +403,7 @@ void runSweep(const SweepCli& c) {
   learning::addDefaultAgents(agents);
   const Experiment x = loadExperiment(c.config, agents);
   const std::string out = c.out.empty() ? "results/" + fs::path(c.config).stem().string() : c.out;
-  const std::vector<RunSpec> runs = prepare(x, out, agents);
+  const std::vector<RunSpec> runs = prepare(x, out, agents, false);
   const std::string exe = selfExe();
   std::ostringstream jobs;
   for (const RunSpec& r : runs) {
@@ -382,6 +441,8 @@ void addCompareCommands(CLI::App& app) {
   cmp->add_option("--out", c->out, "Results directory (default: results/CONFIG_STEM)");
   cmp->add_flag("--no-aggregate", c->no_aggregate, "Only run; `skillseq aggregate DIR` later");
   cmp->add_flag("--no-plots", c->no_plots, "Write figure data and .gp scripts but do not run gnuplot");
+  cmp->add_flag("--rerun-stale", c->rerun_stale,
+                "Redo runs (and plan_bench.csv) made with another git revision or other input files");
   cmp->callback([c] { runCompare(*c); });
 
   auto s = std::make_shared<SweepCli>();
@@ -391,16 +452,24 @@ void addCompareCommands(CLI::App& app) {
   sw->add_option("--emit-jobs", s->jobs_file, "Jobs file, one line per run ('-' = stdout)")->required();
   sw->callback([s] { runSweep(*s); });
 
-  auto a = std::make_shared<std::pair<std::string, bool>>();
+  struct AggregateCli {
+    std::string dir;
+    bool no_plots = false;
+    bool allow_mixed = false;
+  };
+  auto a = std::make_shared<AggregateCli>();
   CLI::App* ag = app.add_subcommand("aggregate", "Figures and summary from the finished runs of a results directory");
-  ag->add_option("dir", a->first, "Results directory (holds runs/)")->required();
-  ag->add_flag("--no-plots", a->second, "Do not run gnuplot");
+  ag->add_option("dir", a->dir, "Results directory (holds runs/)")->required();
+  ag->add_flag("--no-plots", a->no_plots, "Do not run gnuplot");
+  ag->add_flag("--allow-mixed", a->allow_mixed,
+               "Aggregate runs of different git revisions or input files (summary.md says so)");
   ag->callback([a] {
     AggregateOptions o;
-    o.plots = !a->second;
-    const int n = aggregate(a->first, o);
-    std::printf("aggregate: %d runs -> %s/summary.md, %s/summary.csv, %s/figures/\n", n, a->first.c_str(),
-                a->first.c_str(), a->first.c_str());
+    o.plots = !a->no_plots;
+    o.allow_mixed = a->allow_mixed;
+    const int n = aggregate(a->dir, o);
+    std::printf("aggregate: %d runs -> %s/summary.md, %s/summary.csv, %s/figures/\n", n, a->dir.c_str(),
+                a->dir.c_str(), a->dir.c_str());
   });
 }
 

@@ -37,6 +37,7 @@ struct TrainCli {
   std::string out;
   bool resume = false;
   bool overwrite = false;
+  bool rerun_stale = false;
   bool quiet = false;
   std::uint64_t stop_after = 0;
   CLI::Option* config_opt = nullptr;
@@ -68,6 +69,16 @@ void runTrain(const TrainCli& c) {
     if (c.steps_opt->count() && c.steps != o.steps)
       throw Error("--resume: the run in " + c.out + " has a budget of " + std::to_string(o.steps) + " steps");
     if (c.config_opt->count()) throw Error("--resume reads the run's config.yaml; drop --config");
+    // A run continues only with the revision and inputs it started with.
+    const std::string stale = learning::provenanceDifference(info.provenance, learning::currentProvenance(config));
+    if (!stale.empty()) {
+      if (!c.rerun_stale)
+        throw Error("--resume: the run in " + c.out + " is stale: " + stale +
+                    "; rerun it from the start with --rerun-stale (or --overwrite with its config)");
+      std::fprintf(stderr, "train: %s is stale (%s); starting it over\n", c.out.c_str(), stale.c_str());
+      o.resume = false;
+      o.overwrite = true;
+    }
   } else {
     config = learning::LearnerConfig::load(c.config, registry.names());
     if (!c.method.empty()) {
@@ -206,6 +217,8 @@ void addLearningCommands(CLI::App& app) {
   train->add_option("--out", t->out, "Run directory")->required();
   train->add_flag("--resume", t->resume, "Continue the run in --out from its latest checkpoint");
   train->add_flag("--overwrite", t->overwrite, "Start over even if --out holds a run");
+  train->add_flag("--rerun-stale", t->rerun_stale,
+                  "With --resume: start the run over if its revision or input files differ from now");
   train->add_flag("-q,--quiet", t->quiet, "No progress lines on stderr");
   train->add_option("--stop-after-episodes", t->stop_after, "Stop as if killed after N episodes (for tests)")
       ->check(CLI::NonNegativeNumber)

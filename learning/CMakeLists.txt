@@ -28,6 +28,7 @@ add_library(skillseq_learning
   evaluation.cpp
   trainer.cpp
   revision.cpp
+  provenance.cpp
 )
 add_library(skillseq::learning ALIAS skillseq_learning)
 add_dependencies(skillseq_learning skillseq_learning_revision)

@@ -6,4 +6,6 @@ namespace skillseq::learning {
 
 std::string gitRevision() { return SKILLSEQ_GIT_REVISION; }
 
+bool gitDirty() { return SKILLSEQ_GIT_DIRTY != 0; }
+
 }  // namespace skillseq::learning

@@ -6,5 +6,7 @@
 namespace skillseq::learning {
 
 std::string gitRevision();
+/// True if the tree had uncommitted changes to tracked files when the library was built.
+bool gitDirty();
 
 }  // namespace skillseq::learning

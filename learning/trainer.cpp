@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "learning/provenance.h"
 #include "learning/revision.h"
 #include "learning/task_environment.h"
 #include "learning/toy_env.h"
@@ -99,12 +100,15 @@ void writeCheckpoint(const std::string& dir, const LearnerConfig& config, const 
 }
 
 std::string configYaml(const LearnerConfig& config, const TrainOptions& o) {
+  // Provenance: the binary's revision and the hashes of the input files (learning/provenance.h).
+  const Provenance provenance = currentProvenance(config);
   std::ostringstream y;
   y << "# skillseq train: the resolved configuration of this run (readable as a learner config).\n";
   y << "run:\n";
   y << "  seed: " << o.seed << "\n";
   y << "  steps: " << o.steps << "\n";
-  y << "  git_revision: " << gitRevision() << "\n";
+  y << "  git_revision: " << provenance.git_revision << "\n";
+  y << provenanceYaml(provenance);
   y << "  config: \"" << config.source << "\"\n";
   y << config.toYaml();
   return y.str();
@@ -180,9 +184,14 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     fs::remove(ckpt_path);
   }
   if (!(o.resume && fs::exists(config_path))) {
-    std::ofstream out(config_path, std::ios::binary | std::ios::trunc);
-    out << configYaml(config, o);
-    if (!out.flush()) throw Error(config_path + ": write failed");
+    // Written whole or not at all (tmp + rename): a kill never leaves half a config.yaml.
+    const std::string tmp = config_path + ".tmp";
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      out << configYaml(config, o);
+      if (!out.flush()) throw Error(config_path + ": write failed");
+    }
+    fs::rename(tmp, config_path);
   }
   CsvFile episodes(episodes_path, s.episodes_bytes, kEpisodesHeader);
   CsvFile evals(eval_path, s.eval_bytes, kEvalHeader);
@@ -325,7 +334,8 @@ RunInfo readRunInfo(const std::string& dir, const std::vector<std::string>& meth
   ConfigMap run = map.section("run");
   run.read("seed", info.seed);
   run.read("steps", info.steps);
-  run.read("git_revision", info.git_revision);
+  info.provenance = readProvenance(run);
+  info.git_revision = info.provenance.git_revision;
   std::string source;
   run.read("config", source);
   info.config = LearnerConfig::read(map, fs::path(path).parent_path().string(), methods);

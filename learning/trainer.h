@@ -13,6 +13,7 @@
 #include "learning/environment.h"
 #include "learning/evaluation.h"
 #include "learning/learner_config.h"
+#include "learning/provenance.h"
 
 namespace skillseq::learning {
 
@@ -61,6 +62,7 @@ struct RunInfo {
   std::uint64_t seed{0};
   std::uint64_t steps{0};
   std::string git_revision;
+  Provenance provenance;  ///< Revision, dirty flag and input hashes (empty for older runs).
 };
 /// @throws ConfigError for a missing or bad config.yaml.
 RunInfo readRunInfo(const std::string& dir, const std::vector<std::string>& methods = {});

@@ -70,6 +70,14 @@ target_compile_definitions(config_fuzz_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:
 add_dependencies(config_fuzz_test skillseq)
 set_tests_properties(config_fuzz_test PROPERTIES TIMEOUT 900)
 
+# run provenance: revision and input hashes in config.yaml; stale runs refused (toy env CLI runs)
+skillseq_add_test(provenance_test)
+target_link_libraries(provenance_test PRIVATE skillseq::learning)
+target_compile_definitions(provenance_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>"
+                           SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(provenance_test skillseq)
+set_tests_properties(provenance_test PROPERTIES TIMEOUT 300)
+
 # the built-in defaults equal the shipped YAML files (scene, task, learner)
 skillseq_add_test(defaults_test)
 target_link_libraries(defaults_test PRIVATE skillseq::learning)

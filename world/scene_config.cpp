@@ -133,6 +133,7 @@ SceneConfig SceneConfig::load(const std::string& path) {
   std::filesystem::path robot(config.robot);
   if (robot.is_relative())
     config.robot = (std::filesystem::path(path).parent_path() / robot).lexically_normal().string();
+  config.source = path;
   return config;
 }
 

@@ -118,7 +118,8 @@ struct StageConfig {
 };
 
 struct SceneConfig {
-  std::string robot;  ///< URDF path (relative paths are relative to the scene file).
+  std::string source;  ///< The file this came from ("" for defaults).
+  std::string robot;   ///< URDF path (relative paths are relative to the scene file).
   TableConfig table;
   CabinetConfig cabinet;
   DrawerConfig drawer;
