@@ -33,6 +33,8 @@ struct EnvStep {
   bool invalid{false};    ///< The step finished no stage.
   bool collision{false};  ///< The step collided (or dropped the object).
   std::string end_reason;  ///< Why the episode ended ("" while running).
+  int solver_messages{0};  ///< Physics solver messages (ODE LCP errors) since the episode's reset.
+  bool diverged{false};    ///< The physics diverged (NaN, runaway speed, too many solver messages).
 };
 
 /// Fixed facts about an environment a learner is built for.

@@ -32,6 +32,9 @@ EnvStep TaskEnvironment::step(SkillId skill, double x, double y) {
   s.invalid = r.invalid;
   s.collision = r.collision;
   s.end_reason = r.end_reason;
+  const world::WorldState w = env_->world().state();
+  s.solver_messages = w.solver_messages;
+  s.diverged = w.diverged;
   return s;
 }
 

@@ -1,5 +1,6 @@
 #include "learning/trainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -19,7 +20,7 @@ namespace {
 
 constexpr const char* kEpisodesHeader =
     "episode,env_steps,return,stage,explored,steps,invalid,collisions,end_reason,samples_1,samples_2,samples_3,"
-    "samples_4\n";
+    "samples_4,solver_messages,diverged\n";
 constexpr const char* kEvalHeader = "env_steps,episode,success_1,success_2,success_3,success_4,mean_return,mean_steps\n";
 constexpr const char* kCheckpointFormat = "skillseq-checkpoint-1";
 
@@ -263,6 +264,8 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     const std::string explored = agent->beginEpisode();
     double ret = 0.0;
     int steps = 0, invalid = 0, collisions = 0, stage = 0;
+    int solver_messages = 0;  // physics warnings of the episode (EnvStep counts since reset)
+    bool diverged = false;
     bool truncated = false;
     std::string end_reason;
     for (;;) {
@@ -276,6 +279,8 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
       invalid += st.invalid ? 1 : 0;
       collisions += st.collision ? 1 : 0;
       stage = st.stage;
+      solver_messages = std::max(solver_messages, st.solver_messages);
+      diverged = diverged || st.diverged;
       if (st.done) {
         end_reason = st.end_reason;
         break;
@@ -299,6 +304,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
       row += ',';
       row += std::to_string(c);
     }
+    row += ',' + std::to_string(solver_messages) + ',' + (diverged ? "1" : "0");
     row += '\n';
     episodes.write(row);
 
