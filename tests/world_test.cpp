@@ -239,6 +239,7 @@ sw::WorldState stateWith(const sw::World& w, double opening, const Eigen::Vector
   s.handle += shift;
   s.X_WBlock = Eigen::Isometry3d::Identity();
   s.X_WBlock.translation() = p;
+  s.block_velocity.setZero();
   s.touching.clear();
   return s;
 }
@@ -297,6 +298,33 @@ BOOST_AUTO_TEST_CASE(block_in_drawer_and_task_done) {
   sw::WorldState held = open;
   held.touching = {{std::min(p.block, p.finger_left), std::max(p.block, p.finger_left)}};
   BOOST_TEST(!sw::blockInDrawer(held, config, p));
+
+  // Regression: only the centre had to be below the rims (README: every corner).
+  // A block tilted 45 deg about x with its centre 2 mm below the rim has its
+  // upper edge 2.6 cm above it: not in.
+  sw::WorldState tilted = open;
+  const double rim_z = open.X_WDrawer.translation().z() + config.drawer.height / 2;
+  tilted.X_WBlock.linear() = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  tilted.X_WBlock.translation().z() = rim_z - 0.002;
+  BOOST_TEST(!sw::blockInDrawer(tilted, config, p));
+  // Upright, top face 1 mm below the rim: in; 1 mm above it: not.
+  sw::WorldState high = open;
+  high.X_WBlock.translation().z() = rim_z - config.block.size / 2 - 0.001;
+  BOOST_TEST(sw::blockInDrawer(high, config, p));
+  high.X_WBlock.translation().z() = rim_z - config.block.size / 2 + 0.001;
+  BOOST_TEST(!sw::blockInDrawer(high, config, p));
+
+  // At rest: stages 3 and 4 need the block slower than stages.rest_speed.
+  BOOST_TEST(config.stages.rest_speed == 0.05);
+  sw::WorldState moving = open;
+  moving.block_velocity = Eigen::Vector3d(0.0, 0.0, -0.2);  // still falling
+  BOOST_TEST(!sw::blockInDrawer(moving, config, p));
+  moving.block_velocity = Eigen::Vector3d(0.03, 0.0, 0.03);  // |v| = 0.042 < 0.05
+  BOOST_TEST(sw::blockInDrawer(moving, config, p));
+  sw::WorldState closing = closed;
+  closing.block_velocity = Eigen::Vector3d(0.1, 0.0, 0.0);  // carried along, not yet at rest
+  BOOST_TEST(!sw::evaluateStages(closing, config, p).task_done);
+  BOOST_TEST(!sw::evaluateStages(closing, config, p).block_in_drawer);
 }
 
 BOOST_AUTO_TEST_CASE(block_off_table_and_divergence_are_states) {

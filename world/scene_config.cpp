@@ -106,6 +106,7 @@ SceneConfig SceneConfig::read(ConfigMap& top) {
   stages.read("lift_height", c.stages.lift_height, 0.0, 1.0);
   stages.read("inside_margin", c.stages.inside_margin, 0.0, 0.05);
   stages.read("off_table_drop", c.stages.off_table_drop, 0.0, 1.0);
+  stages.read("rest_speed", c.stages.rest_speed, 0.0, 10.0);
 
   // Cross-field checks: the geometry must be buildable.
   if (c.stages.drawer_open > c.drawer.travel)

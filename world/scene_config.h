@@ -115,6 +115,9 @@ struct StageConfig {
   double lift_height{0.05};      ///< Block bottom above the table top when grasped.
   double inside_margin{0.002};   ///< Block must be this far inside the drawer's inner walls.
   double off_table_drop{0.05};   ///< Block below the table top by this much: off the table.
+  /// The block counts as in the drawer (stages 3 and 4) only at rest: its
+  /// speed below this [m/s]; in [0, 10].
+  double rest_speed{0.05};
 };
 
 struct SceneConfig {

@@ -44,9 +44,11 @@ bool blockInDrawer(const WorldState& s, const SceneConfig& c, const PartIds& p) 
     if (std::abs(v.x()) > d.depth / 2 - d.wall - m) return false;
     if (std::abs(v.y()) > d.width / 2 - d.wall - m) return false;
     if (v.z() < floor_z - 0.005) return false;
+    // Every corner below the wall tops (the rims): in the drawer, not on or above it.
+    if (v.z() >= d.height / 2) return false;
   }
-  // The centre must be below the wall tops: the block is in, not on, the drawer.
-  return X_DB.translation().z() < d.height / 2;
+  // At rest: a block still falling, sliding or bouncing has not been put away yet.
+  return s.block_velocity.norm() < c.stages.rest_speed;
 }
 
 bool blockOffTable(const WorldState& s, const SceneConfig& c) {

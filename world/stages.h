@@ -15,7 +15,9 @@ struct PartIds {
 struct StageFlags {
   bool drawer_open{false};      ///< Stage 1: opened at least stages.drawer_open.
   bool block_grasped{false};    ///< Stage 2: touching both fingers, between them, lifted.
-  bool block_in_drawer{false};  ///< Stage 3: inside the inner volume, no finger touching.
+  /// Stage 3: every corner inside the inner walls, above the floor and below
+  /// the rims, no finger touching, and at rest (speed < stages.rest_speed).
+  bool block_in_drawer{false};
   bool task_done{false};        ///< Stage 4: drawer closed with the block inside.
   bool block_off_table{false};  ///< Unrecoverable: the block fell.
   bool diverged{false};         ///< Unrecoverable: physics blew up.

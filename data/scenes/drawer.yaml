@@ -85,3 +85,4 @@ stages:
   lift_height: 0.05
   inside_margin: 0.002
   off_table_drop: 0.05
+  rest_speed: 0.05       # m/s: stages 3 and 4 count only with the block at rest in the drawer
