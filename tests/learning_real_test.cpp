@@ -2,7 +2,9 @@
 // skill execution), kept to a few hundred skill executions: resuming equals an
 // uninterrupted run, and a short run of the paper's agent reaches stage 2
 // against golden values in data/golden/learning_stage2.json (regenerated only
-// with SKILLSEQ_UPDATE_GOLDEN=1).
+// with SKILLSEQ_UPDATE_GOLDEN=1, and only when the run passes the checks that
+// do not need the golden file: stage 2 reached, and the positive-sample counts
+// consistent with the stages of episodes.csv).
 #define BOOST_TEST_MODULE learning_real_test
 #include <boost/test/unit_test.hpp>
 
@@ -12,6 +14,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "learning/agent.h"
 #include "learning/task_environment.h"
@@ -64,11 +69,87 @@ std::string experiment(const std::string& name) { return skillseq::world::dataDi
 
 void expectSameFiles(const fs::path& a, const fs::path& b) { skillseq::test::expectSameRunFiles(a, b); }
 
+/// The golden hash says only "same as before"; this says "right", from
+/// episodes.csv alone, without the golden file. The improved agent saves one
+/// positive sample per step that finishes a stage, of the highest stage the
+/// step finished (skill_seq_agent.cpp: reward > 0 and new_stage > 0), and an
+/// episode finishes stages 1..stage, each once. So per episode row, with d_k the
+/// growth of samples_k over the previous row: d_k is 0 or 1; d_k = 1 only for
+/// k <= stage; d_stage = 1 (the step that reached the episode's highest stage
+/// saved it); sum d_k <= steps; and stage 1 is never skipped (no skill opens
+/// the drawer and lifts the block at once), so samples_1 counts the episodes
+/// with stage >= 1. Returns "" or the first violation.
+std::string positiveSampleViolation(const std::string& episodes_csv) {
+  std::istringstream in(episodes_csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  {
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) header.push_back(c);
+  }
+  const auto col = [&](const std::string& name) -> std::size_t {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    throw std::runtime_error("episodes.csv has no column " + name);
+  };
+  const std::size_t c_stage = col("stage"), c_steps = col("steps"), c_episode = col("episode");
+  std::size_t c_samples[4];
+  for (int k = 0; k < 4; ++k) c_samples[k] = col("samples_" + std::to_string(k + 1));
+  long prev[4] = {0, 0, 0, 0};
+  long reached_1 = 0;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) f.push_back(c);
+    if (f.size() < header.size()) return "short row: " + line;
+    ++rows;
+    const int stage = std::stoi(f[c_stage]), steps = std::stoi(f[c_steps]);
+    const std::string at = "episode " + f[c_episode] + " (stage " + f[c_stage] + "): ";
+    long sum = 0, d[4];
+    for (int k = 0; k < 4; ++k) {
+      const long now = std::stol(f[c_samples[k]]);
+      d[k] = now - prev[k];
+      prev[k] = now;
+      if (d[k] < 0 || d[k] > 1) return at + "samples_" + std::to_string(k + 1) + " grew by " + std::to_string(d[k]);
+      if (d[k] == 1 && k + 1 > stage) return at + "a sample of stage " + std::to_string(k + 1) + " it did not reach";
+      sum += d[k];
+    }
+    if (stage >= 1 && d[stage - 1] != 1) return at + "no new sample of its highest stage";
+    if (sum > steps) return at + std::to_string(sum) + " samples from " + std::to_string(steps) + " steps";
+    reached_1 += stage >= 1 ? 1 : 0;
+  }
+  if (rows == 0) return "no episodes";
+  if (prev[0] != reached_1)
+    return "samples_1 is " + std::to_string(prev[0]) + " but " + std::to_string(reached_1) + " episodes reached stage 1";
+  return "";
+}
+
 struct Fixture {
   Fixture() { skillseq::planning::silenceOmplLogs(); }
 };
 
 }  // namespace
+
+BOOST_AUTO_TEST_CASE(the_positive_sample_check_can_fail) {
+  const std::string head = "episode,env_steps,return,stage,explored,steps,invalid,collisions,end_reason,samples_1,"
+                           "samples_2,samples_3,samples_4\n";
+  BOOST_TEST(positiveSampleViolation(head + "1,4,-8,0,high,4,4,0,step_limit,0,0,0,0\n"
+                                            "2,8,70,2,high,4,2,0,step_limit,1,1,0,0\n") == "");
+  // A stage-2 sample in an episode that reached stage 1 only.
+  BOOST_TEST(positiveSampleViolation(head + "1,4,58,1,high,4,3,0,step_limit,1,1,0,0\n") != "");
+  // Stage 1 reached without a sample.
+  BOOST_TEST(positiveSampleViolation(head + "1,4,58,1,high,4,3,0,step_limit,0,0,0,0\n") != "");
+  // Two samples of one class in one episode.
+  BOOST_TEST(positiveSampleViolation(head + "1,4,58,1,high,4,3,0,step_limit,2,0,0,0\n") != "");
+  // Counts that shrink.
+  BOOST_TEST(positiveSampleViolation(head + "1,4,58,1,high,4,3,0,step_limit,1,0,0,0\n"
+                                            "2,8,-8,0,high,4,4,0,step_limit,0,0,0,0\n") != "");
+}
 
 BOOST_FIXTURE_TEST_SUITE(real_env, Fixture)
 
@@ -136,10 +217,16 @@ BOOST_AUTO_TEST_CASE(a_short_run_reaches_stage_2_and_matches_the_golden_values) 
 
   BOOST_TEST(e.stage_success[0] > 0.0);
   BOOST_TEST(e.stage_success[1] > 0.0);
+  // The independent check (it can fail where the hash would just be regenerated).
+  const std::string violation = positiveSampleViolation(slurp(fs::path(o.out_dir) / "episodes.csv"));
+  BOOST_TEST(violation.empty(), "positive samples vs stages in episodes.csv: " << violation);
 
   const std::string golden = skillseq::world::dataDir() + "/golden/learning_stage2.json";
   const char* update = std::getenv("SKILLSEQ_UPDATE_GOLDEN");
   if (update && std::string(update) == "1") {
+    // A golden file records behaviour that passed its own checks, never a broken run.
+    BOOST_REQUIRE_MESSAGE(violation.empty() && e.stage_success[0] > 0.0 && e.stage_success[1] > 0.0,
+                          "refusing to regenerate " << golden << ": the run fails the checks above");
     std::ofstream out(golden);
     out << "{\n"
         << "  \"about\": \"tests/learning_real_test.cpp: improved, seed 1, 300 steps on the narrowed task; "
