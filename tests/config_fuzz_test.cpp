@@ -28,6 +28,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "bench/experiment_config.h"
+#include "tests/test_support.h"
 #include "learning/agent.h"
 #include "learning/learner_config.h"
 #include "skills/task_config.h"
@@ -40,12 +41,7 @@ namespace {
 
 const fs::path kData = fs::path(SKILLSEQ_SOURCE_DIR) / "data";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using skillseq::test::slurp;
 
 enum class Kind { kScene, kTask, kLearner, kExperiment };
 const char* kindName(Kind k) {

@@ -18,6 +18,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "learning/learner_config.h"
+#include "tests/test_support.h"
 #include "learning/provenance.h"
 #include "learning/revision.h"
 #include "skills/task_config.h"
@@ -28,12 +29,7 @@ namespace sl = skillseq::learning;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using skillseq::test::slurp;
 
 void writeFile(const fs::path& p, const std::string& s) {
   fs::create_directories(p.parent_path());
