@@ -105,3 +105,12 @@ target_compile_definitions(bench_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skills
                            SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_test skillseq)
 set_tests_properties(bench_test PROPERTIES TIMEOUT 400 LABELS heavy)
+
+# chaos: `compare` on smoke.yaml killed (SIGKILL) at seeded random moments and
+# restarted ends byte-identical to an uninterrupted run (heavy: a few minutes)
+if(TARGET skillseq)
+  add_test(NAME chaos_compare_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/chaos_compare.sh $<TARGET_FILE:skillseq> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/chaos_compare 7 8)
+  set_tests_properties(chaos_compare_test PROPERTIES TIMEOUT 900 LABELS heavy)
+endif()
