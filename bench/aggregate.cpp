@@ -505,7 +505,10 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
   for (std::uint64_t m : sample_marks)
     for (int k = 1; k <= 4; ++k) csv << ",samples_" << k << "_at_" << m;
   csv << ",welch_t_vs_" << reference->name << ",welch_df,welch_p,paired,paired_n,paired_mean_diff,signflip_p,paired_t,"
-      << "paired_t_p,test,test_p,holm_p,holm_m,train_episodes,solver_message_episodes,solver_messages,diverged_episodes\n";
+      << "paired_t_p,test,test_p,holm_p,holm_m,train_episodes,solver_message_episodes,solver_messages,diverged_episodes,"
+      << "seed_list";
+  for (int k = 1; k <= 4; ++k) csv << ",success_" << k << "_per_seed";
+  csv << "\n";
 
   md << "# Summary: " << results_dir << "\n\n"
      << used << " finished runs; budget " << budget << " environment steps; evaluation every " << every
@@ -710,6 +713,17 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
       } else {
         csv << "," << eps << ",,,";
         md_phys << "| " << v.name << " | " << eps << " | not recorded (older runs) | | |\n";
+      }
+    }
+    // Every seed's value, in seed order (';'-separated), not only the summaries.
+    {
+      std::string list;
+      for (const RunData& r : v.runs) list += (list.empty() ? "" : ";") + std::to_string(r.seed);
+      csv << "," << list;
+      for (int k = 0; k < 4; ++k) {
+        std::string values;
+        for (double x : final_of(v, k)) values += (values.empty() ? "" : ";") + fmt(x);
+        csv << "," << values;
       }
     }
     csv << "\n";

@@ -190,6 +190,10 @@ BOOST_AUTO_TEST_CASE(aggregate_synthetic_runs) {
   BOOST_TEST(std::stod(trad[col("holm_p")]) == 0.5);
   BOOST_TEST(trad[col("holm_m")] == "1");
   for (const auto& v : imp) BOOST_TEST(v != "n/a");
+  // Every seed's final value is published, in seed order.
+  BOOST_TEST(imp[col("seed_list")] == "1;2");
+  BOOST_TEST(imp[col("success_4_per_seed")] == "0.5;0.7");
+  BOOST_TEST(trad[col("success_4_per_seed")] == "0.1;0.3");
   BOOST_TEST(imp[col("steps_to_50")] == "50");  // mean at 50 is 0.5
   BOOST_TEST(imp[col("steps_to_80")] == "not reached");
   BOOST_TEST(trad[col("steps_to_50")] == "not reached");
