@@ -6,11 +6,14 @@ add_executable(skillseq
   episode_recorder.cpp
   cmd_record.cpp
   cmd_viewer.cpp
+  episode_schema.cpp
   cmd_learning.cpp
   cmd_skills.cpp
   aggregate.cpp
+  statistics.cpp
   plots.cpp
   cmd_compare.cpp
+  experiment_config.cpp
   cmd_perf.cpp
   plan_bench.cpp
   cmd_plan_bench.cpp

@@ -25,9 +25,12 @@
 
 #include "bench/aggregate.h"
 #include "bench/commands.h"
+#include "bench/experiment_config.h"
 #include "bench/planner_ablation.h"
 #include "learning/agent.h"
 #include "learning/learner_config.h"
+#include "learning/provenance.h"
+#include "learning/trainer.h"
 #include "planning/planner_registry.h"
 #include "skills/task_config.h"
 #include "world/error.h"
@@ -36,164 +39,6 @@ namespace fs = std::filesystem;
 
 namespace skillseq::bench {
 namespace {
-
-// ---- experiment config ------------------------------------------------------
-
-struct Variant {
-  std::string name;     ///< Directory name under runs/ and the label in figures.
-  std::string method;   ///< Agent registry name.
-  YAML::Node learner;   ///< Overrides of the base learner config (deep-merged).
-  std::string planner;  ///< Overrides the task file's planner.planner ("" = keep).
-};
-
-struct Experiment {
-  std::string path;
-  std::string learner;  ///< Base learner config (absolute).
-  std::uint64_t steps{10000};
-  std::vector<std::uint64_t> seeds;
-  YAML::Node eval;      ///< Overrides of the learner's eval: section.
-  int jobs{1};
-  std::vector<Variant> variants;
-  ExperimentIndex index;
-};
-
-[[noreturn]] void failAt(const std::string& file, const YAML::Node& n, const std::string& msg) {
-  const YAML::Mark m = n.Mark();
-  throw ConfigError(file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": " + msg);
-}
-
-void checkKeys(const std::string& file, const YAML::Node& map, const std::string& where,
-               const std::set<std::string>& known) {
-  if (!map.IsMap()) failAt(file, map, where + ": expected a mapping");
-  for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
-    if (!known.count(k)) {
-      std::string list;
-      for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;
-      failAt(file, kv.first, "unknown key '" + (where.empty() ? "" : where + ".") + k + "'; known: " + list);
-    }
-  }
-}
-
-template <typename T>
-T scalar(const std::string& file, const YAML::Node& n, const std::string& key) {
-  try {
-    return n.as<T>();
-  } catch (const YAML::Exception&) {
-    failAt(file, n, key + ": bad value '" + (n.IsScalar() ? n.Scalar() : std::string("(not a scalar)")) + "'");
-  }
-}
-
-bool validName(const std::string& s) {
-  if (s.empty()) return false;
-  for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) return false;
-  return true;
-}
-
-Experiment loadExperiment(const std::string& path, const learning::AgentRegistry& agents) {
-  Experiment x;
-  x.path = fs::absolute(path).lexically_normal().string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path + ": cannot open");
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
-  checkKeys(path, root, "", {"learner", "steps", "seeds", "eval", "methods", "figures", "jobs"});
-  const fs::path dir = fs::path(x.path).parent_path();
-  x.learner = root["learner"] ? (dir / scalar<std::string>(path, root["learner"], "learner")).lexically_normal().string()
-                              : learning::defaultLearnerConfigPath();
-  if (root["steps"]) {
-    const auto s = scalar<long long>(path, root["steps"], "steps");
-    if (s <= 0) failAt(path, root["steps"], "steps: must be > 0 (got " + std::to_string(s) + ")");
-    x.steps = static_cast<std::uint64_t>(s);
-  }
-  if (!root["seeds"]) failAt(path, root, "seeds: missing (a list of run seeds)");
-  if (!root["seeds"].IsSequence() || root["seeds"].size() == 0) failAt(path, root["seeds"], "seeds: expected a non-empty list");
-  for (const auto& s : root["seeds"]) {
-    const auto v = scalar<long long>(path, s, "seeds");
-    if (v < 0) failAt(path, s, "seeds: must be >= 0");
-    if (std::find(x.seeds.begin(), x.seeds.end(), static_cast<std::uint64_t>(v)) != x.seeds.end())
-      failAt(path, s, "seeds: duplicate " + std::to_string(v));
-    x.seeds.push_back(static_cast<std::uint64_t>(v));
-  }
-  if (root["eval"]) {
-    checkKeys(path, root["eval"], "eval", {"every", "episodes", "seed_base"});
-    x.eval = root["eval"];
-  }
-  if (root["jobs"]) {
-    x.jobs = scalar<int>(path, root["jobs"], "jobs");
-    if (x.jobs < 1) failAt(path, root["jobs"], "jobs: must be >= 1");
-  }
-  if (!root["methods"] || !root["methods"].IsSequence() || root["methods"].size() == 0)
-    failAt(path, root["methods"] ? root["methods"] : root, "methods: expected a non-empty list");
-  planning::PlannerRegistry planners;
-  planning::addDefaultPlanners(planners);
-  for (const auto& m : root["methods"]) {
-    Variant v;
-    if (m.IsScalar()) {
-      v.name = v.method = m.as<std::string>();
-    } else {
-      checkKeys(path, m, "methods[]", {"name", "method", "learner", "planner"});
-      if (!m["name"] && !m["method"]) failAt(path, m, "methods[]: needs name or method");
-      v.method = scalar<std::string>(path, m["method"] ? m["method"] : m["name"], "method");
-      v.name = m["name"] ? scalar<std::string>(path, m["name"], "name") : v.method;
-      if (m["learner"]) {
-        if (!m["learner"].IsMap()) failAt(path, m["learner"], "learner: expected a mapping of learner-config overrides");
-        if (m["learner"]["method"]) failAt(path, m["learner"]["method"], "learner.method: use the variant's method: key");
-        v.learner = m["learner"];
-      }
-      if (m["planner"]) {
-        v.planner = scalar<std::string>(path, m["planner"], "planner");
-        if (!planners.contains(v.planner)) {
-          std::string list;
-          for (const auto& n : planners.names()) list += (list.empty() ? "" : ", ") + n;
-          failAt(path, m["planner"], "unknown planner '" + v.planner + "'; known: " + list);
-        }
-      }
-    }
-    const YAML::Node at = m.IsMap() && m["method"] ? m["method"] : (m.IsMap() && m["name"] ? m["name"] : m);
-    if (!agents.has(v.method)) {
-      std::string list;
-      for (const auto& n : agents.names()) list += (list.empty() ? "" : ", ") + n;
-      failAt(path, at, "unknown method '" + v.method + "'; known: " + list);
-    }
-    if (!validName(v.name)) failAt(path, at, "name '" + v.name + "': use letters, digits, '-', '_', '.'");
-    for (const auto& o : x.variants)
-      if (o.name == v.name) failAt(path, at, "duplicate variant name '" + v.name + "'");
-    x.variants.push_back(v);
-    x.index.variants.emplace_back(v.name, v.method);
-  }
-  if (root["figures"]) {
-    checkKeys(path, root["figures"], "figures", {"samples", "undersampling", "planner"});
-    for (const auto& kv : root["figures"]) {
-      std::vector<std::string> names;
-      if (!kv.second.IsSequence()) failAt(path, kv.second, "figures." + kv.first.as<std::string>() + ": expected a list of variant names");
-      for (const auto& n : kv.second) {
-        const std::string s = scalar<std::string>(path, n, "figures");
-        if (std::none_of(x.variants.begin(), x.variants.end(), [&](const Variant& v) { return v.name == s; }))
-          failAt(path, n, "figures: unknown variant '" + s + "'");
-        names.push_back(s);
-      }
-      x.index.figures.emplace_back(kv.first.as<std::string>(), names);
-    }
-  }
-  x.index.steps = x.steps;
-  // The base learner config must load on its own.
-  learning::LearnerConfig::load(x.learner, agents.names());
-  return x;
-}
-
-void merge(YAML::Node dst, const YAML::Node& src) {
-  for (const auto& kv : src) {
-    const std::string k = kv.first.as<std::string>();
-    if (kv.second.IsMap() && dst[k] && dst[k].IsMap()) merge(dst[k], kv.second);
-    else dst[k] = YAML::Clone(kv.second);
-  }
-}
 
 void writeText(const std::string& path, const std::string& text) {
   // Unchanged files are left alone (a resumed compare rewrites the same bytes).
@@ -221,13 +66,13 @@ std::string writeVariantConfig(const Experiment& x, const Variant& v, const std:
   if (!y || y.IsNull()) y = YAML::Node(YAML::NodeType::Map);
   if (x.eval) {
     if (!y["eval"]) y["eval"] = YAML::Node(YAML::NodeType::Map);
-    merge(y["eval"], x.eval);
+    mergeYaml(y["eval"], x.eval);
   }
-  if (v.learner) merge(y, v.learner);
+  if (v.learner) mergeYaml(y, v.learner);
   y["method"] = v.method;
   // environment.task: absolute, or a rewritten copy for a planner variant.
   std::string task = base.taskPath();
-  if (v.learner && v.learner["environment"] && v.learner["environment"]["task"])
+  if (v.learner && v.learner["environment"] && v.learner["environment"].IsMap() && v.learner["environment"]["task"])
     task = (fs::path(x.path).parent_path() / v.learner["environment"]["task"].as<std::string>()).lexically_normal().string();
   if (!v.planner.empty()) {
     YAML::Node t = YAML::LoadFile(task);
@@ -274,36 +119,59 @@ std::string selfExe() {
 /// plan-bench of the planner figure's variants, once per results directory
 /// (again only if that list of variants changes): RESULTS/plan_bench.csv.
 void writePlannerVariantsBench(const Experiment& x, const std::vector<std::string>& configs, const std::string& out,
-                               const learning::AgentRegistry& agents) {
+                               const learning::AgentRegistry& agents, bool rerun_stale) {
   std::vector<std::pair<std::string, std::string>> tasks;
+  // Its provenance: the revision and each variant's task, scene and URDF hashes.
+  std::string provenance;
   for (const auto& [role, names] : x.index.figures) {
     if (role != "planner") continue;
     for (const std::string& n : names)
       for (std::size_t i = 0; i < x.variants.size(); ++i)
-        if (x.variants[i].name == n) tasks.emplace_back(n, learning::LearnerConfig::load(configs[i], agents.names()).taskPath());
+        if (x.variants[i].name == n) {
+          const learning::LearnerConfig lc = learning::LearnerConfig::load(configs[i], agents.names());
+          tasks.emplace_back(n, lc.taskPath());
+          const learning::Provenance p = learning::currentProvenance(lc);
+          if (provenance.empty())
+            provenance = "git_revision " + p.git_revision + (p.git_dirty ? " dirty" : " clean") + "\n";
+          for (const learning::InputFile& f : p.inputs)
+            if (f.role != "learner") provenance += n + " " + f.role + " " + learning::hashHex(f.fnv1a) + " " + f.path + "\n";
+        }
   }
   if (tasks.size() < 2) return;
   const fs::path csv = fs::path(out) / kPlanBenchFile;
-  {
+  const fs::path sidecar = fs::path(out) / (std::string(kPlanBenchFile) + ".provenance");
+  if (fs::exists(csv)) {
     std::ifstream in(csv);
     std::string line, listed;
     std::getline(in, line);
     while (std::getline(in, line)) listed += line.substr(0, line.find(',')) + ",";
     std::string wanted;
     for (const auto& t : tasks) wanted += t.first + ",";
-    if (listed == wanted) return;
+    if (listed == wanted) {
+      std::ifstream p(sidecar, std::ios::binary);
+      std::stringstream recorded;
+      recorded << p.rdbuf();
+      if (recorded.str() == provenance) return;
+      if (!rerun_stale)
+        throw Error(csv.string() + " was made with another revision or other task/scene/URDF files (" +
+                    (p ? "see " + sidecar.string() : std::string("no provenance recorded")) +
+                    "); rerun with --rerun-stale to redo it");
+      std::fprintf(stderr, "compare: %s is stale; running plan-bench again\n", csv.string().c_str());
+    }
   }
   std::fprintf(stderr, "plan-bench of the planner variants -> %s\n", csv.string().c_str());
   writePlanBench(out, tasks);
+  writeText(sidecar.string(), provenance);
 }
 
-std::vector<RunSpec> prepare(const Experiment& x, const std::string& out, const learning::AgentRegistry& agents) {
+std::vector<RunSpec> prepare(const Experiment& x, const std::string& out, const learning::AgentRegistry& agents,
+                             bool rerun_stale) {
   fs::create_directories(out);
   const std::string abs_out = fs::absolute(out).lexically_normal().string();
   std::vector<std::string> configs;
   for (const Variant& v : x.variants) configs.push_back(writeVariantConfig(x, v, abs_out, agents));
   writeExperimentIndex(abs_out, x.index);
-  writePlannerVariantsBench(x, configs, abs_out, agents);
+  writePlannerVariantsBench(x, configs, abs_out, agents, rerun_stale);
   // Seed-major, so a study stopped early has every variant at the same seeds.
   std::vector<RunSpec> runs;
   for (std::uint64_t seed : x.seeds)
@@ -372,14 +240,48 @@ struct CompareCli {
   int jobs = 0;
   bool no_aggregate = false;
   bool no_plots = false;
+  bool rerun_stale = false;
 };
+
+/// Runs (done or started) whose recorded revision or input hashes differ from
+/// what they would run now: removed with `rerun_stale`, else an Error listing them.
+void checkStaleRuns(const std::vector<RunSpec>& runs, bool rerun_stale, const learning::AgentRegistry& agents) {
+  std::map<std::string, learning::Provenance> now;  // per variant config
+  std::vector<std::string> stale;
+  for (const RunSpec& r : runs) {
+    if (!startedRun(r)) continue;
+    if (!now.count(r.config))
+      now[r.config] = learning::currentProvenance(learning::LearnerConfig::load(r.config, agents.names()));
+    std::string why;
+    try {
+      why = learning::provenanceDifference(learning::readRunInfo(r.dir, agents.names()).provenance, now[r.config]);
+    } catch (const Error& e) {
+      why = std::string("unreadable config.yaml: ") + e.what();
+    }
+    if (why.empty()) continue;
+    if (rerun_stale) {
+      std::fprintf(stderr, "compare: %s seed %llu is stale (%s); running it again\n", r.variant.c_str(),
+                   static_cast<unsigned long long>(r.seed), why.c_str());
+      fs::remove_all(r.dir);
+      fs::remove(r.marker);
+      continue;
+    }
+    stale.push_back(r.variant + " seed " + std::to_string(r.seed) + " (" + r.dir + "): " + why);
+  }
+  if (stale.empty()) return;
+  std::string list;
+  for (const auto& s : stale) list += "\n  " + s;
+  throw Error(std::to_string(stale.size()) + " run(s) were made with another revision or other inputs and cannot be "
+              "resumed or counted; rerun them with --rerun-stale (or use another --out):" + list);
+}
 
 void runCompare(const CompareCli& c) {
   learning::AgentRegistry agents;
   learning::addDefaultAgents(agents);
   const Experiment x = loadExperiment(c.config, agents);  // every config error stops here
   const std::string out = c.out.empty() ? "results/" + fs::path(c.config).stem().string() : c.out;
-  const std::vector<RunSpec> runs = prepare(x, out, agents);
+  const std::vector<RunSpec> runs = prepare(x, out, agents, c.rerun_stale);
+  checkStaleRuns(runs, c.rerun_stale, agents);
   const int jobs = c.jobs > 0 ? c.jobs : x.jobs;
   const std::string exe = selfExe();
 
@@ -501,7 +403,7 @@ void runSweep(const SweepCli& c) {
   learning::addDefaultAgents(agents);
   const Experiment x = loadExperiment(c.config, agents);
   const std::string out = c.out.empty() ? "results/" + fs::path(c.config).stem().string() : c.out;
-  const std::vector<RunSpec> runs = prepare(x, out, agents);
+  const std::vector<RunSpec> runs = prepare(x, out, agents, false);
   const std::string exe = selfExe();
   std::ostringstream jobs;
   for (const RunSpec& r : runs) {
@@ -539,6 +441,8 @@ void addCompareCommands(CLI::App& app) {
   cmp->add_option("--out", c->out, "Results directory (default: results/CONFIG_STEM)");
   cmp->add_flag("--no-aggregate", c->no_aggregate, "Only run; `skillseq aggregate DIR` later");
   cmp->add_flag("--no-plots", c->no_plots, "Write figure data and .gp scripts but do not run gnuplot");
+  cmp->add_flag("--rerun-stale", c->rerun_stale,
+                "Redo runs (and plan_bench.csv) made with another git revision or other input files");
   cmp->callback([c] { runCompare(*c); });
 
   auto s = std::make_shared<SweepCli>();
@@ -548,16 +452,24 @@ void addCompareCommands(CLI::App& app) {
   sw->add_option("--emit-jobs", s->jobs_file, "Jobs file, one line per run ('-' = stdout)")->required();
   sw->callback([s] { runSweep(*s); });
 
-  auto a = std::make_shared<std::pair<std::string, bool>>();
+  struct AggregateCli {
+    std::string dir;
+    bool no_plots = false;
+    bool allow_mixed = false;
+  };
+  auto a = std::make_shared<AggregateCli>();
   CLI::App* ag = app.add_subcommand("aggregate", "Figures and summary from the finished runs of a results directory");
-  ag->add_option("dir", a->first, "Results directory (holds runs/)")->required();
-  ag->add_flag("--no-plots", a->second, "Do not run gnuplot");
+  ag->add_option("dir", a->dir, "Results directory (holds runs/)")->required();
+  ag->add_flag("--no-plots", a->no_plots, "Do not run gnuplot");
+  ag->add_flag("--allow-mixed", a->allow_mixed,
+               "Aggregate runs of different git revisions or input files (summary.md says so)");
   ag->callback([a] {
     AggregateOptions o;
-    o.plots = !a->second;
-    const int n = aggregate(a->first, o);
-    std::printf("aggregate: %d runs -> %s/summary.md, %s/summary.csv, %s/figures/\n", n, a->first.c_str(),
-                a->first.c_str(), a->first.c_str());
+    o.plots = !a->no_plots;
+    o.allow_mixed = a->allow_mixed;
+    const int n = aggregate(a->dir, o);
+    std::printf("aggregate: %d runs -> %s/summary.md, %s/summary.csv, %s/figures/\n", n, a->dir.c_str(),
+                a->dir.c_str(), a->dir.c_str());
   });
 }
 

@@ -37,6 +37,7 @@ struct TrainCli {
   std::string out;
   bool resume = false;
   bool overwrite = false;
+  bool rerun_stale = false;
   bool quiet = false;
   std::uint64_t stop_after = 0;
   CLI::Option* config_opt = nullptr;
@@ -68,6 +69,16 @@ void runTrain(const TrainCli& c) {
     if (c.steps_opt->count() && c.steps != o.steps)
       throw Error("--resume: the run in " + c.out + " has a budget of " + std::to_string(o.steps) + " steps");
     if (c.config_opt->count()) throw Error("--resume reads the run's config.yaml; drop --config");
+    // A run continues only with the revision and inputs it started with.
+    const std::string stale = learning::provenanceDifference(info.provenance, learning::currentProvenance(config));
+    if (!stale.empty()) {
+      if (!c.rerun_stale)
+        throw Error("--resume: the run in " + c.out + " is stale: " + stale +
+                    "; rerun it from the start with --rerun-stale (or --overwrite with its config)");
+      std::fprintf(stderr, "train: %s is stale (%s); starting it over\n", c.out.c_str(), stale.c_str());
+      o.resume = false;
+      o.overwrite = true;
+    }
   } else {
     config = learning::LearnerConfig::load(c.config, registry.names());
     if (!c.method.empty()) {
@@ -200,14 +211,17 @@ void addLearningCommands(CLI::App& app) {
   t->config_opt = train->add_option("--config", t->config, "Learner config (YAML)");
   t->method_opt = train->add_option("--method", t->method,
                                     "traditional | improved | improved-literal | random (default: the config's)");
-  t->seed_opt = train->add_option("--seed", t->seed, "Run seed");
+  t->seed_opt = train->add_option("--seed", t->seed, "Run seed")->check(CLI::NonNegativeNumber);
   t->steps_opt = train->add_option("--steps", t->steps, "Budget of environment steps (skill executions)")
                      ->check(CLI::PositiveNumber);
   train->add_option("--out", t->out, "Run directory")->required();
   train->add_flag("--resume", t->resume, "Continue the run in --out from its latest checkpoint");
   train->add_flag("--overwrite", t->overwrite, "Start over even if --out holds a run");
+  train->add_flag("--rerun-stale", t->rerun_stale,
+                  "With --resume: start the run over if its revision or input files differ from now");
   train->add_flag("-q,--quiet", t->quiet, "No progress lines on stderr");
   train->add_option("--stop-after-episodes", t->stop_after, "Stop as if killed after N episodes (for tests)")
+      ->check(CLI::NonNegativeNumber)
       ->group("");  // hidden
   train->callback([t] { runTrain(*t); });
 
@@ -215,7 +229,7 @@ void addLearningCommands(CLI::App& app) {
   CLI::App* eval = app.add_subcommand("eval", "Run a trained agent's greedy policy on fixed scenes");
   eval->add_option("run", e->run, "Run directory")->required();
   eval->add_option("--episodes", e->episodes, "Scenes (default: the run's eval.episodes)")->check(CLI::PositiveNumber);
-  e->seed_opt = eval->add_option("--seed-base", e->seed_base, "First scene seed (default: the run's eval.seed_base)");
+  e->seed_opt = eval->add_option("--seed-base", e->seed_base, "First scene seed (default: the run's eval.seed_base)")->check(CLI::NonNegativeNumber);
   eval->add_flag("--json", e->json, "One JSON object on stdout");
   eval->callback([e] { runEval(*e); });
 
@@ -224,7 +238,7 @@ void addLearningCommands(CLI::App& app) {
   inspect->add_option("run", i->run, "Run directory")->required();
   inspect->add_option("--episodes", i->episodes, "Scenes (default: the run's eval.episodes)")
       ->check(CLI::PositiveNumber);
-  i->seed_opt = inspect->add_option("--seed-base", i->seed_base, "First scene seed (default: the run's eval.seed_base)");
+  i->seed_opt = inspect->add_option("--seed-base", i->seed_base, "First scene seed (default: the run's eval.seed_base)")->check(CLI::NonNegativeNumber);
   inspect->callback([i] { runInspect(*i); });
 }
 

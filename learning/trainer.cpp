@@ -1,11 +1,13 @@
 #include "learning/trainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "learning/provenance.h"
 #include "learning/revision.h"
 #include "learning/task_environment.h"
 #include "learning/toy_env.h"
@@ -18,7 +20,7 @@ namespace {
 
 constexpr const char* kEpisodesHeader =
     "episode,env_steps,return,stage,explored,steps,invalid,collisions,end_reason,samples_1,samples_2,samples_3,"
-    "samples_4\n";
+    "samples_4,solver_messages,diverged\n";
 /// Positive samples per stage whose theta (skill) came from exploration, cumulative,
 /// one row per episode beside episodes.csv (whose samples_k are the totals).
 constexpr const char* kSourcesHeader =
@@ -106,12 +108,15 @@ void writeCheckpoint(const std::string& dir, const LearnerConfig& config, const 
 }
 
 std::string configYaml(const LearnerConfig& config, const TrainOptions& o) {
+  // Provenance: the binary's revision and the hashes of the input files (learning/provenance.h).
+  const Provenance provenance = currentProvenance(config);
   std::ostringstream y;
   y << "# skillseq train: the resolved configuration of this run (readable as a learner config).\n";
   y << "run:\n";
   y << "  seed: " << o.seed << "\n";
   y << "  steps: " << o.steps << "\n";
-  y << "  git_revision: " << gitRevision() << "\n";
+  y << "  git_revision: " << provenance.git_revision << "\n";
+  y << provenanceYaml(provenance);
   y << "  config: \"" << config.source << "\"\n";
   y << config.toYaml();
   return y.str();
@@ -189,9 +194,14 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     fs::remove(ckpt_path);
   }
   if (!(o.resume && fs::exists(config_path))) {
-    std::ofstream out(config_path, std::ios::binary | std::ios::trunc);
-    out << configYaml(config, o);
-    if (!out.flush()) throw Error(config_path + ": write failed");
+    // Written whole or not at all (tmp + rename): a kill never leaves half a config.yaml.
+    const std::string tmp = config_path + ".tmp";
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      out << configYaml(config, o);
+      if (!out.flush()) throw Error(config_path + ": write failed");
+    }
+    fs::rename(tmp, config_path);
   }
   CsvFile episodes(episodes_path, s.episodes_bytes, kEpisodesHeader);
   CsvFile evals(eval_path, s.eval_bytes, kEvalHeader);
@@ -264,6 +274,8 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     const std::string explored = agent->beginEpisode();
     double ret = 0.0;
     int steps = 0, invalid = 0, collisions = 0, stage = 0;
+    int solver_messages = 0;  // physics warnings of the episode (EnvStep counts since reset)
+    bool diverged = false;
     bool truncated = false;
     std::string end_reason;
     for (;;) {
@@ -277,6 +289,8 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
       invalid += st.invalid ? 1 : 0;
       collisions += st.collision ? 1 : 0;
       stage = st.stage;
+      solver_messages = std::max(solver_messages, st.solver_messages);
+      diverged = diverged || st.diverged;
       if (st.done) {
         end_reason = st.end_reason;
         break;
@@ -300,6 +314,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
       row += ',';
       row += std::to_string(c);
     }
+    row += ',' + std::to_string(solver_messages) + ',' + (diverged ? "1" : "0");
     row += '\n';
     episodes.write(row);
     const SampleCounts by_source = agent->positiveSampleSources();
@@ -341,7 +356,8 @@ RunInfo readRunInfo(const std::string& dir, const std::vector<std::string>& meth
   ConfigMap run = map.section("run");
   run.read("seed", info.seed);
   run.read("steps", info.steps);
-  run.read("git_revision", info.git_revision);
+  info.provenance = readProvenance(run);
+  info.git_revision = info.provenance.git_revision;
   std::string source;
   run.read("config", source);
   info.config = LearnerConfig::read(map, fs::path(path).parent_path().string(), methods);

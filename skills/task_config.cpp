@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "planning/planner_registry.h"
 #include "world/config_reader.h"
 #include "world/error.h"
 
@@ -27,34 +28,67 @@ std::string resolve(const std::string& dir, const std::string& path) {
 
 }  // namespace
 
-TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
-  TaskConfig c;
-  // Default exploration regions: a margin around where each skill can succeed
-  // over the scene's randomization (see README, "Parameter bounds").
-  c.bounds[static_cast<std::size_t>(SkillId::kPull)] = {{0.60, 0.80}, {-0.64, -0.40}};
-  c.bounds[static_cast<std::size_t>(SkillId::kGrasp)] = {{0.44, 0.68}, {-0.26, 0.02}};
-  c.bounds[static_cast<std::size_t>(SkillId::kPush)] = {{0.40, 0.62}, {-0.64, -0.40}};
-  c.bounds[static_cast<std::size_t>(SkillId::kPut)] = {{0.56, 0.76}, {-0.64, -0.40}};
+planning::PlannerConfig defaultTaskPlanner() {
+  planning::PlannerConfig p;
+  p.check_resolution = 0.001;
+  return p;
+}
+
+planning::CollisionConfig defaultTaskCollision() {
+  planning::CollisionConfig c;
+  c.padding = 0.01;
+  return c;
+}
+
+std::array<ParamBounds, kNumSkills> defaultTaskBounds() {
+  std::array<ParamBounds, kNumSkills> b{};
+  b[static_cast<std::size_t>(SkillId::kPull)] = {{0.60, 0.80}, {-0.64, -0.40}};
+  b[static_cast<std::size_t>(SkillId::kGrasp)] = {{0.44, 0.68}, {-0.26, 0.02}};
+  b[static_cast<std::size_t>(SkillId::kPush)] = {{0.40, 0.62}, {-0.64, -0.40}};
+  b[static_cast<std::size_t>(SkillId::kPut)] = {{0.56, 0.76}, {-0.64, -0.40}};
+  return b;
+}
+
+std::array<ParamBounds, kNumSkills> defaultRelativeBounds() {
+  std::array<ParamBounds, kNumSkills> b{};
   // Relative regions (object frame): centred where the oracle aims (Push 2.1 cm
   // in front of the bar), a few times each skill's measured tolerance wide. The
   // centring is prior knowledge (an untrained network outputs about the centre).
-  c.relative_bounds[static_cast<std::size_t>(SkillId::kPull)] = {{-0.05, 0.05}, {-0.06, 0.06}};
-  c.relative_bounds[static_cast<std::size_t>(SkillId::kGrasp)] = {{-0.05, 0.05}, {-0.05, 0.05}};
-  c.relative_bounds[static_cast<std::size_t>(SkillId::kPush)] = {{-0.08, 0.04}, {-0.06, 0.06}};
-  c.relative_bounds[static_cast<std::size_t>(SkillId::kPut)] = {{-0.07, 0.07}, {-0.07, 0.07}};
+  b[static_cast<std::size_t>(SkillId::kPull)] = {{-0.05, 0.05}, {-0.06, 0.06}};
+  b[static_cast<std::size_t>(SkillId::kGrasp)] = {{-0.05, 0.05}, {-0.05, 0.05}};
+  b[static_cast<std::size_t>(SkillId::kPush)] = {{-0.08, 0.04}, {-0.06, 0.06}};
+  b[static_cast<std::size_t>(SkillId::kPut)] = {{-0.07, 0.07}, {-0.07, 0.07}};
+  return b;
+}
 
+TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
+  TaskConfig c;
   std::string scene = "scenes/drawer.yaml";
   top.read("scene", scene);
+  if (!std::filesystem::is_regular_file(resolve(dir, scene)))
+    top.fail("scene", "no such scene file '" + resolve(dir, scene) + "'");
   c.scene = world::SceneConfig::load(resolve(dir, scene));
 
   ConfigMap planner = top.section("planner");
-  c.planner = planning::PlannerConfig::read(planner);
+  c.planner = planning::PlannerConfig::read(planner, c.planner);
+  {
+    // An unknown planner would otherwise surface only when the first skill plans.
+    planning::PlannerRegistry registry;
+    planning::addDefaultPlanners(registry);
+    if (!registry.contains(c.planner.planner)) {
+      std::string known;
+      for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
+      planner.fail("planner", "unknown planner '" + c.planner.planner + "'; known: " + known);
+    }
+  }
+  // The posture IK prefers is the scene's home posture unless ik.preferred says otherwise.
+  c.ik.preferred = Eigen::Map<const planning::Vector7d>(c.scene.control.home.data());
   ConfigMap ik = top.section("ik");
-  c.ik = planning::IkConfig::read(ik);
+  c.ik = planning::IkConfig::read(ik, c.ik);
   ConfigMap collision = top.section("collision");
-  c.collision = planning::CollisionConfig::read(collision);
+  c.collision = planning::CollisionConfig::read(collision, c.collision);
   ConfigMap cartesian = top.section("cartesian");
-  c.cartesian = planning::CartesianConfig::read(cartesian);
+  c.cartesian = planning::CartesianConfig::read(cartesian, c.cartesian);
 
   ConfigMap m = top.section("motion");
   m.read("velocity_scale", c.motion.velocity_scale, 0.01, 1.0);

@@ -23,8 +23,13 @@ add_dependencies(determinism_test skillseq)
 
 # bench: episode recording and the replay viewer
 skillseq_add_test(recording_test ${PROJECT_SOURCE_DIR}/bench/episode_recorder.cpp
-                  ${PROJECT_SOURCE_DIR}/bench/json_writer.cpp ${PROJECT_SOURCE_DIR}/bench/sweep_script.cpp)
+                  ${PROJECT_SOURCE_DIR}/bench/json_writer.cpp ${PROJECT_SOURCE_DIR}/bench/sweep_script.cpp
+                  ${PROJECT_SOURCE_DIR}/bench/episode_schema.cpp)
 target_link_libraries(recording_test PRIVATE skillseq::planning)
+if(TARGET skillseq)
+  target_compile_definitions(recording_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
+  add_dependencies(recording_test skillseq)
+endif()
 if(TARGET skillseq)
   # Headless Chromium render of a recorded episode; exits 77 (skipped) without
   # chromium, python3 or the viewer bundle.
@@ -57,6 +62,25 @@ skillseq_add_test(learning_test)
 target_link_libraries(learning_test PRIVATE skillseq::learning)
 target_compile_definitions(learning_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
 add_dependencies(learning_test skillseq)
+# every key of every shipped YAML mutated, and every subcommand with bad arguments
+skillseq_add_test(config_fuzz_test ${PROJECT_SOURCE_DIR}/bench/experiment_config.cpp)
+target_link_libraries(config_fuzz_test PRIVATE skillseq::learning yaml-cpp)
+target_compile_definitions(config_fuzz_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>"
+                           SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(config_fuzz_test skillseq)
+set_tests_properties(config_fuzz_test PROPERTIES TIMEOUT 900)
+
+# run provenance: revision and input hashes in config.yaml; stale runs refused (toy env CLI runs)
+skillseq_add_test(provenance_test)
+target_link_libraries(provenance_test PRIVATE skillseq::learning)
+target_compile_definitions(provenance_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>"
+                           SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(provenance_test skillseq)
+set_tests_properties(provenance_test PROPERTIES TIMEOUT 300)
+
+# the built-in defaults equal the shipped YAML files (scene, task, learner)
+skillseq_add_test(defaults_test)
+target_link_libraries(defaults_test PRIVATE skillseq::learning)
 skillseq_add_test(learning_real_test)
 target_link_libraries(learning_real_test PRIVATE skillseq::learning)
 # "heavy": end-to-end runs on the real environment; the sanitizer build skips them
@@ -69,11 +93,24 @@ skillseq_add_test(baselines_test)
 target_link_libraries(baselines_test PRIVATE skillseq::learning)
 set_tests_properties(baselines_test PROPERTIES TIMEOUT 300)
 
-# bench: experiment aggregation and statistics, and `skillseq compare` on
+# bench: the statistics module against known values (fast; in `make asan` too)
+skillseq_add_test(statistics_test ${PROJECT_SOURCE_DIR}/bench/statistics.cpp)
+
+# bench: experiment aggregation, and `skillseq compare` on
 # data/experiments/smoke.yaml (-j 1 vs -j 2, kill + resume, config errors)
-skillseq_add_test(bench_test ${PROJECT_SOURCE_DIR}/bench/aggregate.cpp ${PROJECT_SOURCE_DIR}/bench/plots.cpp)
+skillseq_add_test(bench_test ${PROJECT_SOURCE_DIR}/bench/aggregate.cpp ${PROJECT_SOURCE_DIR}/bench/plots.cpp
+                  ${PROJECT_SOURCE_DIR}/bench/statistics.cpp)
 target_link_libraries(bench_test PRIVATE yaml-cpp)
 target_compile_definitions(bench_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>"
                            SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_test skillseq)
 set_tests_properties(bench_test PROPERTIES TIMEOUT 400 LABELS heavy)
+
+# chaos: `compare` on smoke.yaml killed (SIGKILL) at seeded random moments and
+# restarted ends byte-identical to an uninterrupted run (heavy: a few minutes)
+if(TARGET skillseq)
+  add_test(NAME chaos_compare_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/chaos_compare.sh $<TARGET_FILE:skillseq> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/chaos_compare 7 8)
+  set_tests_properties(chaos_compare_test PROPERTIES TIMEOUT 900 LABELS heavy)
+endif()
