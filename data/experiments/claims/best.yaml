@@ -12,7 +12,7 @@
 learner: ../learner.yaml
 steps: 10000
 seeds: [1, 2, 3, 4, 5]
-eval: {every: 500, episodes: 50}
+eval: {every: 1000, episodes: 50}
 jobs: 2
 methods:
   - improved
