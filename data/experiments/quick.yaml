@@ -1,15 +1,22 @@
-# `make run`: a quick look at the comparison on 2 cores (3 seeds x 3 methods,
-# 1200 steps each, -j 2). At dt = 4 ms a run takes ~100 s incl. evaluations;
-# `make run` took 7 min 45 s in all (build up to date, another build sharing
-# the machine). Schema of the keys: paper.yaml.
+# `make run`: a quick look at the comparison on 2 cores (3 seeds x 4 variants,
+# 2000 steps each, -j 2): the paper's settings (improved, traditional) beside the
+# best-known low level (improved-best: theta in the object's frame, gaussian
+# exploration around the network's output, inputs normalised by the scene's
+# sampled ranges, 40 Adam steps per update; data/experiments/claims/best.yaml),
+# and random. The object frame's boxes are centred where the oracle aims:
+# prior knowledge, tested by claims/best.yaml's shifted variant (README, Results).
+# Schema of the keys: paper.yaml.
 learner: learner.yaml
-steps: 1200
+steps: 2000
 seeds: [1, 2, 3]
-eval: {every: 300, episodes: 10}
+eval: {every: 500, episodes: 20}
 jobs: 2
 methods:
   - improved
   - traditional
+  - name: improved-best
+    method: improved
+    learner: {low_level: {parameter_frame: object, exploration: gaussian, noise: 0.2, input_bounds: randomization, steps_per_update: 40}}
   - random
 figures:
-  samples: [improved, traditional]
+  samples: [improved, traditional, improved-best]
