@@ -4,6 +4,7 @@
 
 #include "tests/test_support.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "world/error.h"
@@ -181,6 +182,104 @@ BOOST_AUTO_TEST_CASE(drawer_slider_stops_at_its_limits) {
   }
   BOOST_TEST(std::abs(w.state().drawer_opening - rest) < 1e-4);
   BOOST_CHECK_THROW(w.applyForce(w.partIds().table, Eigen::Vector3d::Zero()), skillseq::Error);
+}
+
+BOOST_AUTO_TEST_CASE(hybrid_arm_is_kinematic_in_free_space_and_follows_the_servo_law) {
+  // physics.arm hybrid: with nothing touched, each step lands the arm exactly
+  // where the servo law v = clamp(v_ref + k (q_ref - q), v_max) takes it.
+  sw::SceneConfig c = config;
+  c.physics.arm = "hybrid";
+  sw::World w(robot, c);
+  w.reset(3);
+  Vector7d target = w.state().q;
+  target[0] += 0.3;
+  target[5] -= 0.2;
+  w.setArmTarget(target);
+  double worst = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const Vector7d q = w.jointPositions();
+    Vector7d expected;
+    for (int j = 0; j < 7; ++j) {
+      const sw::Link& l = robot->link(robot->arm().joints[static_cast<std::size_t>(j)]);
+      const double v = std::clamp(c.control.arm_gain * (target[j] - q[j]), -l.velocity, l.velocity);
+      expected[j] = std::clamp(q[j] + c.physics.dt * v, l.lower, l.upper);
+    }
+    w.step();
+    worst = std::max(worst, (w.jointPositions() - expected).cwiseAbs().maxCoeff());
+  }
+  BOOST_TEST(worst < 1e-6);
+  BOOST_TEST(w.state().kinematic_steps == 200u);
+  BOOST_TEST((w.state().q - target).cwiseAbs().maxCoeff() < 1e-3);
+}
+
+BOOST_AUTO_TEST_CASE(hybrid_arm_turns_dynamic_in_contact) {
+  // Pressed down onto the table the arm must be driven by its force-limited
+  // motors (guarded moves stall), not kinematically through the table.
+  sw::SceneConfig c = config;
+  c.physics.arm = "hybrid";
+  sw::World w(robot, c);
+  w.reset(3);
+  Vector7d down = w.state().q;
+  down[1] += 0.9;  // s1 down and w1 up: the fingertips press into the table
+  down[5] -= 0.8;
+  w.setArmTarget(down);
+  std::uint64_t kinematic_in_contact = 0, contact_steps = 0;
+  for (int i = 0; i < 750; ++i) {
+    const std::uint64_t before = w.state().kinematic_steps;
+    const bool robot_touching = [&] {
+      for (const auto& [a, b] : w.touching())
+        if (w.isRobotPart(a) != w.isRobotPart(b)) return true;
+      return false;
+    }();
+    w.step();
+    if (robot_touching) {
+      ++contact_steps;
+      kinematic_in_contact += w.state().kinematic_steps - before;
+    }
+  }
+  BOOST_TEST(contact_steps > 50u);
+  BOOST_TEST(kinematic_in_contact == 0u);
+  BOOST_TEST(!w.state().diverged);
+  // The motors stall on the table: the arm stays short of its target.
+  BOOST_TEST((w.state().q - down).cwiseAbs().maxCoeff() > 0.05);
+}
+
+BOOST_AUTO_TEST_CASE(broad_phases_and_arm_modes_agree_on_a_resting_scene) {
+  // Every physics.broad_phase and physics.arm value builds and holds the
+  // scene still; only the cost differs (README, Performance).
+  for (const char* broad : {"simple", "hash", "sap"}) {
+    for (const char* arm : {"hybrid", "dynamic", "kinematic"}) {
+      BOOST_TEST_CONTEXT(broad << " / " << arm) {
+        sw::SceneConfig c = config;
+        c.physics.broad_phase = broad;
+        c.physics.arm = arm;
+        sw::World w(robot, c);
+        w.reset(3);
+        const Eigen::Vector3d block0 = w.state().X_WBlock.translation();
+        w.step(250);
+        BOOST_TEST(!w.state().diverged);
+        BOOST_TEST((w.state().q - home(c)).cwiseAbs().maxCoeff() < 2e-3);
+        BOOST_TEST((w.state().X_WBlock.translation() - block0).norm() < 2e-3);
+        BOOST_TEST(sw::touching(w.state(), w.partIds().block, w.partIds().table));
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_sleeping_block_wakes_for_an_applied_force) {
+  // Regression: with auto-disable on, a block at rest falls asleep and ignored
+  // dBodyAddForce (ODE does not wake a body for a force).
+  sw::SceneConfig c = config;
+  c.physics.auto_disable = true;
+  sw::World w(robot, c);
+  w.reset(3);
+  w.step(500);  // 2 s at rest: asleep
+  const Eigen::Vector3d p0 = w.state().X_WBlock.translation();
+  for (int i = 0; i < 100; ++i) {
+    w.applyForce(w.partIds().block, Eigen::Vector3d(0, 2.0, 0));
+    w.step();
+  }
+  BOOST_TEST(w.state().X_WBlock.translation().y() - p0.y() > 0.01);
 }
 
 BOOST_AUTO_TEST_CASE(seeds_give_different_layouts_within_the_ranges) {
