@@ -1,6 +1,6 @@
 // Records an episode of a world::World for the browser replay viewer: the
 // scene geometry once, then link and body poses at a fixed rate of simulated
-// time, plus skill segments. The JSON format is documented in README.md
+// time, plus skill segments. The JSON format is documented in docs/viewer.md
 // ("Viewing episodes") and in episode_recorder.cpp.
 #pragma once
 

@@ -90,7 +90,7 @@ planning::PlannerConfig defaultTaskPlanner();
 /// The task's collision settings: 1 cm padding (tracking deviates a little).
 planning::CollisionConfig defaultTaskCollision();
 /// Default exploration regions: a margin around where each skill can succeed
-/// over the scene's randomization (see README, "Parameter bounds").
+/// over the scene's randomization (docs/skills.md, "Parameter bounds").
 std::array<ParamBounds, kNumSkills> defaultTaskBounds();
 /// The shipped object-frame regions (task.yaml relative_bounds).
 std::array<ParamBounds, kNumSkills> defaultRelativeBounds();

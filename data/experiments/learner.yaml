@@ -54,7 +54,7 @@ eval:
   episodes: 10              # scenes
   seed_base: 1000000000     # scene seeds seed_base, seed_base+1, ... (training seeds have bit 63 set)
 
-ppo:                        # the baselines ppo (H-PPO) and schema (task schema); README "Baselines"
+ppo:                        # the baselines ppo (H-PPO) and schema (task schema); docs/baselines.md
   rollout_steps: 128        # CleanRL/SB3: 2048; a run is 10 000 skill calls, so 128 (78 updates, not 4)
   minibatch_size: 64        # SB3 batch_size (2 minibatches per rollout)
   epochs: 10                # CleanRL update_epochs / SB3 n_epochs

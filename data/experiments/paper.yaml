@@ -1,6 +1,6 @@
 # The paper's comparison (Li et al., §IV, Figs. 4-7) plus a planner ablation:
 #   skillseq compare --config data/experiments/paper.yaml -j 2 --out results/paper
-# or, on a cluster: skillseq sweep --config ... --emit-jobs jobs.txt (README, "Experiments").
+# or, on a cluster: skillseq sweep --config ... --emit-jobs jobs.txt (docs/experiments.md).
 # Keys (checked on load; an unknown key, method or planner stops before any run, with file:line):
 #   learner   base learner config, relative to this file (every run starts from it)
 #   steps     budget of environment steps (skill executions) per run

@@ -51,7 +51,7 @@ contact:
   max_contacts: 4
 
 physics:
-  dt: 0.004             # 2 ms gave the same oracle and tolerance results at twice the cost (README, Physics)
+  dt: 0.004             # 2 ms gave the same oracle and tolerance results at twice the cost (docs/scene.md, Physics)
   stepper: dantzig
   quickstep_iterations: 50
   erp: 0.2
