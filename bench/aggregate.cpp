@@ -75,6 +75,7 @@ std::string fmt(double v, int prec = 6) {
 
 RunData readRun(const std::string& dir) {
   RunData r;
+  r.dir = dir;
   const std::string cfg = dir + "/config.yaml";
   try {
     const YAML::Node y = YAML::LoadFile(cfg);
@@ -271,11 +272,6 @@ ExperimentIndex readExperimentIndex(const std::string& dir) {
 
 namespace {
 
-struct VariantRuns {
-  std::string name, method;
-  std::vector<RunData> runs;  // finished, by seed
-};
-
 std::vector<std::uint64_t> multiplesGrid(std::uint64_t step, std::uint64_t budget, bool include_zero) {
   std::vector<std::uint64_t> g;
   if (step == 0) step = budget;
@@ -341,13 +337,14 @@ std::string cell(double v, int prec = 3) { return std::isnan(v) ? "n/a" : fmt(v,
 
 }  // namespace
 
-int aggregate(const std::string& results_dir, const AggregateOptions& options) {
+ResultsRuns readFinishedRuns(const std::string& results_dir) {
   const fs::path runs_dir = fs::path(results_dir) / "runs";
-  if (!fs::is_directory(runs_dir)) throw Error(runs_dir.string() + ": no such directory (nothing to aggregate)");
-  ExperimentIndex index = readExperimentIndex(results_dir);
+  if (!fs::is_directory(runs_dir)) throw Error(runs_dir.string() + ": no such directory (not a results directory)");
+  ResultsRuns out;
+  out.index = readExperimentIndex(results_dir);
   // Variants: the index's order, then any other directory under runs/ (sorted).
   std::vector<std::string> order;
-  for (const auto& [n, m] : index.variants) order.push_back(n);
+  for (const auto& [n, m] : out.index.variants) order.push_back(n);
   std::vector<std::string> extra;
   for (const auto& d : fs::directory_iterator(runs_dir))
     if (d.is_directory() && std::find(order.begin(), order.end(), d.path().filename().string()) == order.end())
@@ -355,9 +352,6 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
   std::sort(extra.begin(), extra.end());
   order.insert(order.end(), extra.begin(), extra.end());
 
-  std::vector<VariantRuns> variants;
-  int used = 0, skipped = 0;
-  std::uint64_t budget = index.steps, every = 0;
   for (const std::string& name : order) {
     VariantRuns v;
     v.name = name;
@@ -369,22 +363,50 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
     for (const fs::path& sd : seeds) {
       RunData r = readRun(sd.string());
       if (!r.finished) {
-        ++skipped;
+        ++out.skipped;
         continue;
       }
       r.variant = name;
       const fs::path marker = sd.string() + ".done";
       r.wall_seconds = fs::exists(marker) ? readWall(marker.string()) : -1.0;
       v.method = r.method;
-      budget = std::max(budget, r.steps);
-      if (every == 0) every = r.eval_every;
       v.runs.push_back(std::move(r));
     }
     std::sort(v.runs.begin(), v.runs.end(), [](const RunData& a, const RunData& b) { return a.seed < b.seed; });
-    used += static_cast<int>(v.runs.size());
-    if (!v.runs.empty()) variants.push_back(std::move(v));
+    out.used += static_cast<int>(v.runs.size());
+    if (!v.runs.empty()) out.variants.push_back(std::move(v));
   }
-  if (variants.empty()) throw Error(results_dir + ": no finished runs to aggregate");
+  if (out.variants.empty()) throw Error(results_dir + ": no finished runs");
+  return out;
+}
+
+bool sameDesign(const VariantRuns& a, const VariantRuns& b) {
+  if (a.runs.size() != b.runs.size()) return false;
+  for (std::size_t i = 0; i < a.runs.size(); ++i)
+    if (a.runs[i].seed != b.runs[i].seed || a.runs[i].eval_episodes != b.runs[i].eval_episodes ||
+        a.runs[i].eval_seed_base != b.runs[i].eval_seed_base)
+      return false;
+  return true;
+}
+
+std::vector<double> finalValues(const VariantRuns& v, int what) {
+  std::vector<double> x;
+  for (const RunData& r : v.runs)
+    x.push_back(what < 4 ? r.evals.back().success[static_cast<std::size_t>(what)] : r.evals.back().mean_return);
+  return x;
+}
+
+int aggregate(const std::string& results_dir, const AggregateOptions& options) {
+  ResultsRuns loaded = readFinishedRuns(results_dir);
+  const ExperimentIndex& index = loaded.index;
+  std::vector<VariantRuns>& variants = loaded.variants;
+  const int used = loaded.used, skipped = loaded.skipped;
+  std::uint64_t budget = index.steps, every = 0;
+  for (const VariantRuns& v : variants)
+    for (const RunData& r : v.runs) {
+      budget = std::max(budget, r.steps);
+      if (every == 0) every = r.eval_every;
+    }
 
   // Provenance: one revision and one scene and URDF for all runs, one learner
   // and task file per variant, unless --allow-mixed.
@@ -565,11 +587,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
   if (std::find(sample_marks.begin(), sample_marks.end(), budget) == sample_marks.end()) sample_marks.push_back(budget);
   const VariantRuns* reference = findVariant(variants, "improved");
   if (!reference) reference = &variants.front();
-  const auto final_of = [](const VariantRuns& v, int what) {
-    std::vector<double> x;
-    for (const RunData& r : v.runs) x.push_back(what < 4 ? r.evals.back().success[static_cast<std::size_t>(what)] : r.evals.back().mean_return);
-    return x;
-  };
+  const auto final_of = finalValues;
   const BootstrapOptions boot;  // B = 10 000, 95 %, fixed seed (stated in summary.md)
   char boot_seed[32];
   std::snprintf(boot_seed, sizeof boot_seed, "0x%016llx", static_cast<unsigned long long>(boot.seed));
@@ -638,14 +656,6 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
     double holm{kNaN};
   };
   std::vector<Comparison> comparisons;
-  const auto same_design = [](const VariantRuns& a, const VariantRuns& b) {
-    if (a.runs.size() != b.runs.size()) return false;
-    for (std::size_t i = 0; i < a.runs.size(); ++i)
-      if (a.runs[i].seed != b.runs[i].seed || a.runs[i].eval_episodes != b.runs[i].eval_episodes ||
-          a.runs[i].eval_seed_base != b.runs[i].eval_seed_base)
-        return false;
-    return true;
-  };
   for (const VariantRuns& v : variants) {
     if (&v == reference) continue;
     Comparison c;
@@ -657,7 +667,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
       c.test = "welch";
       c.p = c.welch.p;
     }
-    if (same_design(*reference, v) && !a.empty()) {
+    if (sameDesign(*reference, v) && !a.empty()) {
       c.paired = true;
       c.flip = signFlipTest(a, b);
       c.test = "sign-flip";

@@ -19,6 +19,7 @@ namespace skillseq::bench {
 
 /// One training run's files (RUN/eval.csv, RUN/episodes.csv, RUN/sources.csv if present, RUN/config.yaml).
 struct RunData {
+  std::string dir;  ///< The run directory it was read from.
   std::string variant;
   std::string method;
   std::uint64_t seed{0};
@@ -83,6 +84,31 @@ struct ExperimentIndex {
 };
 ExperimentIndex readExperimentIndex(const std::string& results_dir);
 void writeExperimentIndex(const std::string& results_dir, const ExperimentIndex& index);
+
+/// One variant's finished runs, sorted by seed.
+struct VariantRuns {
+  std::string name, method;
+  std::vector<RunData> runs;
+};
+
+/// The finished runs of a results directory, by variant: experiment.txt's
+/// order, then any other directory under runs/ (sorted).
+struct ResultsRuns {
+  ExperimentIndex index;
+  std::vector<VariantRuns> variants;  ///< Only variants with at least one finished run.
+  int used{0};     ///< Finished runs.
+  int skipped{0};  ///< Unfinished runs left out.
+};
+/// Reads every finished run under RESULTS/runs/VARIANT/seedS (wall time from its .done marker).
+/// @throws Error if RESULTS/runs is missing or holds no finished run.
+ResultsRuns readFinishedRuns(const std::string& results_dir);
+
+/// Both variants ran the same training seeds on the same evaluation scenes, so
+/// their final values pair by seed (sign-flip and paired t tests apply).
+bool sameDesign(const VariantRuns& a, const VariantRuns& b);
+
+/// Each run's final evaluation, in seed order: what 0..3 stage success, 4 mean return.
+std::vector<double> finalValues(const VariantRuns& v, int what);
 
 struct AggregateOptions {
   bool plots{true};  ///< Run gnuplot (the .gp and data files are written regardless).

@@ -155,6 +155,31 @@ Interval bootstrapMeanCi(const std::vector<double>& x, const BootstrapOptions& o
   return clipped(ci, *lo, *hi);
 }
 
+Interval bootstrapMeanDifferenceCi(const std::vector<double>& a, const std::vector<double>& b,
+                                   const BootstrapOptions& o) {
+  if (o.resamples < 1) throw Error("bootstrapMeanDifferenceCi: resamples must be >= 1");
+  if (!(o.level > 0.0 && o.level < 1.0)) throw Error("bootstrapMeanDifferenceCi: level must be in (0, 1)");
+  const std::vector<double> x = finite(a), y = finite(b);
+  if (x.empty() || y.empty()) return {kNaN, kNaN};
+  Rng rng(o.seed);
+  const auto resampledMean = [&rng](const std::vector<double>& v) {
+    const std::uint64_t n = v.size();
+    double sum = 0.0;
+    for (std::uint64_t i = 0; i < n; ++i) sum += v[rng.below(n)];
+    return sum / static_cast<double>(n);
+  };
+  std::vector<double> diffs(static_cast<std::size_t>(o.resamples));
+  for (double& d : diffs) {
+    const double mx = resampledMean(x);
+    d = mx - resampledMean(y);
+  }
+  std::sort(diffs.begin(), diffs.end());
+  const double tail = (1.0 - o.level) / 2.0;
+  const auto [xlo, xhi] = std::minmax_element(x.begin(), x.end());
+  const auto [ylo, yhi] = std::minmax_element(y.begin(), y.end());
+  return clipped({quantileSorted(diffs, tail), quantileSorted(diffs, 1.0 - tail)}, *xlo - *yhi, *xhi - *ylo);
+}
+
 Interval wilsonInterval(std::uint64_t k, std::uint64_t n, double z) {
   if (k > n) throw Error("wilsonInterval: k > n");
   if (n == 0) return {0.0, 1.0};

@@ -54,6 +54,13 @@ struct BootstrapOptions {
 /// interval stays in [0, 1]. Empty input gives NaN; n = 1 gives [x, x].
 Interval bootstrapMeanCi(const std::vector<double>& x, const BootstrapOptions& options = {});
 
+/// Percentile bootstrap CI of mean(a) - mean(b) for independent groups (e.g. two
+/// variants with different seeds): per resample, n_a seeds of `a` and n_b of `b`
+/// drawn with replacement, each group on its own, from Rng(seed). NaN entries are
+/// dropped; an empty group gives NaN; single values give [a - b, a - b].
+Interval bootstrapMeanDifferenceCi(const std::vector<double>& a, const std::vector<double>& b,
+                                   const BootstrapOptions& options = {});
+
 /// Wilson score interval for k successes of n trials (Newcombe 1998, method 3);
 /// always inside [0, 1]; lo = 0 at k = 0, hi = 1 at k = n. n = 0 gives [0, 1].
 Interval wilsonInterval(std::uint64_t k, std::uint64_t n, double z = kZ975);

@@ -197,6 +197,33 @@ BOOST_AUTO_TEST_CASE(bootstrap_percentile_interval) {
   BOOST_CHECK_THROW(bootstrapMeanCi(x, o), skillseq::Error);
 }
 
+BOOST_AUTO_TEST_CASE(bootstrap_difference_of_independent_means) {
+  // The definition, written out: per resample n_a draws from a, then n_b from b, one Rng(seed).
+  const std::vector<double> a{0.6, 0.8, 1.0}, b{0.0, 0.2, 0.1, 0.3};
+  BootstrapOptions o;
+  o.resamples = 999;
+  o.seed = 7;
+  skillseq::Rng rng(o.seed);
+  std::vector<double> diffs;
+  for (int r = 0; r < o.resamples; ++r) {
+    double sa = 0, sb = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) sa += a[rng.below(a.size())];
+    for (std::size_t i = 0; i < b.size(); ++i) sb += b[rng.below(b.size())];
+    diffs.push_back(sa / 3.0 - sb / 4.0);
+  }
+  std::sort(diffs.begin(), diffs.end());
+  const Interval ci = bootstrapMeanDifferenceCi(a, b, o);
+  BOOST_TEST(ci.lo == quantileSorted(diffs, 0.025));
+  BOOST_TEST(ci.hi == quantileSorted(diffs, 0.975));
+  BOOST_TEST((ci.lo > 0.4 && ci.hi < 0.9));  // the difference of means is 0.65
+  // Constant groups give the difference alone; empty groups NaN; NaN entries are dropped.
+  const Interval same = bootstrapMeanDifferenceCi({0.5, 0.5}, {0.0, std::nan(""), 0.0});
+  BOOST_TEST((same.lo == 0.5 && same.hi == 0.5));
+  BOOST_TEST(std::isnan(bootstrapMeanDifferenceCi({}, b).lo));
+  o.resamples = 0;
+  BOOST_CHECK_THROW(bootstrapMeanDifferenceCi(a, b, o), skillseq::Error);
+}
+
 BOOST_AUTO_TEST_CASE(holm_matches_r_p_adjust) {
   // p.adjust(c(0.01, 0.04, 0.03, 0.005), "holm") = 0.03 0.06 0.06 0.02
   const std::vector<double> adj = holmAdjust({0.01, 0.04, 0.03, 0.005});
