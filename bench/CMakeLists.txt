@@ -18,6 +18,8 @@ add_executable(skillseq
   plan_bench.cpp
   cmd_plan_bench.cpp
   planner_ablation.cpp
+  claims.cpp
+  cmd_claims.cpp
 )
 target_link_libraries(skillseq PRIVATE skillseq::learning skillseq::skills skillseq::world CLI11::CLI11)
 target_link_libraries(skillseq PRIVATE yaml-cpp)  # compare: experiment configs

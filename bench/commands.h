@@ -15,5 +15,6 @@ void addPlanBenchCommands(CLI::App& app);  // plan-bench
 void addLearningCommands(CLI::App& app);  // train, eval, inspect
 void addCompareCommands(CLI::App& app);   // compare, sweep, aggregate
 void addPerfCommands(CLI::App& app);      // perf
+void addClaimsCommands(CLI::App& app);    // claims
 
 }  // namespace skillseq::bench

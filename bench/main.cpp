@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   skillseq::bench::addLearningCommands(app);
   skillseq::bench::addCompareCommands(app);
   skillseq::bench::addPerfCommands(app);
+  skillseq::bench::addClaimsCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
