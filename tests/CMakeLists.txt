@@ -106,6 +106,13 @@ target_compile_definitions(bench_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skills
 add_dependencies(bench_test skillseq)
 set_tests_properties(bench_test PROPERTIES TIMEOUT 400 LABELS heavy)
 
+# bench: `skillseq claims` on synthetic results directories (fast; runs the CLI for its exit codes)
+skillseq_add_test(claims_test ${PROJECT_SOURCE_DIR}/bench/claims.cpp ${PROJECT_SOURCE_DIR}/bench/aggregate.cpp
+                  ${PROJECT_SOURCE_DIR}/bench/plots.cpp ${PROJECT_SOURCE_DIR}/bench/statistics.cpp)
+target_link_libraries(claims_test PRIVATE yaml-cpp)
+target_compile_definitions(claims_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
+add_dependencies(claims_test skillseq)
+
 # chaos: `compare` on smoke.yaml killed (SIGKILL) at seeded random moments and
 # restarted ends byte-identical to an uninterrupted run (heavy: a few minutes)
 if(TARGET skillseq)

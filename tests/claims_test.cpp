@@ -1,0 +1,302 @@
+// `skillseq claims`: synthetic results directories (the trainer's CSV headers,
+// learning/trainer.cpp) where each claim clearly holds, clearly does not, or
+// lacks its variants; the verdicts, Holm across the table and the files written.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#define BOOST_TEST_MODULE claims_test
+#include <boost/test/unit_test.hpp>
+
+#include "bench/claims.h"
+#include "world/error.h"
+
+namespace fs = std::filesystem;
+using namespace skillseq::bench;
+
+namespace {
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void writeFile(const fs::path& p, const std::string& s) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << s;
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("skillseq_claims_test_" + std::to_string(getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// What a synthetic run ends with: budget 100, evaluations at 52 (nominal 50) and 100.
+struct Synth {
+  std::string method{"improved"};
+  bool undersample{true};
+  double epsilon{0.15};                        ///< low_level.epsilon (a config key that can differ).
+  std::array<double, 4> success{1, 0, 0, 0};   ///< Final greedy success per stage.
+  std::array<double, 4> samples{10, 0, 0, 0};  ///< Final cumulative positive samples per stage.
+  double return_mid{10}, return_end{20};       ///< Greedy mean return at the two evaluations.
+};
+
+void synthRun(const fs::path& results, const std::string& variant, int seed, const Synth& s) {
+  const fs::path dir = results / "runs" / variant / ("seed" + std::to_string(seed));
+  writeFile(dir / "config.yaml", "run:\n  seed: " + std::to_string(seed) +
+                                     "\n  steps: 100\n  git_revision: abc\n  config: \"/x/" + variant +
+                                     ".yaml\"\nmethod: " + s.method + "\nlow_level:\n  epsilon: " +
+                                     std::to_string(s.epsilon) + "\n  hidden: [32, 64, 32]\n  undersample: " +
+                                     (s.undersample ? "true" : "false") +
+                                     "\neval:\n  every: 50\n  episodes: 20\n  seed_base: 1000000000\n");
+  std::ostringstream e;
+  e << "env_steps,episode,success_1,success_2,success_3,success_4,mean_return,mean_steps\n";
+  e << "52,6,0.5,0,0,0," << s.return_mid << ",10\n";
+  e << "100,10," << s.success[0] << "," << s.success[1] << "," << s.success[2] << "," << s.success[3] << ","
+    << s.return_end << ",10\n";
+  writeFile(dir / "eval.csv", e.str());
+  std::ostringstream p;
+  p << "episode,env_steps,return,stage,explored,steps,invalid,collisions,end_reason,samples_1,samples_2,samples_3,"
+       "samples_4,solver_messages,diverged\n";
+  p << "1,50,10,1,high,50,0,0,step_limit,1,0,0,0,0,0\n";
+  p << "2,100,30,2,low,50,0,0,budget," << s.samples[0] << "," << s.samples[1] << "," << s.samples[2] << ","
+    << s.samples[3] << ",0,0\n";
+  writeFile(dir / "episodes.csv", p.str());
+}
+
+/// "paper": 10 shared seeds (paired), where claims 2-5 hold and claim 1 holds for
+/// improved; traditional's stage 4 (6 of 10 seeds at 0.1) has raw p = 2/2^6 < 0.05
+/// against each baseline, which Holm across the table does not keep.
+fs::path paperDir(const fs::path& root) {
+  const fs::path d = root / "paper";
+  for (int seed = 1; seed <= 10; ++seed) {
+    const double j = 0.01 * seed;  // seed-to-seed spread
+    Synth improved;
+    improved.success = {1, 0.9, 0.8, 0.3 + j};
+    improved.samples = {200, 80.0 + seed, 60.0 + seed, 20.0 + seed};
+    improved.return_mid = 50 + seed;
+    improved.return_end = 150 + seed;
+    synthRun(d, "improved", seed, improved);
+    Synth no_us = improved;
+    no_us.undersample = false;
+    no_us.return_mid = 30 + seed;
+    no_us.return_end = 100 + seed;
+    synthRun(d, "improved-nous", seed, no_us);
+    Synth trad = improved;
+    trad.method = "traditional";
+    trad.success = {1, 0.5, 0.2, seed <= 6 ? 0.1 : 0.0};
+    trad.samples = {200, 10, 5, 0};
+    trad.return_mid = 40;
+    trad.return_end = 60;
+    synthRun(d, "traditional", seed, trad);
+    Synth ppo;
+    ppo.method = "ppo";
+    ppo.success = {1, 0.2 + j, 0, 0};
+    ppo.return_mid = 20;
+    ppo.return_end = 30 + j;
+    synthRun(d, "ppo", seed, ppo);
+    Synth schema = ppo;
+    schema.method = "schema";
+    schema.success = {0.8, 0.5 + 2 * j, 0.2, 0};
+    schema.return_end = 35;
+    synthRun(d, "schema", seed, schema);
+  }
+  return d;
+}
+
+/// "reversed": traditional collects more samples than improved (different seeds,
+/// so Welch); no baselines and no under-sampling pair (claims 1, 3, 4, 5 n/a).
+fs::path reversedDir(const fs::path& root) {
+  const fs::path d = root / "reversed";
+  for (int i = 0; i < 4; ++i) {
+    Synth improved;
+    improved.samples = {100, 5.0 + i, 2, 0};
+    synthRun(d, "improved-eps0.3", 1 + i, improved);
+    Synth trad;
+    trad.method = "traditional";
+    trad.samples = {100, 60.0 + 3 * i, 30, 10};
+    synthRun(d, "traditional-eps0.3", 11 + i, trad);
+  }
+  return d;
+}
+
+const ClaimRow& rowOf(const ClaimsTable& t, int claim, const std::string& dir_tail, const std::string& a,
+                      const std::string& b) {
+  for (const ClaimRow& r : t.rows)
+    if (r.claim == claim && r.applicable && r.variant_a == a && r.variant_b == b &&
+        fs::path(r.results_dir).filename() == dir_tail)
+      return r;
+  BOOST_FAIL("no row for claim " + std::to_string(claim) + " " + dir_tail + ": " + a + " vs " + b);
+  throw 0;
+}
+
+int run(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(mean_return_area_is_the_trapezoid_over_nominal_steps) {
+  RunData r;
+  r.steps = 100;
+  r.eval_every = 50;
+  r.evals = {{52, {0, 0, 0, 0}, 10.0}, {100, {0, 0, 0, 0}, 30.0}};
+  BOOST_TEST(meanReturnArea(r) == 20.0);
+  r.evals.insert(r.evals.begin(), {26, {0, 0, 0, 0}, 10.0});
+  r.eval_every = 25;  // nominal 25, 50, 100: (25·10 + 50·20) / 75
+  BOOST_TEST(meanReturnArea(r) == (250.0 + 1000.0) / 75.0, boost::test_tools::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(verdicts_pairing_and_holm_across_the_table) {
+  const fs::path root = tempDir("verdicts");
+  const ClaimsTable t = evaluateClaims({paperDir(root).string(), reversedDir(root).string()});
+
+  // Claim 1: improved reaches stage 4, ppo never does; paired sign-flip, all 10 seeds one way.
+  const ClaimRow& c1 = rowOf(t, 1, "paper", "improved", "ppo");
+  BOOST_TEST(c1.paired);
+  BOOST_TEST(c1.test == "sign-flip (paired)");
+  BOOST_TEST(c1.n_a == 10);
+  BOOST_TEST(c1.mean_b == 0.0);
+  BOOST_TEST(c1.effect == 0.355, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(c1.p == 2.0 / 1024.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST((c1.ci.lo > 0.3 && c1.ci.hi < 0.41));
+  BOOST_TEST(c1.verdict == "holds");
+  // Raw p = 2/64 < 0.05, but not after Holm: inconclusive.
+  const ClaimRow& c1t = rowOf(t, 1, "paper", "traditional", "ppo");
+  BOOST_TEST(c1t.p == 2.0 / 64.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(c1t.holm_p >= 0.05);
+  BOOST_TEST(c1t.verdict == "inconclusive");
+
+  // Claim 2: holds where improved samples more (paired), does not hold where
+  // traditional does (different seeds: Welch; the CI excludes the claimed side).
+  const ClaimRow& c2 = rowOf(t, 2, "paper", "improved", "traditional");
+  BOOST_TEST(c2.verdict == "holds");
+  BOOST_TEST(c2.note.find("s2 ") != std::string::npos);
+  const ClaimRow& c2r = rowOf(t, 2, "reversed", "improved-eps0.3", "traditional-eps0.3");
+  BOOST_TEST(!c2r.paired);
+  BOOST_TEST(c2r.test == "Welch");
+  BOOST_TEST(c2r.effect < 0.0);
+  BOOST_TEST(c2r.ci.hi < 0.0);
+  BOOST_TEST(c2r.verdict == "does not hold");
+  BOOST_TEST(c2r.note.find("configs also differ") == std::string::npos);
+
+  // Claims 3-5 hold in the paper dir; claim 4 pairs only the variants differing in low_level.undersample.
+  BOOST_TEST(rowOf(t, 3, "paper", "improved", "schema").verdict == "holds");
+  const ClaimRow& c4 = rowOf(t, 4, "paper", "improved", "improved-nous");
+  BOOST_TEST(c4.effect == (150.0 + 50.0 - 100.0 - 30.0) / 2.0, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(c4.verdict == "holds");
+  BOOST_TEST(rowOf(t, 5, "paper", "schema", "ppo").verdict == "holds");
+  int claim4_rows = 0;
+  for (const ClaimRow& r : t.rows) claim4_rows += r.claim == 4 && r.applicable ? 1 : 0;
+  BOOST_TEST(claim4_rows == 1);
+
+  // The reversed dir lacks the variants of claims 1, 3, 4 and 5: n/a rows, untested.
+  for (int claim : {1, 3, 4, 5}) {
+    int na = 0;
+    for (const ClaimRow& r : t.rows)
+      if (r.claim == claim && !r.applicable) {
+        ++na;
+        BOOST_TEST(fs::path(r.results_dir).filename() == "reversed");
+        BOOST_TEST(r.verdict == "n/a");
+        BOOST_TEST(std::isnan(r.p));
+        BOOST_TEST(r.reason.find("needs ") == 0u);
+      }
+    BOOST_TEST(na == 1);
+  }
+
+  // Holm across every tested row of the table, in order: 3x2 + 1 + 3x2 + 1 + 1 in paper, 1 in reversed.
+  std::vector<double> ps;
+  for (const ClaimRow& r : t.rows)
+    if (!std::isnan(r.p)) ps.push_back(r.p);
+  BOOST_TEST(t.holm_m == 16);
+  BOOST_TEST(ps.size() == 16u);
+  const std::vector<double> adjusted = holmAdjust(ps);
+  std::size_t k = 0;
+  for (const ClaimRow& r : t.rows)
+    if (!std::isnan(r.p)) BOOST_TEST(r.holm_p == adjusted[k++]);
+  // The reversed dir's Welch p is the smallest; the 13 rows at 2/1024 come next,
+  // so their Holm p is (m - 1) · 2/1024 = 0.029, still below 0.05.
+  BOOST_TEST(c2r.p < 2.0 / 1024.0);
+  BOOST_TEST(c1.holm_p == 15.0 * 2.0 / 1024.0, boost::test_tools::tolerance(1e-12));
+
+  // One line per claim.
+  BOOST_REQUIRE(t.summaries.size() == 5u);
+  BOOST_TEST(t.summaries[1].find("Claim 2 (Fig. 6): holds only in") == 0u);
+  BOOST_TEST(t.summaries[1].find("Does not hold in") != std::string::npos);
+  BOOST_TEST(t.summaries[2].find("holds (all 6 regimes)") != std::string::npos);
+  BOOST_TEST(t.summaries[3].find("holds (all 1 regime)") != std::string::npos);
+  BOOST_TEST(t.summaries[0].find("holds only in") != std::string::npos);
+  BOOST_TEST(t.summaries[0].find("Inconclusive in") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(configs_differing_beyond_the_claim_are_not_paired_for_undersampling) {
+  // An under-sampling "pair" that also changes low_level.epsilon is not claim 4's regime;
+  // claim 2's suffix pairing still matches it and says which keys differ.
+  const fs::path d = tempDir("confounded");
+  for (int seed = 1; seed <= 3; ++seed) {
+    Synth a;
+    synthRun(d, "improved-x", seed, a);
+    Synth b;
+    b.undersample = false;
+    b.epsilon = 0.3;
+    synthRun(d, "improved-y", seed, b);
+    Synth c;
+    c.method = "traditional";
+    c.epsilon = 0.3;
+    synthRun(d, "traditional-x", seed, c);
+  }
+  const ClaimsTable t = evaluateClaims({d.string()});
+  for (const ClaimRow& r : t.rows)
+    if (r.claim == 4) BOOST_TEST(!r.applicable);
+  const ClaimRow& c2 = rowOf(t, 2, "confounded", "improved-x", "traditional-x");
+  BOOST_TEST(c2.note.find("configs also differ in low_level.epsilon") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(files_written_and_errors) {
+  const fs::path root = tempDir("files");
+  const fs::path paper = paperDir(root);
+  const ClaimsTable t = evaluateClaims({paper.string(), reversedDir(root).string()});
+  const fs::path out = root / "out";
+  writeClaims(t, out.string());
+  const std::string csv = readFile(out / "claims.csv"), md = readFile(out / "claims.md");
+  BOOST_TEST(std::count(csv.begin(), csv.end(), '\n') == static_cast<long>(t.rows.size()) + 1);
+  BOOST_TEST(csv.find("claim,figure,statement,results_dir,variant_a") == 0u);
+  BOOST_TEST(csv.find(",sign-flip (paired),") != std::string::npos);
+  BOOST_TEST(csv.find(",Welch,") != std::string::npos);
+  for (const std::string& s : t.summaries) BOOST_TEST(md.find("- " + s + "\n") != std::string::npos);
+  BOOST_TEST(md.find("Holm–Bonferroni across every tested row of this table (m = 16)") != std::string::npos);
+  BOOST_TEST(md.find("| n/a |") != std::string::npos);
+  BOOST_TEST(md.find("**does not hold**") != std::string::npos);
+
+  // A missing dir, and a dir whose only run is unfinished, are errors.
+  BOOST_CHECK_THROW(evaluateClaims({(root / "nope").string()}), skillseq::Error);
+  const fs::path unfinished = root / "unfinished";
+  synthRun(unfinished, "improved", 1, Synth{});
+  writeFile(unfinished / "runs/improved/seed1/eval.csv",
+            "env_steps,episode,success_1,success_2,success_3,success_4,mean_return,mean_steps\n52,6,0,0,0,0,1,10\n");
+  BOOST_CHECK_THROW(evaluateClaims({unfinished.string()}), skillseq::Error);
+
+  // The command: --out, default to the first dir, non-zero exit on a bad dir.
+  const std::string cli = SKILLSEQ_CLI;
+  const fs::path out2 = root / "out2";
+  BOOST_TEST(run(cli + " claims " + paper.string() + " --out " + out2.string() + " > /dev/null") == 0);
+  BOOST_TEST(fs::exists(out2 / "claims.md"));
+  BOOST_TEST(run(cli + " claims " + paper.string() + " > /dev/null") == 0);
+  BOOST_TEST(fs::exists(paper / "claims.csv"));
+  BOOST_TEST(run(cli + " claims " + (root / "nope").string() + " 2> /dev/null") != 0);
+  BOOST_TEST(run(cli + " claims " + unfinished.string() + " 2> /dev/null") != 0);
+}
