@@ -266,6 +266,14 @@ void claimsOfDir(const std::string& dir, const ResultsRuns& res, std::vector<Cla
         } else {
           continue;
         }
+        std::map<std::string, int> revisions;
+        for (const VariantRuns* v : {&a, &b})
+          for (const RunData& r : v->runs) ++revisions[r.git_revision + (r.git_dirty ? " (dirty)" : "")];
+        if (revisions.size() > 1) {
+          std::vector<std::string> revs;
+          for (const auto& [rev, n] : revisions) revs.push_back((rev.empty() ? "(not recorded)" : rev) + " x" + std::to_string(n));
+          row.note += "; mixed git revisions: " + joined(revs);
+        }
         out.push_back(std::move(row));
       }
     if (out.size() == before) {
