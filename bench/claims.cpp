@@ -310,38 +310,31 @@ void writeText(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-std::string claimFigure(int claim) {
-  switch (claim) {
-    case 1: return "Fig. 5, stage 4";
-    case 2: return "Fig. 6";
-    case 3: return "Fig. 4";
-    case 4: return "Fig. 7";
-    case 5: return "Fig. 5, stages 2-4";
-  }
-  throw Error("claimFigure: no claim " + std::to_string(claim));
+namespace {
+
+struct ClaimInfo {
+  const char* figure;
+  const char* text;
+  const char* metric;
+};
+
+const ClaimInfo& claimInfo(int claim) {
+  static const ClaimInfo kClaims[] = {
+      {"Fig. 5, stage 4", "the method completes stage 4 and the baselines do not", "final greedy stage-4 success"},
+      {"Fig. 6", "improved exploration collects more positive samples than traditional in stages 2-4",
+       "final positive samples, stages 2+3+4"},
+      {"Fig. 4", "the method learns faster than the baselines (reward)", "mean greedy return over the run (area / steps)"},
+      {"Fig. 7", "under-sampling raises the reward", "mean greedy return over the run (area / steps)"},
+      {"Fig. 5, stages 2-4", "task schema beats PPO in stages 2-4", "final greedy success, mean of stages 2-4"}};
+  if (claim < 1 || claim > 5) throw Error("no claim " + std::to_string(claim) + "; claims are 1..5");
+  return kClaims[claim - 1];
 }
 
-std::string claimText(int claim) {
-  switch (claim) {
-    case 1: return "the method completes stage 4 and the baselines do not";
-    case 2: return "improved exploration collects more positive samples than traditional in stages 2-4";
-    case 3: return "the method learns faster than the baselines (reward)";
-    case 4: return "under-sampling raises the reward";
-    case 5: return "task schema beats PPO in stages 2-4";
-  }
-  throw Error("claimText: no claim " + std::to_string(claim));
-}
+}  // namespace
 
-std::string claimMetric(int claim) {
-  switch (claim) {
-    case 1: return "final greedy stage-4 success";
-    case 2: return "final positive samples, stages 2+3+4";
-    case 3:
-    case 4: return "mean greedy return over the run (area / steps)";
-    case 5: return "final greedy success, mean of stages 2-4";
-  }
-  throw Error("claimMetric: no claim " + std::to_string(claim));
-}
+std::string claimFigure(int claim) { return claimInfo(claim).figure; }
+std::string claimText(int claim) { return claimInfo(claim).text; }
+std::string claimMetric(int claim) { return claimInfo(claim).metric; }
 
 double meanReturnArea(const RunData& run) {
   if (run.evals.empty()) return kNaN;

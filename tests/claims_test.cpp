@@ -18,6 +18,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "bench/claims.h"
+#include "tests/test_support.h"
 #include "world/error.h"
 
 namespace fs = std::filesystem;
@@ -25,21 +26,11 @@ using namespace skillseq::bench;
 
 namespace {
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void writeFile(const fs::path& p, const std::string& s) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << s;
-}
+using skillseq::test::slurp;
+using skillseq::test::writeText;
 
 fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("skillseq_claims_test_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
+  const fs::path d = skillseq::test::freshDir("skillseq_claims_test", name);
   fs::create_directories(d);
   return d;
 }
@@ -56,7 +47,7 @@ struct Synth {
 
 void synthRun(const fs::path& results, const std::string& variant, int seed, const Synth& s) {
   const fs::path dir = results / "runs" / variant / ("seed" + std::to_string(seed));
-  writeFile(dir / "config.yaml", "run:\n  seed: " + std::to_string(seed) +
+  writeText(dir / "config.yaml", "run:\n  seed: " + std::to_string(seed) +
                                      "\n  steps: 100\n  git_revision: abc\n  config: \"/x/" + variant +
                                      ".yaml\"\nmethod: " + s.method + "\nlow_level:\n  epsilon: " +
                                      std::to_string(s.epsilon) + "\n  hidden: [32, 64, 32]\n  undersample: " +
@@ -67,14 +58,14 @@ void synthRun(const fs::path& results, const std::string& variant, int seed, con
   e << "52,6,0.5,0,0,0," << s.return_mid << ",10\n";
   e << "100,10," << s.success[0] << "," << s.success[1] << "," << s.success[2] << "," << s.success[3] << ","
     << s.return_end << ",10\n";
-  writeFile(dir / "eval.csv", e.str());
+  writeText(dir / "eval.csv", e.str());
   std::ostringstream p;
   p << "episode,env_steps,return,stage,explored,steps,invalid,collisions,end_reason,samples_1,samples_2,samples_3,"
        "samples_4,solver_messages,diverged\n";
   p << "1,50,10,1,high,50,0,0,step_limit,1,0,0,0,0,0\n";
   p << "2,100,30,2,low,50,0,0,budget," << s.samples[0] << "," << s.samples[1] << "," << s.samples[2] << ","
     << s.samples[3] << ",0,0\n";
-  writeFile(dir / "episodes.csv", p.str());
+  writeText(dir / "episodes.csv", p.str());
 }
 
 /// "paper": 10 shared seeds (paired), where claims 2-5 hold and claim 1 holds for
@@ -272,7 +263,7 @@ BOOST_AUTO_TEST_CASE(files_written_and_errors) {
   const ClaimsTable t = evaluateClaims({paper.string(), reversedDir(root).string()});
   const fs::path out = root / "out";
   writeClaims(t, out.string());
-  const std::string csv = readFile(out / "claims.csv"), md = readFile(out / "claims.md");
+  const std::string csv = slurp(out / "claims.csv"), md = slurp(out / "claims.md");
   BOOST_TEST(std::count(csv.begin(), csv.end(), '\n') == static_cast<long>(t.rows.size()) + 1);
   BOOST_TEST(csv.find("claim,figure,statement,results_dir,variant_a") == 0u);
   BOOST_TEST(csv.find(",sign-flip (paired),") != std::string::npos);
@@ -286,7 +277,7 @@ BOOST_AUTO_TEST_CASE(files_written_and_errors) {
   BOOST_CHECK_THROW(evaluateClaims({(root / "nope").string()}), skillseq::Error);
   const fs::path unfinished = root / "unfinished";
   synthRun(unfinished, "improved", 1, Synth{});
-  writeFile(unfinished / "runs/improved/seed1/eval.csv",
+  writeText(unfinished / "runs/improved/seed1/eval.csv",
             "env_steps,episode,success_1,success_2,success_3,success_4,mean_return,mean_steps\n52,6,0,0,0,0,1,10\n");
   BOOST_CHECK_THROW(evaluateClaims({unfinished.string()}), skillseq::Error);
 

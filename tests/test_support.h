@@ -38,6 +38,12 @@ inline std::string slurp(const std::filesystem::path& p) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+/// Writes `text` to `p`, creating its parent directories.
+inline void writeText(const std::filesystem::path& p, const std::string& text) {
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
 /// A path under $TMP/<suite>/ that does not exist yet (its parent does).
 inline std::filesystem::path freshDir(const std::string& suite, const std::string& name) {
   // Per process: two checkouts' test runs on one machine must not share directories.
