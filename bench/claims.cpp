@@ -183,15 +183,23 @@ void decide(ClaimRow& row) {
   }
 }
 
-std::string regimeName(const ClaimRow& r) {
-  return r.applicable ? r.results_dir + ": " + r.variant_a + " vs " + r.variant_b : r.results_dir;
+/// "DIR: a vs b, c vs d; DIR2: e vs f", in row order.
+std::string regimeList(const std::vector<const ClaimRow*>& rows) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> by_dir;
+  for (const ClaimRow* r : rows) {
+    if (by_dir.empty() || by_dir.back().first != r->results_dir) by_dir.push_back({r->results_dir, {}});
+    by_dir.back().second.push_back(r->variant_a + " vs " + r->variant_b);
+  }
+  std::vector<std::string> parts;
+  for (const auto& [dir, pairs] : by_dir) parts.push_back(dir + ": " + joined(pairs));
+  return joined(parts, "; ");
 }
 
 std::string summarise(int claim, const std::vector<ClaimRow>& rows) {
-  std::vector<std::string> holds, fails, unsure;
+  std::vector<const ClaimRow*> holds, fails, unsure;
   for (const ClaimRow& r : rows) {
     if (r.claim != claim || !r.applicable) continue;
-    (r.verdict == "holds" ? holds : r.verdict == "does not hold" ? fails : unsure).push_back(regimeName(r));
+    (r.verdict == "holds" ? holds : r.verdict == "does not hold" ? fails : unsure).push_back(&r);
   }
   const std::size_t n = holds.size() + fails.size() + unsure.size();
   const std::string head = "Claim " + std::to_string(claim) + " (" + claimFigure(claim) + "): ";
@@ -201,9 +209,9 @@ std::string summarise(int claim, const std::vector<ClaimRow>& rows) {
   if (fails.size() == n) return head + "does not hold" + all;
   if (unsure.size() == n) return head + "inconclusive" + all;
   std::string s = head;
-  if (!holds.empty()) s += "holds only in " + joined(holds, "; ");
-  if (!fails.empty()) s += std::string(holds.empty() ? "" : ". ") + "Does not hold in " + joined(fails, "; ");
-  if (!unsure.empty()) s += std::string(". ") + "Inconclusive in " + joined(unsure, "; ");
+  if (!holds.empty()) s += "holds only in " + regimeList(holds);
+  if (!fails.empty()) s += std::string(holds.empty() ? "" : ". ") + "Does not hold in " + regimeList(fails);
+  if (!unsure.empty()) s += std::string(". ") + "Inconclusive in " + regimeList(unsure);
   return s;
 }
 
