@@ -238,8 +238,10 @@ BOOST_AUTO_TEST_CASE(configs_differing_beyond_the_claim_are_not_paired_for_under
   // An under-sampling "pair" that also changes low_level.epsilon is not claim 4's regime;
   // claim 2's suffix pairing still matches it and says which keys differ.
   const fs::path d = tempDir("confounded");
+  const double improved_s2[] = {5, 1, 0}, traditional_s2[] = {1, 4, 3};  // differences 4, -3, -3
   for (int seed = 1; seed <= 3; ++seed) {
     Synth a;
+    a.samples = {10, improved_s2[seed - 1], 0, 0};
     synthRun(d, "improved-x", seed, a);
     Synth b;
     b.undersample = false;
@@ -248,6 +250,7 @@ BOOST_AUTO_TEST_CASE(configs_differing_beyond_the_claim_are_not_paired_for_under
     Synth c;
     c.method = "traditional";
     c.epsilon = 0.3;
+    c.samples = {10, traditional_s2[seed - 1], 0, 0};
     synthRun(d, "traditional-x", seed, c);
   }
   const ClaimsTable t = evaluateClaims({d.string()});
@@ -255,6 +258,13 @@ BOOST_AUTO_TEST_CASE(configs_differing_beyond_the_claim_are_not_paired_for_under
     if (r.claim == 4) BOOST_TEST(!r.applicable);
   const ClaimRow& c2 = rowOf(t, 2, "confounded", "improved-x", "traditional-x");
   BOOST_TEST(c2.note.find("configs also differ in low_level.epsilon") != std::string::npos);
+  // A wrong-signed effect whose interval still reaches the claimed side: does not
+  // hold, and the reason says it is not a significant reversal.
+  BOOST_TEST(c2.effect == -2.0 / 3.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(c2.ci.hi > 0.0);
+  BOOST_TEST(c2.p == 1.0, boost::test_tools::tolerance(1e-12));  // 8 sign patterns, all as extreme or more
+  BOOST_TEST(c2.verdict == "does not hold");
+  BOOST_TEST(c2.reason.find("not a significant reversal") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(files_written_and_errors) {
