@@ -63,6 +63,31 @@ BOOST_AUTO_TEST_CASE(each_skill_succeeds_with_oracle_parameters) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(a_gripper_action_ends_once_the_fingers_are_still) {
+  // motion.gripper_settle: Grasp closes on the block and stops waiting once the
+  // fingers stall on it; 0 waits gripper_close_time out. Same outcome, fewer steps.
+  const auto graspSteps = [&](double settle, double& opening) {
+    sk::TaskConfig c = config;
+    c.motion.gripper_settle = settle;
+    sk::TaskEnv e(c);
+    e.reset(2);
+    const sk::Action pull = sk::oracleParameters(e, SkillId::kPull);
+    e.step(SkillId::kPull, pull.x, pull.y);
+    const sk::Action a = sk::oracleParameters(e, SkillId::kGrasp);
+    const sk::StepResult r = e.step(SkillId::kGrasp, a.x, a.y);
+    BOOST_TEST(r.new_stage == 2, r.outcome.reason);
+    opening = skillseq::world::gripperOpening(e.world().state());
+    return r.outcome.sim_steps;
+  };
+  double early_opening = 0.0, full_opening = 0.0;
+  const std::uint64_t early = graspSteps(config.motion.gripper_settle, early_opening);
+  const std::uint64_t full = graspSteps(0.0, full_opening);
+  BOOST_TEST(config.motion.gripper_settle > 0.0);
+  BOOST_TEST(early < full);
+  // Closed on the 40 mm block either way (the fingers' closed gap is 16 mm).
+  BOOST_TEST(early_opening == full_opening, boost::test_tools::tolerance(1e-3));
+}
+
 BOOST_AUTO_TEST_CASE(pull_and_grasp_fail_with_far_off_parameters) {
   env.reset(2);
   const sk::StepResult pull = oracleStep(SkillId::kPull, -0.10, 0.0);  // 10 cm short of the bar
