@@ -30,6 +30,11 @@ Vector7d home(const sw::SceneConfig& c) {
   return q;
 }
 
+sw::SceneConfig withArm(sw::SceneConfig c, const char* arm) {
+  c.physics.arm = arm;
+  return c;
+}
+
 }  // namespace
 
 BOOST_FIXTURE_TEST_SUITE(robot_description, SceneFixture)
@@ -187,8 +192,7 @@ BOOST_AUTO_TEST_CASE(drawer_slider_stops_at_its_limits) {
 BOOST_AUTO_TEST_CASE(hybrid_arm_is_kinematic_in_free_space_and_follows_the_servo_law) {
   // physics.arm hybrid: with nothing touched, each step lands the arm exactly
   // where the servo law v = clamp(v_ref + k (q_ref - q), v_max) takes it.
-  sw::SceneConfig c = config;
-  c.physics.arm = "hybrid";
+  const sw::SceneConfig c = withArm(config, "hybrid");
   sw::World w(robot, c);
   w.reset(3);
   Vector7d target = w.state().q;
@@ -215,8 +219,7 @@ BOOST_AUTO_TEST_CASE(hybrid_arm_is_kinematic_in_free_space_and_follows_the_servo
 BOOST_AUTO_TEST_CASE(hybrid_arm_turns_dynamic_in_contact) {
   // Pressed down onto the table the arm must be driven by its force-limited
   // motors (guarded moves stall), not kinematically through the table.
-  sw::SceneConfig c = config;
-  c.physics.arm = "hybrid";
+  const sw::SceneConfig c = withArm(config, "hybrid");
   sw::World w(robot, c);
   w.reset(3);
   Vector7d down = w.state().q;

@@ -130,6 +130,7 @@ struct World::Impl {
   std::vector<Body> bodies;
   std::vector<int> arm_bodies;                 // bodies of the 7 arm links (not the fingers)
   bool arm_kinematic{false};                   // the arm bodies are kinematic this step
+  enum class ArmMode { kHybrid, kDynamic, kKinematic } arm_mode{ArmMode::kHybrid};  // physics.arm, parsed once
   Vector7d q_now{Vector7d::Zero()};            // hinge angles after the last step (read once per step)
   std::uint64_t kinematic_steps{0};
   std::vector<int> link_body;                  // body index per link, -1 = static
@@ -645,8 +646,7 @@ struct World::Impl {
     dSpaceCollide(space, this, &nearCallback);
     std::sort(touching.begin(), touching.end());
     touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
-    const std::string& arm = config.physics.arm;
-    if (arm == "kinematic" || (arm == "hybrid" && !armNeedsDynamics())) {
+    if (arm_mode == ArmMode::kKinematic || (arm_mode == ArmMode::kHybrid && !armNeedsDynamics())) {
       driveKinematic();
     } else {
       makeArmDynamic();
@@ -685,6 +685,9 @@ struct World::Impl {
     messages = 0;
     arm_kinematic = false;
     kinematic_steps = 0;
+    arm_mode = config.physics.arm == "dynamic"     ? ArmMode::kDynamic
+               : config.physics.arm == "kinematic" ? ArmMode::kKinematic
+                                                   : ArmMode::kHybrid;
     touching.clear();
     log.clear();
     dRandSetSeed(static_cast<unsigned long>(seed & 0xFFFFFFFFULL));
