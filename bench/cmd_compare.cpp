@@ -174,8 +174,10 @@ std::vector<RunSpec> prepare(const Experiment& x, const std::string& out, const 
   writePlannerVariantsBench(x, configs, abs_out, agents, rerun_stale);
   // Seed-major, so a study stopped early has every variant at the same seeds.
   std::vector<RunSpec> runs;
-  for (std::uint64_t seed : x.seeds)
+  for (std::uint64_t seed : x.allSeeds())
     for (std::size_t i = 0; i < x.variants.size(); ++i) {
+      const auto& own = x.seedsOf(x.variants[i]);
+      if (std::find(own.begin(), own.end(), seed) == own.end()) continue;
       RunSpec r;
       r.variant = x.variants[i].name;
       r.method = x.variants[i].method;
@@ -291,8 +293,8 @@ void runCompare(const CompareCli& c) {
     if (fs::exists(r.marker)) ++done;
     else queue.push_back(&r);
   }
-  std::fprintf(stderr, "compare: %zu runs (%zu variants x %zu seeds, %llu steps each), %zu already done, %d at a time -> %s\n",
-               runs.size(), x.variants.size(), x.seeds.size(), static_cast<unsigned long long>(x.steps), done, jobs,
+  std::fprintf(stderr, "compare: %zu runs (%zu variants, up to %zu seeds each, %llu steps per run), %zu already done, %d at a time -> %s\n",
+               runs.size(), x.variants.size(), x.allSeeds().size(), static_cast<unsigned long long>(x.steps), done, jobs,
                out.c_str());
   struct Child {
     const RunSpec* run;

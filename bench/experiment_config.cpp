@@ -62,7 +62,28 @@ bool validName(const std::string& s) {
   return true;
 }
 
+std::vector<std::uint64_t> seedList(const std::string& file, const YAML::Node& list, const std::string& key) {
+  if (!list.IsSequence() || list.size() == 0) failAt(file, list, key + ": expected a non-empty list");
+  std::vector<std::uint64_t> seeds;
+  for (const auto& s : list) {
+    const auto v = scalar<long long>(file, s, key);
+    if (v < 0) failAt(file, s, key + ": must be >= 0");
+    if (std::find(seeds.begin(), seeds.end(), static_cast<std::uint64_t>(v)) != seeds.end())
+      failAt(file, s, key + ": duplicate " + std::to_string(v));
+    seeds.push_back(static_cast<std::uint64_t>(v));
+  }
+  return seeds;
+}
+
 }  // namespace
+
+std::vector<std::uint64_t> Experiment::allSeeds() const {
+  std::vector<std::uint64_t> all = seeds;
+  for (const Variant& v : variants)
+    for (std::uint64_t s : v.seeds)
+      if (std::find(all.begin(), all.end(), s) == all.end()) all.push_back(s);
+  return all;
+}
 
 Experiment loadExperiment(const std::string& path, const learning::AgentRegistry& agents) {
   Experiment x;
@@ -88,14 +109,7 @@ Experiment loadExperiment(const std::string& path, const learning::AgentRegistry
     x.steps = static_cast<std::uint64_t>(s);
   }
   if (!root["seeds"]) failAt(path, root, "seeds: missing (a list of run seeds)");
-  if (!root["seeds"].IsSequence() || root["seeds"].size() == 0) failAt(path, root["seeds"], "seeds: expected a non-empty list");
-  for (const auto& s : root["seeds"]) {
-    const auto v = scalar<long long>(path, s, "seeds");
-    if (v < 0) failAt(path, s, "seeds: must be >= 0");
-    if (std::find(x.seeds.begin(), x.seeds.end(), static_cast<std::uint64_t>(v)) != x.seeds.end())
-      failAt(path, s, "seeds: duplicate " + std::to_string(v));
-    x.seeds.push_back(static_cast<std::uint64_t>(v));
-  }
+  x.seeds = seedList(path, root["seeds"], "seeds");
   if (root["eval"]) {
     checkKeys(path, root["eval"], "eval", {"every", "episodes", "seed_base"});
     x.eval = root["eval"];
@@ -113,7 +127,7 @@ Experiment loadExperiment(const std::string& path, const learning::AgentRegistry
     if (m.IsScalar()) {
       v.name = v.method = m.as<std::string>();
     } else {
-      checkKeys(path, m, "methods[]", {"name", "method", "learner", "planner"});
+      checkKeys(path, m, "methods[]", {"name", "method", "learner", "planner", "seeds"});
       if (!m["name"] && !m["method"]) failAt(path, m, "methods[]: needs name or method");
       v.method = scalar<std::string>(path, m["method"] ? m["method"] : m["name"], "method");
       v.name = m["name"] ? scalar<std::string>(path, m["name"], "name") : v.method;
@@ -122,6 +136,7 @@ Experiment loadExperiment(const std::string& path, const learning::AgentRegistry
         if (m["learner"]["method"]) failAt(path, m["learner"]["method"], "learner.method: use the variant's method: key");
         v.learner = m["learner"];
       }
+      if (m["seeds"]) v.seeds = seedList(path, m["seeds"], "methods[].seeds");
       if (m["planner"]) {
         v.planner = scalar<std::string>(path, m["planner"], "planner");
         if (!planners.contains(v.planner)) {

@@ -19,6 +19,9 @@ struct Variant {
   std::string method;   ///< Agent registry name.
   YAML::Node learner;   ///< Overrides of the base learner config (deep-merged).
   std::string planner;  ///< Overrides the task file's planner.planner ("" = keep).
+  /// This variant's run seeds, when it runs fewer or others than the study's
+  /// (e.g. cheap-to-tell baselines at 3 seeds beside 10 of the method); empty = the study's.
+  std::vector<std::uint64_t> seeds;
 };
 
 struct Experiment {
@@ -29,6 +32,11 @@ struct Experiment {
   YAML::Node eval;      ///< Overrides of the learner's eval: section.
   int jobs{1};
   std::vector<Variant> variants;
+
+  /// The variant's seeds: its own list if it has one, else the study's.
+  const std::vector<std::uint64_t>& seedsOf(const Variant& v) const { return v.seeds.empty() ? seeds : v.seeds; }
+  /// Every seed some variant runs, in the study's order, then each variant's extras in order.
+  std::vector<std::uint64_t> allSeeds() const;
   ExperimentIndex index;
 };
 

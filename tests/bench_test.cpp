@@ -292,6 +292,8 @@ BOOST_AUTO_TEST_CASE(config_errors_stop_before_any_run) {
        "undersampel"},
       {"planner", "learner: " + learner + "\nseeds: [1]\nmethods:\n  - {name: x, method: improved, planner: RRTConect}\n",
        "unknown planner 'RRTConect'"},
+      {"variant_seeds", "learner: " + learner + "\nseeds: [1]\nmethods:\n  - {name: x, method: random, seeds: [2, 2]}\n",
+       "bad.yaml:4:42: methods[].seeds: duplicate 2"},
   };
   for (const auto& c : cases) {
     BOOST_TEST_CONTEXT(c.name) {
@@ -305,6 +307,27 @@ BOOST_AUTO_TEST_CASE(config_errors_stop_before_any_run) {
       BOOST_TEST(!fs::exists(dir / "out/runs"));
     }
   }
+}
+
+// A variant's own seeds: it runs those, the others the study's, seed-major.
+BOOST_AUTO_TEST_CASE(a_variant_runs_its_own_seeds) {
+  const fs::path d = tempDir("variant_seeds");
+  const std::string learner = std::string(SKILLSEQ_SOURCE_DIR) + "/data/experiments/learner.yaml";
+  writeFile(d / "x.yaml", "learner: " + learner + "\nsteps: 10\nseeds: [1, 2, 3]\nmethods:\n  - improved\n"
+                          "  - {name: few, method: random, seeds: [2, 7]}\n");
+  const fs::path jobs = d / "jobs.txt";
+  BOOST_REQUIRE_EQUAL(run(kCli + " sweep --config " + (d / "x.yaml").string() + " --out " + (d / "out").string() +
+                          " --emit-jobs " + jobs.string() + " 2> " + (d / "sweep.log").string()),
+                      0);
+  std::vector<std::string> order;
+  std::istringstream lines(readFile(jobs));
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t at = line.find("/runs/");
+    BOOST_REQUIRE_MESSAGE(at != std::string::npos, line);
+    order.push_back(line.substr(at + 6, line.find(".done", at) - at - 6));
+  }
+  const std::vector<std::string> expect = {"improved/seed1", "improved/seed2", "few/seed2", "improved/seed3", "few/seed7"};
+  BOOST_TEST(order == expect, boost::test_tools::per_element());
 }
 
 BOOST_AUTO_TEST_CASE(compare_is_independent_of_jobs_and_resumes_after_a_kill) {
