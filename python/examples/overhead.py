@@ -6,7 +6,9 @@ the binding, the C++ TaskEnvironment::step call alone (info step_ms); overhead =
 the difference, per step. Then it replays the same seeds and actions through
 build/bin/skillseq_replay (C++ only) and checks the result hashes agree.
 (2) runs two random streams (seeds S and S + 1, N/2 steps each) one after the
-other in one TaskEnv, then side by side in VectorEnv(2): the same N env steps.
+other in one TaskEnv, then side by side in VectorEnv(2): the same N env steps,
+stepped in lockstep (step) and asynchronously (send/recv: each env goes on as
+soon as its own step is done).
 
     PYTHONPATH=build/python /usr/bin/python3 python/examples/overhead.py [--episodes 4] [--vector-steps 24] [--repeat 1]
 """
@@ -100,7 +102,20 @@ def throughput(n_steps, seed):
         same = venv.call("result_hash") == [hash_a, hash_b]
     # > 1: a worker's steps took longer than the same steps alone (CPU contention).
     slowdown = inner.sum() / (sum(a) + sum(b))
-    return 2 * half / single, 2 * half / vector, same, bound, slowdown
+    with skillseq.VectorEnv(2, seeds=[seed, seed + 1]) as venv:
+        venv.reset()
+        rngs = [np.random.default_rng(seed + i) for i in range(2)]
+        left = [half, half]
+        t0 = time.perf_counter()
+        venv.send([env.sample_action(r) for r in rngs])
+        while venv._in_flight.any():
+            for i in venv.recv()[5]:
+                left[i] -= 1
+                if left[i] > 0:
+                    venv.send([env.sample_action(rngs[i])], env_ids=[i])
+        asynchronous = time.perf_counter() - t0
+        same = same and venv.call("result_hash") == [hash_a, hash_b]
+    return 2 * half / single, 2 * half / vector, 2 * half / asynchronous, same, bound, slowdown
 
 
 def main():
@@ -126,16 +141,19 @@ def main():
           f"median {statistics.median(overhead_us):7.1f} us   max {max(overhead_us):7.1f} us")
     print(f"    result hashes equal to C++: {py_hashes == cpp_hashes}")
 
-    ratios = []
+    ratios, async_ratios = [], []
     for rep in range(args.repeat):  # alternating, as other load on the machine comes and goes
-        single, vector, same, bound, slowdown = throughput(args.vector_steps, args.seed)
+        single, vector, asynchronous, same, bound, slowdown = throughput(args.vector_steps, args.seed)
         ratios.append(vector / single)
+        async_ratios.append(asynchronous / single)
         print(f"(2) {args.vector_steps} random env steps (2 streams): one TaskEnv {single:.2f} steps/s, "
-              f"VectorEnv(2) {vector:.2f} steps/s (x{vector / single:.2f}); same results: {same}")
+              f"VectorEnv(2) step {vector:.2f} steps/s (x{vector / single:.2f}), "
+              f"send/recv {asynchronous:.2f} steps/s (x{asynchronous / single:.2f}); same results: {same}")
         print(f"    lockstep bound on 2 idle cores x{bound:.2f}; the workers' steps took x{slowdown:.2f} "
               "their time alone")
     if args.repeat > 1:
-        print(f"    VectorEnv(2) / one env: median x{statistics.median(ratios):.2f} over {args.repeat} runs")
+        print(f"    VectorEnv(2) / one env: step median x{statistics.median(ratios):.2f}, send/recv median "
+              f"x{statistics.median(async_ratios):.2f} over {args.repeat} runs")
     print(f"load average after: {os.getloadavg()[0]:.2f}")
 
 

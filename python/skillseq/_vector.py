@@ -6,9 +6,16 @@ each sub-env lives in its own process, started with the 'spawn' (or
 'forkserver') context and driven over a pipe. Env i sees exactly the calls a
 lone TaskEnv would, so the same seeds and actions give the same results as n
 envs stepped one after another.
+
+Two ways to step: step(actions) moves every env and waits for the slowest
+(Gymnasium's lockstep), and send(actions, env_ids) / recv(min_envs) (envpool's
+asynchronous mode) return whichever envs have finished, so a skill that takes
+ten times longer in one env does not idle the other workers. Each env's results
+depend only on its own seeds and actions, in either mode.
 """
 
 import multiprocessing as mp
+import multiprocessing.connection
 import pickle
 import traceback
 
@@ -130,6 +137,8 @@ class VectorEnv:
         self.num_envs = int(n)
         self._seeds = None if seeds is None else [int(s) for s in seeds]
         self._closed = False
+        self._in_flight = np.zeros(self.num_envs, dtype=bool)  # send() without recv() yet
+        self._resetting = np.zeros(self.num_envs, dtype=bool)  # ... and it was an autoreset
         self._conns, self._procs = [], []
         ctx = mp.get_context(context)
         for _ in range(self.num_envs):
@@ -176,6 +185,7 @@ class VectorEnv:
         results, first_error = [], None
         for i in (range(self.num_envs) if indices is None else indices):
             value, failed = self._receive(i)
+            self._in_flight[i] = False
             if failed and first_error is None:
                 first_error = value
             results.append(value)
@@ -183,13 +193,20 @@ class VectorEnv:
             raise first_error
         return results
 
+    def _require_idle(self, what, ids=None):
+        busy = [int(i) for i in np.flatnonzero(self._in_flight) if ids is None or i in ids]
+        if busy:
+            raise RuntimeError(f"{what}: envs {busy} have a send() in flight; recv() them first")
+
     def call_one(self, i, name, *args, **kwargs):
-        """Calls method (or reads attribute) `name` of env i."""
+        """Calls method (or reads attribute) `name` of env i (others may be in flight)."""
+        self._require_idle("call_one", [i])
         self._send(i, "call", (name, args, kwargs))
         return self._receive_all([i])[0]
 
     def call(self, name, *args, **kwargs):
         """Calls `name` on every env (in parallel); a list of the results."""
+        self._require_idle("call")
         for i in range(self.num_envs):
             self._send(i, "call", (name, args, kwargs))
         return self._receive_all()
@@ -197,6 +214,7 @@ class VectorEnv:
     # -- Gymnasium vector API ------------------------------------------------
     def reset(self, *, seed=None, options=None):
         """Resets every env; returns (observations (n, 6), infos)."""
+        self._require_idle("reset")
         if seed is None and self._seeds is not None:
             seeds, self._seeds = self._seeds, None
         elif seed is None or isinstance(seed, (list, tuple)):
@@ -225,28 +243,82 @@ class VectorEnv:
         if (isinstance(actions, tuple) and len(actions) == 2 and isinstance(actions[0], np.ndarray)
                 and actions[0].shape == (self.num_envs,) and np.shape(actions[1]) == (self.num_envs, 2)):
             actions = [(skill, params) for skill, params in zip(actions[0], np.asarray(actions[1]))]
-        actions = list(actions)
+        actions = self._batch_to_list(actions)
         if len(actions) != self.num_envs:
             raise ValueError(f"step: {self.num_envs} actions expected (got {len(actions)})")
-        for i, a in enumerate(actions):
+        self._require_idle("step")
+        self._dispatch(range(self.num_envs), actions)
+        results = self._receive_all()
+        return self._collect(range(self.num_envs), results)[:5]
+
+    def send(self, actions, env_ids=None):
+        """Starts one step in each env of `env_ids` (default: all) and returns at
+        once; recv() collects them. An env whose episode ended resets instead, as
+        in step(). An env may have one send() in flight at a time."""
+        ids = list(range(self.num_envs)) if env_ids is None else [int(i) for i in np.atleast_1d(env_ids)]
+        actions = self._batch_to_list(actions, len(ids))
+        if len(actions) != len(ids):
+            raise ValueError(f"send: {len(ids)} actions expected (got {len(actions)})")
+        for i in ids:
+            if not 0 <= i < self.num_envs:
+                raise ValueError(f"send: env id {i} out of range [0, {self.num_envs})")
+        if len(set(ids)) != len(ids):
+            raise ValueError(f"send: repeated env ids {ids}")
+        if self._in_flight[ids].any():
+            raise RuntimeError(f"send: envs {[i for i in ids if self._in_flight[i]]} already have a step in flight")
+        self._dispatch(ids, actions)
+
+    def recv(self, min_envs=1, timeout=None):
+        """Waits until at least `min_envs` envs in flight have finished (all of
+        them if fewer are in flight) and returns every finished one, in env-id
+        order: (obs (k, 6), rewards (k,), terminated (k,), truncated (k,), infos,
+        env_ids (k,)). Which envs come back together depends on timing; what each
+        env returns does not. `timeout` [s]: RuntimeError if nothing finished by then."""
+        pending = [int(i) for i in np.flatnonzero(self._in_flight)]
+        if not pending:
+            raise RuntimeError("recv: no env has a step in flight; send() first")
+        want = min(max(int(min_envs), 1), len(pending))
+        ready = set()
+        while len(ready) < want:
+            waiting = [self._conns[i] for i in pending if i not in ready]
+            done = multiprocessing.connection.wait(waiting, timeout)
+            if not done:
+                raise RuntimeError(f"recv: no env finished within {timeout} s")
+            ready.update(i for i in pending if self._conns[i] in done)
+        ids = sorted(ready)
+        results = self._receive_all(ids)  # marks them received even if one failed
+        return self._collect(ids, results) + (np.asarray(ids, dtype=np.int64),)
+
+    def _batch_to_list(self, actions, n=None):
+        n = self.num_envs if n is None else n
+        if (isinstance(actions, tuple) and len(actions) == 2 and isinstance(actions[0], np.ndarray)
+                and actions[0].shape == (n,) and np.shape(actions[1]) == (n, 2)):
+            return [(skill, params) for skill, params in zip(actions[0], np.asarray(actions[1]))]
+        return list(actions)
+
+    def _dispatch(self, ids, actions):
+        for i, a in zip(ids, actions):
+            self._resetting[i] = self._autoreset[i]
             if self._autoreset[i]:
                 self._send(i, "reset", {"seed": None, "options": None})
             else:
                 self._send(i, "step", a)
-        results = self._receive_all()
-        n = self.num_envs
-        obs = np.zeros((n,) + self.single_observation_space.shape, dtype=np.float64)
-        rewards = np.zeros(n, dtype=np.float64)
-        terminated = np.zeros(n, dtype=bool)
-        truncated = np.zeros(n, dtype=bool)
+            self._in_flight[i] = True
+
+    def _collect(self, ids, results):
+        k = len(results)
+        obs = np.zeros((k,) + self.single_observation_space.shape, dtype=np.float64)
+        rewards = np.zeros(k, dtype=np.float64)
+        terminated = np.zeros(k, dtype=bool)
+        truncated = np.zeros(k, dtype=bool)
         infos = []
-        for i, r in enumerate(results):
-            if self._autoreset[i]:
-                obs[i], info = r
+        for j, (i, r) in enumerate(zip(ids, results)):
+            if self._resetting[i]:
+                obs[j], info = r
                 self._autoreset[i] = False
             else:
-                obs[i], rewards[i], terminated[i], truncated[i], info = r
-                self._autoreset[i] = terminated[i] or truncated[i]
+                obs[j], rewards[j], terminated[j], truncated[j], info = r
+                self._autoreset[i] = terminated[j] or truncated[j]
             infos.append(info)
         return obs, rewards, terminated, truncated, batch_infos(infos)
 

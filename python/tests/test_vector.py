@@ -69,3 +69,61 @@ def test_a_dead_worker_is_reported_not_hung():
         venv.reset(seed=1)
     venv.close()
     venv.close()  # safe twice
+
+
+def _stream_alone(env, seed, n, overrides_rng_seed):
+    """What env i of the async loop below runs, alone: n iterations of a random
+    action from its own Generator; an ended episode resets at the next one."""
+    rng = np.random.default_rng(overrides_rng_seed)
+    obs, _ = env.reset(seed=seed)
+    rows, ended = [], False
+    for _ in range(n):
+        action = env.sample_action(rng)
+        if ended:
+            obs, info = env.reset()
+            rows.append((obs, 0.0, False, False, info["scene_seed"]))
+            ended = False
+        else:
+            obs, reward, terminated, truncated, info = env.step(action)
+            rows.append((obs, reward, terminated, truncated, info["result_hash"]))
+            ended = terminated or truncated
+    return rows
+
+
+def test_send_recv_equals_sequential_envs_whatever_order_they_finish_in():
+    overrides = {"env.max_steps": 2}  # short episodes: autoresets inside the streams
+    lengths = [7, 4]  # env 1 stops early, env 0 runs on alone
+    env = skillseq.TaskEnv(overrides=overrides)
+    expected = [_stream_alone(env, seed, n, 100 + i) for i, (seed, n) in enumerate(zip(SEEDS, lengths))]
+    got = [[], []]
+    with skillseq.VectorEnv(2, seeds=SEEDS, overrides=overrides) as venv:
+        venv.reset()
+        rngs = [np.random.default_rng(100 + i) for i in range(2)]
+        venv.send([env.sample_action(r) for r in rngs])
+        probe = env.expert_action()  # not from the streams' generators
+        with pytest.raises(RuntimeError, match="already have a step in flight"):
+            venv.send([probe], env_ids=[0])
+        with pytest.raises(RuntimeError, match="in flight; recv"):
+            venv.step([probe, probe])
+        while venv._in_flight.any():
+            obs, rewards, terminated, truncated, infos, ids = venv.recv()
+            assert len(ids) >= 1 and obs.shape == (len(ids), 6) and list(ids) == sorted(ids)
+            for j, i in enumerate(ids):
+                was_reset = "_scene_seed" in infos and infos["_scene_seed"][j]
+                tag = infos["scene_seed"][j] if was_reset else int(infos["result_hash"][j])
+                got[i].append((obs[j], rewards[j], terminated[j], truncated[j], tag))
+                if len(got[i]) < lengths[i]:
+                    venv.send([env.sample_action(rngs[i])], env_ids=[i])
+        with pytest.raises(RuntimeError, match="no env has a step in flight"):
+            venv.recv()
+        assert [len(g) for g in got] == lengths
+        for i in range(2):
+            assert any(row[2] or row[3] for row in expected[i]), "the stream should cross an episode end"
+            for (e_obs, e_rew, e_term, e_trunc, e_tag), (g_obs, g_rew, g_term, g_trunc, g_tag) in zip(expected[i], got[i]):
+                assert np.array_equal(e_obs, g_obs) and e_rew == g_rew
+                assert e_term == g_term and e_trunc == g_trunc and e_tag == g_tag
+        # Lockstep stepping works again once nothing is in flight.
+        _, rewards, _, _, _ = venv.step(venv.expert_actions())
+        assert rewards.shape == (2,)
+        with pytest.raises(ValueError, match="out of range"):
+            venv.send([env.expert_action()], env_ids=[2])
