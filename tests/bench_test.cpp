@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -307,6 +309,41 @@ BOOST_AUTO_TEST_CASE(config_errors_stop_before_any_run) {
       BOOST_TEST(!fs::exists(dir / "out/runs"));
     }
   }
+}
+
+// `skillseq perf` reports each physics mode on the oracle's skills and a
+// training step's split whose parts add up to the whole run.
+BOOST_AUTO_TEST_CASE(perf_reports_the_physics_modes_and_the_training_split) {
+  const fs::path d = tempDir("perf");
+  BOOST_REQUIRE_EQUAL(run(kCli + " perf --repeats 1 --train-steps 20 --json --out '' > " + (d / "perf.json").string() +
+                          " 2> " + (d / "perf.log").string()),
+                      0);
+  const std::string json = readFile(d / "perf.json");
+  const std::regex row(R"re(\{"item": "([a-z_0-9A-Z]+)", "median_ms": ([^,]+), "repeats": (\d+), "note": "([^"]*)"\})re");
+  std::map<std::string, std::pair<double, std::string>> rows;
+  for (auto it = std::sregex_iterator(json.begin(), json.end(), row); it != std::sregex_iterator(); ++it)
+    rows[(*it)[1]] = {std::stod((*it)[2]), (*it)[4]};
+  for (const char* mode : {"dynamic_hash", "dynamic_simple", "hybrid_simple", "hybrid_simple_autodisable"}) {
+    BOOST_TEST_CONTEXT(mode) {
+      const auto r = rows.find(std::string("physics_step_") + mode);
+      BOOST_TEST_REQUIRE((r != rows.end()));
+      BOOST_TEST(r->second.first > 0.0);
+      BOOST_TEST(r->second.second.find("stage 4 in 1/1") != std::string::npos, r->second.second);
+    }
+  }
+  BOOST_TEST_REQUIRE(rows.count("train_env_step") == 1u);
+  double share = 0.0;
+  int parts = 0;
+  const std::regex pct(R"(([0-9.]+)% of the run)");
+  for (const auto& [item, value] : rows) {
+    std::smatch m;
+    if (item.rfind("train_", 0) == 0 && std::regex_search(value.second, m, pct)) {
+      share += std::stod(m[1]);
+      ++parts;
+    }
+  }
+  BOOST_TEST(parts == 8);
+  BOOST_TEST(share == 100.0, boost::test_tools::tolerance(0.01));  // 8 parts rounded to 0.1 %
 }
 
 // A variant's own seeds: it runs those, the others the study's, seed-major.

@@ -352,6 +352,30 @@ BOOST_AUTO_TEST_CASE(different_seed_gives_different_path) {
   }
 }
 
+// simplify_max_checks bounds shortcutting; 0 is OMPL's simplifyMax. The raw
+// plan is the same either way (same seed), only the simplification differs.
+BOOST_AUTO_TEST_CASE(simplify_max_checks_bounds_the_shortcutting) {
+  sp::PlannerConfig c = configFor("RRTConnect");
+  c.simplify_max_checks = 0;
+  const sp::PlanResult full = makePlanner(c).plan(kStart, kGoal, kHashSeed);
+  c.simplify_max_checks = 40;
+  const sp::PlanResult bounded = makePlanner(c).plan(kStart, kGoal, kHashSeed);
+  BOOST_TEST_REQUIRE(full.solved());
+  BOOST_TEST_REQUIRE(bounded.solved());
+  BOOST_TEST(full.checks - full.simplify_checks == bounded.checks - bounded.simplify_checks);
+  // The condition is polled between OMPL's shortcut rounds (a round may overrun
+  // the budget, and the result is checked whole after): fewer checks, not exactly 40.
+  c.simplify_max_checks = 300;
+  const sp::PlanResult more = makePlanner(c).plan(kStart, kGoal, kHashSeed);
+  BOOST_TEST(bounded.simplify_checks < more.simplify_checks);
+  BOOST_TEST(more.simplify_checks < full.simplify_checks);
+  BOOST_TEST(pathValidFine(bounded.path));
+  BOOST_TEST(bounded.length > full.length);  // simplifyMax shortens further
+  BOOST_TEST_MESSAGE("simplify checks: " << bounded.simplify_checks << " (budget 40), " << more.simplify_checks
+                                         << " (300), " << full.simplify_checks << " (simplifyMax); length "
+                                         << bounded.length << ", " << more.length << ", " << full.length);
+}
+
 BOOST_AUTO_TEST_CASE(unsimplified_and_budgeted_runs_are_deterministic) {
   sp::PlannerConfig c = configFor("RRTstar");
   c.simplify = false;
