@@ -59,6 +59,26 @@ bool segmentFeasible(const Vector7d& p0, const Vector7d& p1, const Vector7d& m0,
   return true;
 }
 
+/// A duration below which some joint's acceleration at an end of the segment
+/// exceeds its limit, whatever else holds (0 if none is known). At tau = 0 the
+/// acceleration is (6 delta / h - 4 m0 - 2 m1) / h, at tau = 1 (2 m0 + 4 m1 -
+/// 6 delta / h) / h; with x = 1 / h both exceed a once 6 |delta| x^2 - c x > a,
+/// c the end's |m| term. Shrunk by 1e-6 so that rounding in segmentFeasible
+/// never makes a duration below it feasible.
+double accelerationBound(const Vector7d& delta, const Vector7d& m0, const Vector7d& m1, const Vector7d& amax) {
+  double bound = 0.0;
+  for (int j = 0; j < 7; ++j) {
+    const double d = std::abs(delta[j]);
+    if (d == 0.0) continue;
+    const double a = amax[j] * (1 + 1e-9);
+    for (double c : {std::abs(4 * m0[j] + 2 * m1[j]), std::abs(2 * m0[j] + 4 * m1[j])}) {
+      const double x = (c + std::sqrt(c * c + 24 * d * a)) / (12 * d);
+      bound = std::max(bound, (1 - 1e-6) / x);
+    }
+  }
+  return bound;
+}
+
 /// Shortest feasible duration of a segment (to 1 %), or +inf if none (end
 /// speeds too high for it). Scans up from the mean-velocity bound. With both
 /// end velocities along the segment, the constant-acceleration duration
@@ -77,12 +97,15 @@ double segmentDuration(const Vector7d& p0, const Vector7d& p1, const Vector7d& m
       if (m != 0.0) h_max = std::min(h_max, 3 * std::abs(delta[j]) / std::abs(m));
   const double along = delta.dot(m0 + m1);
   double h_const = along > 0.0 ? 2 * delta.squaredNorm() / along : kInf;
+  // Below h_accel the end accelerations exceed amax for sure: the scan steps
+  // over those durations without testing them (the same grid, the same result).
+  const double h_accel = accelerationBound(delta, m0, m1, amax);
   for (int i = 0; i < 5000 && h <= h_max * (1 + 1e-12); ++i, h *= 1.01) {
     if (h_const <= h) {
       if (segmentFeasible(p0, p1, m0, m1, h_const, vmax, amax)) return h_const;
       h_const = kInf;
     }
-    if (segmentFeasible(p0, p1, m0, m1, h, vmax, amax)) return h;
+    if (h >= h_accel && segmentFeasible(p0, p1, m0, m1, h, vmax, amax)) return h;
   }
   return kInf;
 }
