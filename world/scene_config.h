@@ -79,10 +79,11 @@ struct PhysicsConfig {
   /// it; fingers, block and drawer stay under gravity.
   bool arm_gravity_compensation{true};
   double max_speed{20.0};           ///< Above this any body counts as diverged [m/s].
-  /// ODE solver messages (Dantzig's "LCP internal error" on a degenerate
-  /// pivot) tolerated per episode before it counts as diverged. A lone one with
-  /// s ~ -1e-17 is round-off; a stream of them means an ill-posed problem.
-  int max_solver_messages{20};
+  /// An episode that reaches this many ODE solver messages (Dantzig's "LCP
+  /// internal error" on a degenerate pivot) counts as diverged. A lone one with
+  /// s ~ -1e-17 is round-off and passes at 2; the oracle keeps 100/100 at 1 and 2
+  /// (docs/scene.md), and no training episode of the claims study had two.
+  int max_solver_messages{2};
   /// Broad phase: "simple" (all pairs: at ~36 geoms cheaper than a grid that is
   /// rebuilt, with a malloc per cell, every step), "hash" or "sap" (sweep and prune).
   std::string broad_phase{"simple"};
