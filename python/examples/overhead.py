@@ -6,9 +6,10 @@ the binding, the C++ TaskEnvironment::step call alone (info step_ms); overhead =
 the difference, per step. Then it replays the same seeds and actions through
 build/bin/skillseq_replay (C++ only) and checks the result hashes agree.
 (2) runs two random streams (seeds S and S + 1, N/2 steps each) one after the
-other in one TaskEnv, then side by side in VectorEnv(2): the same N env steps,
-stepped in lockstep (step) and asynchronously (send/recv: each env goes on as
-soon as its own step is done).
+other in one TaskEnv, then side by side in VectorEnv(2): the same N env steps
+stepped in lockstep (step), and N steps of the same two streams stepped
+asynchronously (send/recv: each env goes on as soon as its own step is done,
+until N are done in all).
 
     PYTHONPATH=build/python /usr/bin/python3 python/examples/overhead.py [--episodes 4] [--vector-steps 24] [--repeat 1]
 """
@@ -102,19 +103,21 @@ def throughput(n_steps, seed):
         same = venv.call("result_hash") == [hash_a, hash_b]
     # > 1: a worker's steps took longer than the same steps alone (CPU contention).
     slowdown = inner.sum() / (sum(a) + sum(b))
+    # send/recv: each env runs on in its own stream until 2 * half steps are done
+    # in all (a fixed split would leave one worker idle at the end, as a slow
+    # stream finishes after a fast one).
     with skillseq.VectorEnv(2, seeds=[seed, seed + 1]) as venv:
         venv.reset()
         rngs = [np.random.default_rng(seed + i) for i in range(2)]
-        left = [half, half]
+        sent = 2
         t0 = time.perf_counter()
         venv.send([env.sample_action(r) for r in rngs])
         while venv._in_flight.any():
             for i in venv.recv()[5]:
-                left[i] -= 1
-                if left[i] > 0:
+                if sent < 2 * half:
                     venv.send([env.sample_action(rngs[i])], env_ids=[i])
+                    sent += 1
         asynchronous = time.perf_counter() - t0
-        same = same and venv.call("result_hash") == [hash_a, hash_b]
     return 2 * half / single, 2 * half / vector, 2 * half / asynchronous, same, bound, slowdown
 
 
