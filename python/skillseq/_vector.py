@@ -240,9 +240,6 @@ class VectorEnv:
         """One action per env (a list), or a batched action as ``action_space``
         samples it (skills (n,), params (n, 2)); returns (obs (n, 6), rewards (n,),
         terminated (n,), truncated (n,), infos)."""
-        if (isinstance(actions, tuple) and len(actions) == 2 and isinstance(actions[0], np.ndarray)
-                and actions[0].shape == (self.num_envs,) and np.shape(actions[1]) == (self.num_envs, 2)):
-            actions = [(skill, params) for skill, params in zip(actions[0], np.asarray(actions[1]))]
         actions = self._batch_to_list(actions)
         if len(actions) != self.num_envs:
             raise ValueError(f"step: {self.num_envs} actions expected (got {len(actions)})")
@@ -290,6 +287,7 @@ class VectorEnv:
         return self._collect(ids, results) + (np.asarray(ids, dtype=np.int64),)
 
     def _batch_to_list(self, actions, n=None):
+        """A list of per-env actions from a list, or from the batched form (skills (n,), params (n, 2))."""
         n = self.num_envs if n is None else n
         if (isinstance(actions, tuple) and len(actions) == 2 and isinstance(actions[0], np.ndarray)
                 and actions[0].shape == (n,) and np.shape(actions[1]) == (n, 2)):
