@@ -71,7 +71,9 @@ void writePlotScript(const std::string& dir, const PlotFigure& f) {
     g << "  plot ";
     for (std::size_t i = 0; i < p.series.size(); ++i) {
       const PlotSeries& s = p.series[i];
-      const char* c = kColours[i % (sizeof kColours / sizeof *kColours)];
+      constexpr std::size_t kN = sizeof kColours / sizeof *kColours;
+      const char* c = kColours[i % kN];
+      const std::size_t dash = 1 + i / kN;  // past the palette: the colours again, dashed
       if (i) g << ", \\\n       ";
       // Appended, not "$" + to_string(): GCC 12 -Wrestrict misfires on that (GCC bug 105329).
       std::string m = "$", sd = "$";
@@ -79,7 +81,8 @@ void writePlotScript(const std::string& dir, const PlotFigure& f) {
       sd += std::to_string(s.std_col);
       g << "data using 1:" << clipped("(" + m + "-" + sd + ")", p.band_min, p.band_max) << ":"
         << clipped("(" + m + "+" + sd + ")", p.band_min, p.band_max) << " with filledcurves lc rgb '" << c << "' notitle, \\\n       "
-        << "data using 1:" << s.mean_col << " with lines lw 2 lc rgb '" << c << "' title " << quote(s.label);
+        << "data using 1:" << s.mean_col << " with lines lw 2 dt " << dash << " lc rgb '" << c << "' title "
+        << quote(s.label);
     }
     if (p.series.empty()) g << "NaN notitle";
     g << "\n";

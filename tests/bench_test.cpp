@@ -14,6 +14,7 @@
 #include <limits>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -23,6 +24,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "bench/aggregate.h"
+#include "bench/plots.h"
 #include "world/error.h"
 
 namespace fs = std::filesystem;
@@ -344,6 +346,27 @@ BOOST_AUTO_TEST_CASE(perf_reports_the_physics_modes_and_the_training_split) {
   }
   BOOST_TEST(parts == 8);
   BOOST_TEST(share == 100.0, boost::test_tools::tolerance(0.01));  // 8 parts rounded to 0.1 %
+}
+
+// Past the 8-colour palette a series keeps a colour but is dashed: no two
+// series of a panel look alike.
+BOOST_AUTO_TEST_CASE(series_past_the_palette_are_dashed) {
+  const fs::path d = tempDir("plot_styles");
+  PlotFigure f;
+  f.name = "many";
+  f.data = "many.csv";
+  PlotPanel panel;
+  for (int i = 0; i < 10; ++i) panel.series.push_back({"s" + std::to_string(i), 2 + 2 * i, 3 + 2 * i});
+  f.panels.push_back(panel);
+  writePlotScript(d.string(), f);
+  const std::string gp = readFile(d / "many.gp");
+  const std::regex line(R"re(with lines lw 2 dt (\d+) lc rgb '(#[0-9A-Fa-f]{6})' title '(s\d+)')re");
+  std::set<std::string> styles;
+  int n = 0;
+  for (auto it = std::sregex_iterator(gp.begin(), gp.end(), line); it != std::sregex_iterator(); ++it, ++n)
+    styles.insert((*it)[1].str() + (*it)[2].str());
+  BOOST_TEST(n == 10);
+  BOOST_TEST(styles.size() == 10u);
 }
 
 // A variant's own seeds: it runs those, the others the study's, seed-major.
