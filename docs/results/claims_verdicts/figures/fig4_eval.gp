@@ -16,23 +16,23 @@ do for [fmt in 'png svg'] {
   set ylabel 'mean return'
   set yrange [*:*]
   plot data using 1:($2-$3):($2+$3) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:2 with lines lw 2 lc rgb '#0072B2' title 'improved-best', \
+       data using 1:2 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-best', \
        data using 1:($4-$5):($4+$5) with filledcurves lc rgb '#D55E00' notitle, \
-       data using 1:4 with lines lw 2 lc rgb '#D55E00' title 'traditional-best', \
+       data using 1:4 with lines lw 2 dt 1 lc rgb '#D55E00' title 'traditional-best', \
        data using 1:($6-$7):($6+$7) with filledcurves lc rgb '#009E73' notitle, \
-       data using 1:6 with lines lw 2 lc rgb '#009E73' title 'improved-best-no-undersampling', \
+       data using 1:6 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-best-no-undersampling', \
        data using 1:($8-$9):($8+$9) with filledcurves lc rgb '#CC79A7' notitle, \
-       data using 1:8 with lines lw 2 lc rgb '#CC79A7' title 'improved', \
+       data using 1:8 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved', \
        data using 1:($10-$11):($10+$11) with filledcurves lc rgb '#E69F00' notitle, \
-       data using 1:10 with lines lw 2 lc rgb '#E69F00' title 'traditional', \
+       data using 1:10 with lines lw 2 dt 1 lc rgb '#E69F00' title 'traditional', \
        data using 1:($12-$13):($12+$13) with filledcurves lc rgb '#56B4E9' notitle, \
-       data using 1:12 with lines lw 2 lc rgb '#56B4E9' title 'improved-no-undersampling', \
+       data using 1:12 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'improved-no-undersampling', \
        data using 1:($14-$15):($14+$15) with filledcurves lc rgb '#000000' notitle, \
-       data using 1:14 with lines lw 2 lc rgb '#000000' title 'schema', \
+       data using 1:14 with lines lw 2 dt 1 lc rgb '#000000' title 'schema', \
        data using 1:($16-$17):($16+$17) with filledcurves lc rgb '#F0E442' notitle, \
-       data using 1:16 with lines lw 2 lc rgb '#F0E442' title 'ppo', \
+       data using 1:16 with lines lw 2 dt 1 lc rgb '#F0E442' title 'ppo', \
        data using 1:($18-$19):($18+$19) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:18 with lines lw 2 lc rgb '#0072B2' title 'random'
+       data using 1:18 with lines lw 2 dt 2 lc rgb '#0072B2' title 'random'
   unset multiplot
   unset output
 }
