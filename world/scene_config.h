@@ -80,10 +80,11 @@ struct PhysicsConfig {
   bool arm_gravity_compensation{true};
   double max_speed{20.0};           ///< Above this any body counts as diverged [m/s].
   /// An episode that reaches this many ODE solver messages (Dantzig's "LCP
-  /// internal error" on a degenerate pivot) counts as diverged. A lone one with
-  /// s ~ -1e-17 is round-off and passes at 2; the oracle keeps 100/100 at 1 and 2
-  /// (docs/scene.md), and no training episode of the claims study had two.
-  int max_solver_messages{2};
+  /// internal error" on a degenerate pivot) counts as diverged. Isolated ones with
+  /// s ~ -1e-17 are round-off: of the claims study's 89 739 training episodes 125
+  /// had one and 3 had two, none more; the oracle keeps 100/100 at any value
+  /// (docs/scene.md). 3 is the smallest that ends none of them.
+  int max_solver_messages{3};
   /// Broad phase: "simple" (all pairs: at ~36 geoms cheaper than a grid that is
   /// rebuilt, with a malloc per cell, every step), "hash" or "sap" (sweep and prune).
   std::string broad_phase{"simple"};

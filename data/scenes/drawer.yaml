@@ -59,7 +59,7 @@ physics:
   gravity: -9.81
   arm_gravity_compensation: true
   max_speed: 20.0
-  max_solver_messages: 2   # an episode reaching this many ODE LCP messages counts as diverged (a lone one is round-off)
+  max_solver_messages: 3   # an episode reaching this many ODE LCP messages counts as diverged (isolated ones are round-off)
   broad_phase: simple    # simple | hash | sap (README, Performance)
   arm: hybrid            # hybrid: kinematic arm on contact-free steps | dynamic | kinematic (breaks guarded moves)
   auto_disable: true     # block and drawer sleep at rest
