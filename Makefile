@@ -45,12 +45,12 @@ build: deps
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
-# The quick comparison (data/experiments/quick.yaml: 3 methods x 3 seeds, -j 2);
-# resumable: rerunning skips finished runs and resumes unfinished ones.
+# The quick comparison (data/experiments/quick.yaml: the paper's settings, the
+# best-known ones and random, 3 seeds each, -j 2); resumable: rerunning skips
+# finished runs and resumes unfinished ones. compare ends with three lines:
+# where the figures are, the verdict, and how to watch an episode in 3D.
 run: build
-	./$(BUILD_DIR)/bin/skillseq compare --config $(CONFIG) -j $(JOBS) --out results/quick
-	@echo "figures: results/quick/figures/ (fig4.png fig5.png fig6.png, .svg, .gp, .csv)"
-	@echo "summary: results/quick/summary.md and results/quick/summary.csv"
+	$(BUILD_DIR)/bin/skillseq compare --config $(CONFIG) -j $(JOBS) --out results/quick
 
 asan: deps
 	cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKILLSEQ_SANITIZE=ON

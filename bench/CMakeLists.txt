@@ -1,28 +1,53 @@
-add_executable(skillseq
-  main.cpp
-  json_writer.cpp
-  cmd_world.cpp
-  sweep_script.cpp
-  episode_recorder.cpp
-  cmd_record.cpp
-  cmd_viewer.cpp
-  episode_schema.cpp
-  cmd_learning.cpp
-  cmd_skills.cpp
-  aggregate.cpp
-  statistics.cpp
-  plots.cpp
-  cmd_compare.cpp
-  experiment_config.cpp
-  cmd_perf.cpp
-  plan_bench.cpp
-  cmd_plan_bench.cpp
-  planner_ablation.cpp
-  claims.cpp
-  cmd_claims.cpp
+# bench/: the skillseq program (cli/) on three libraries of its own, by role:
+# record/ (episodes and JSON), report/ (aggregation, statistics, plots, the
+# claims table) and experiment/ (experiment configs, compare, sweep, plan-bench).
+# Tests and the Python module link the parts they exercise.
+add_library(skillseq_bench_record STATIC
+  record/json_writer.cpp
+  record/episode_recorder.cpp
+  record/episode_schema.cpp
+  record/sweep_script.cpp
 )
-target_link_libraries(skillseq PRIVATE skillseq::learning skillseq::skills skillseq::world CLI11::CLI11)
-target_link_libraries(skillseq PRIVATE yaml-cpp)  # compare: experiment configs
+target_link_libraries(skillseq_bench_record PUBLIC skillseq::planning skillseq::world)
+
+add_library(skillseq_bench_report STATIC
+  report/statistics.cpp
+  report/plots.cpp
+  report/aggregate.cpp
+  report/claims.cpp
+  report/verdict.cpp
+)
+target_link_libraries(skillseq_bench_report PUBLIC skillseq::world yaml-cpp)
+
+add_library(skillseq_bench_experiment STATIC
+  experiment/experiment_config.cpp
+  experiment/run_spec.cpp
+  experiment/compare.cpp
+  experiment/sweep.cpp
+  experiment/plan_bench.cpp
+  experiment/planner_ablation.cpp
+)
+target_link_libraries(skillseq_bench_experiment
+  PUBLIC skillseq_bench_report skillseq_bench_record skillseq::learning skillseq::skills yaml-cpp)
+
+if(NOT SKILLSEQ_BUILD_BENCH)
+  return()
+endif()
+
+add_executable(skillseq
+  cli/main.cpp
+  cli/cmd_world.cpp
+  cli/cmd_skills.cpp
+  cli/cmd_plan_bench.cpp
+  cli/cmd_learning.cpp
+  cli/cmd_compare.cpp
+  cli/cmd_perf.cpp
+  cli/cmd_claims.cpp
+  cli/cmd_record.cpp
+  cli/cmd_viewer.cpp
+)
+target_link_libraries(skillseq PRIVATE skillseq_bench_experiment skillseq_bench_report skillseq_bench_record
+                      skillseq::learning skillseq::skills skillseq::world CLI11::CLI11 yaml-cpp)
 
 # The replay viewer's JavaScript bundle (three.js + bench/viewer/src, by esbuild
 # from npm). Optional: the program builds without it, and `skillseq viewer`

@@ -6,11 +6,13 @@ add_library(skillseq_planning
   collision_model.cpp
   planner_registry.cpp
   motion_planner.cpp
+  ompl_benchmark.cpp
   trajectory.cpp
   reachability.cpp
 )
 add_library(skillseq::planning ALIAS skillseq_planning)
-# OMPL types appear in the public registry header, so OMPL is PUBLIC.
+# OMPL is PRIVATE: no public header includes it (planning/ompl_access.h is for
+# code that drives OMPL itself, which links ompl::ompl too).
 target_link_libraries(skillseq_planning
-  PUBLIC skillseq::world ompl::ompl Eigen3::Eigen
-  PRIVATE fcl ccd)
+  PUBLIC skillseq::world Eigen3::Eigen
+  PRIVATE ompl::ompl fcl ccd)

@@ -22,6 +22,8 @@
 #include <ompl/util/ProlateHyperspheroid.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "planning/ompl_access.h"
+#include "planning/planner_registry.h"
 #include "world/error.h"
 #include "world/rng.h"
 
@@ -236,10 +238,13 @@ bool JointValidityChecker::isValid(const ob::State* state) const {
 
 // ---------------------------------------------------------------------------
 
+MotionPlanner::MotionPlanner(const Vector7d& lower, const Vector7d& upper, ValidityFn is_valid, PlannerConfig config)
+    : MotionPlanner(lower, upper, std::move(is_valid), std::move(config), defaultPlannerRegistry()) {}
+
 MotionPlanner::MotionPlanner(const Vector7d& lower, const Vector7d& upper, ValidityFn is_valid, PlannerConfig config,
                              PlannerRegistry registry)
     : lower_(lower), upper_(upper), is_valid_(std::move(is_valid)), config_(std::move(config)),
-      registry_(std::move(registry)) {
+      registry_(std::make_shared<const PlannerRegistry>(std::move(registry))) {
   for (int i = 0; i < 7; ++i) {
     if (lower_[i] < upper_[i]) continue;
     std::ostringstream msg;
@@ -252,7 +257,7 @@ MotionPlanner::MotionPlanner(const Vector7d& lower, const Vector7d& upper, Valid
   detail::ensureOmplQuiet();
   // Fail now, not at the first query, on an unknown planner or parameter.
   auto space = std::make_shared<JointSpace>(lower_, upper_);
-  registry_.make(std::make_shared<ob::SpaceInformation>(space), config_, 0);
+  registry_->make(std::make_shared<ob::SpaceInformation>(space), config_, 0);
   check_step_ = config_.check_resolution * (upper_ - lower_).norm();
 }
 
@@ -274,9 +279,11 @@ bool MotionPlanner::isMotionValid(const Vector7d& a, const Vector7d& b) const {
   return true;
 }
 
-og::SimpleSetupPtr MotionPlanner::makeSetup(const Vector7d& start, const Vector7d& goal, std::uint64_t seed) const {
+og::SimpleSetupPtr makeSetup(const MotionPlanner& planner, const Vector7d& start, const Vector7d& goal,
+                             std::uint64_t seed) {
+  const PlannerConfig& config = planner.config();
   const Rng root(seed);
-  auto space = std::make_shared<JointSpace>(lower_, upper_);
+  auto space = std::make_shared<JointSpace>(planner.lower(), planner.upper());
   auto sampler_seeds = std::make_shared<SeedSequence>(root.fork("state_sampler").nextU64());
   space->setStateSamplerAllocator([sampler_seeds](const ob::StateSpace* s) -> ob::StateSamplerPtr {
     return std::make_shared<SeededStateSampler>(s, sampler_seeds->next());
@@ -284,8 +291,8 @@ og::SimpleSetupPtr MotionPlanner::makeSetup(const Vector7d& start, const Vector7
 
   auto ss = std::make_shared<og::SimpleSetup>(space);
   const ob::SpaceInformationPtr& si = ss->getSpaceInformation();
-  ss->setStateValidityChecker(std::make_shared<JointValidityChecker>(si, is_valid_));
-  si->setStateValidityCheckingResolution(config_.check_resolution);
+  ss->setStateValidityChecker(std::make_shared<JointValidityChecker>(si, planner.validity()));
+  si->setStateValidityCheckingResolution(config.check_resolution);
 
   ob::ScopedState<> s(space), g(space);
   for (int i = 0; i < 7; ++i) {
@@ -295,26 +302,27 @@ og::SimpleSetupPtr MotionPlanner::makeSetup(const Vector7d& start, const Vector7
   ss->setStartAndGoalStates(s, g);
 
   auto objective = std::make_shared<SeededPathLengthObjective>(si, root.fork("informed").nextU64());
-  if (config_.stop_on_first_solution) objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  if (config.stop_on_first_solution) objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   ss->setOptimizationObjective(objective);
 
-  ss->setPlanner(registry_.make(si, config_, root.fork("planner").nextU64()));
+  ss->setPlanner(planner.registry().make(si, config, root.fork("planner").nextU64()));
   ss->setup();
   ss->getPathSimplifier() =
       std::make_shared<SeededPathSimplifier>(si, ss->getGoal(), objective, root.fork("simplifier").nextU32());
   return ss;
 }
 
-ob::PlannerTerminationCondition MotionPlanner::makeTermination(const og::SimpleSetup& setup) const {
+ob::PlannerTerminationCondition makeTermination(const MotionPlanner& planner, const og::SimpleSetup& setup) {
+  const PlannerConfig& config = planner.config();
   auto checker = std::dynamic_pointer_cast<JointValidityChecker>(setup.getStateValidityChecker());
-  if (!checker) throw Error("MotionPlanner::makeTermination: the setup was not made by makeSetup()");
+  if (!checker) throw Error("makeTermination: the setup was not made by makeSetup()");
   const std::uint64_t first = checker->checks();
-  const std::uint64_t max_checks = config_.max_checks;
-  const std::uint64_t max_iterations = config_.max_iterations;
-  const bool stop_on_solution = config_.stop_on_first_solution;
-  const bool timed = config_.time_limit > 0.0;
+  const std::uint64_t max_checks = config.max_checks;
+  const std::uint64_t max_iterations = config.max_iterations;
+  const bool stop_on_solution = config.stop_on_first_solution;
+  const bool timed = config.time_limit > 0.0;
   const auto deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.time_limit));
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.time_limit));
   ob::ProblemDefinitionPtr pdef = setup.getProblemDefinition();
   auto evaluations = std::make_shared<std::uint64_t>(0);
   return ob::PlannerTerminationCondition([=] {
@@ -345,7 +353,7 @@ PlanResult MotionPlanner::plan(const Vector7d& start, const Vector7d& goal, std:
   }
 
   try {
-    og::SimpleSetupPtr ss = makeSetup(start, goal, seed);
+    og::SimpleSetupPtr ss = makeSetup(*this, start, goal, seed);
     const ob::SpaceInformationPtr& si = ss->getSpaceInformation();
     const auto checker = std::static_pointer_cast<const JointValidityChecker>(si->getStateValidityChecker());
     const auto finish = [&](Status status) {
@@ -363,7 +371,7 @@ PlanResult MotionPlanner::plan(const Vector7d& start, const Vector7d& goal, std:
       return finish(Status::kSolved);
     }
 
-    const ob::PlannerStatus status = ss->solve(makeTermination(*ss));
+    const ob::PlannerStatus status = ss->solve(makeTermination(*this, *ss));
     result.plan_ms = msSince(t0);
     Status outcome = Status::kNoPlan;
     if (status == ob::PlannerStatus::EXACT_SOLUTION) outcome = Status::kSolved;

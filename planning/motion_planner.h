@@ -1,8 +1,9 @@
 // Joint-space motion planning with OMPL: one seeded, check-budgeted query at a time.
+// No OMPL type appears here (planning/ompl_access.h has the OMPL side), so
+// skills/ and bench/ compile without OMPL's headers.
 #pragma once
 
 #include <array>
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -10,18 +11,14 @@
 #include <string_view>
 #include <vector>
 
-#include <ompl/base/PlannerTerminationCondition.h>
-#include <ompl/base/StateValidityChecker.h>
-#include <ompl/geometric/SimpleSetup.h>
-#include <ompl/util/Console.h>
-
 #include "planning/planner_config.h"
-#include "planning/planner_registry.h"
 #include "world/world_state.h"
 
 namespace skillseq::planning {
 
 using world::Vector7d;
+
+class PlannerRegistry;  // planning/planner_registry.h
 
 /// Outcome of one query. Timings are measured, never decisive.
 struct PlanResult {
@@ -47,19 +44,6 @@ struct PlanResult {
 std::string_view toString(PlanResult::Status status);
 /// Inverse of toString. @throws skillseq::ConfigError listing the names.
 PlanResult::Status planStatusFromString(std::string_view name);
-
-/// OMPL validity checker over a 7-D joint state: bounds plus a user function;
-/// counts every call (the planners' budget is a number of these checks).
-class JointValidityChecker : public ompl::base::StateValidityChecker {
- public:
-  JointValidityChecker(const ompl::base::SpaceInformationPtr& si, std::function<bool(const Vector7d&)> is_valid);
-  bool isValid(const ompl::base::State* state) const override;
-  std::uint64_t checks() const { return checks_.load(std::memory_order_relaxed); }
-
- private:
-  std::function<bool(const Vector7d&)> is_valid_;
-  mutable std::atomic<std::uint64_t> checks_{0};
-};
 
 /// Plans collision-free joint-space paths for a 7-joint arm.
 ///
@@ -87,9 +71,11 @@ class MotionPlanner {
   /// whether a configuration is collision-free (it is called only within the
   /// limits). Validates `config` and its planner name.
   /// Also makes sure OMPL does not log to stdout (see silenceOmplLogs()).
+  /// Planner names resolve in defaultPlannerRegistry(), or in `registry`.
   /// @throws skillseq::ConfigError.
-  MotionPlanner(const Vector7d& lower, const Vector7d& upper, ValidityFn is_valid, PlannerConfig config = {},
-                PlannerRegistry registry = defaultPlannerRegistry());
+  MotionPlanner(const Vector7d& lower, const Vector7d& upper, ValidityFn is_valid, PlannerConfig config = {});
+  MotionPlanner(const Vector7d& lower, const Vector7d& upper, ValidityFn is_valid, PlannerConfig config,
+                PlannerRegistry registry);
 
   /// Plans from `start` to `goal`. Checks start and goal first; if
   /// config.try_direct and the straight line is valid, returns it without
@@ -101,18 +87,6 @@ class MotionPlanner {
   /// @throws skillseq::Error if OMPL throws (with planner and seed attached).
   PlanResult plan(const Vector7d& start, const Vector7d& goal, std::uint64_t seed) const;
 
-  /// A fresh, fully seeded and set-up SimpleSetup for one query (space,
-  /// counting validity checker, start/goal, path-length objective, planner,
-  /// seeded PathSimplifier), e.g. for ompl::tools::Benchmark. Note Benchmark
-  /// re-creates the simplifier when it swaps planners, and its runs are
-  /// time-bounded.
-  ompl::geometric::SimpleSetupPtr makeSetup(const Vector7d& start, const Vector7d& goal, std::uint64_t seed) const;
-
-  /// The termination condition plan() uses on a setup from makeSetup(): the
-  /// check budget counted from now, max_iterations, time_limit, and (with
-  /// stop_on_first_solution) an exact solution in the problem definition.
-  ompl::base::PlannerTerminationCondition makeTermination(const ompl::geometric::SimpleSetup& setup) const;
-
   bool isValid(const Vector7d& q) const;  ///< Within the limits and valid.
   /// The straight line a->b checked as OMPL does, at motionCheckStep() (a included).
   bool isMotionValid(const Vector7d& a, const Vector7d& b) const;
@@ -121,7 +95,9 @@ class MotionPlanner {
   double motionCheckStep() const { return check_step_; }
 
   const PlannerConfig& config() const { return config_; }
-  const PlannerRegistry& registry() const { return registry_; }
+  const PlannerRegistry& registry() const { return *registry_; }
+  /// The validity function as given (no limit check; see isValid()).
+  const ValidityFn& validity() const { return is_valid_; }
   const Vector7d& lower() const { return lower_; }
   const Vector7d& upper() const { return upper_; }
 
@@ -130,7 +106,7 @@ class MotionPlanner {
   Vector7d upper_;
   ValidityFn is_valid_;
   PlannerConfig config_;
-  PlannerRegistry registry_;
+  std::shared_ptr<const PlannerRegistry> registry_;  // immutable: shared by copies
   double check_step_{0.0};
 };
 
@@ -147,26 +123,5 @@ namespace detail {
 /// MotionPlanner and PlannerRegistry so library use never prints to stdout.
 void ensureOmplQuiet();
 }  // namespace detail
-
-/// Collects OMPL's messages at `level` and above into a string while it lives
-/// (tests; callers that want to attach OMPL's complaints to an error), then
-/// restores the previous handler and level. Not nestable across threads.
-class OmplLogCapture {
- public:
-  explicit OmplLogCapture(ompl::msg::LogLevel level = ompl::msg::LOG_WARN);
-  ~OmplLogCapture();
-  OmplLogCapture(const OmplLogCapture&) = delete;
-  OmplLogCapture& operator=(const OmplLogCapture&) = delete;
-
-  std::string text() const;  ///< One line per message: "warning: ..." / "error: ...".
-  int warnings() const;
-  int errors() const;
-
- private:
-  class Handler;
-  std::unique_ptr<Handler> handler_;
-  ompl::msg::OutputHandler* previous_{nullptr};
-  ompl::msg::LogLevel previous_level_{ompl::msg::LOG_WARN};
-};
 
 }  // namespace skillseq::planning

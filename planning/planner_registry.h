@@ -4,13 +4,19 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include <ompl/base/Planner.h>
-#include <ompl/base/SpaceInformation.h>
 
 #include "planning/planner_config.h"
+
+// Declared, not included: OMPL's headers stay inside planning/ (these are the
+// classes behind ompl::base::PlannerPtr and SpaceInformationPtr).
+namespace ompl::base {
+class Planner;
+class SpaceInformation;
+}  // namespace ompl::base
 
 namespace skillseq::planning {
 
@@ -20,9 +26,10 @@ class PlannerRegistry {
  public:
   /// Builds a planner on `si` whose internal random streams are seeded from
   /// `seed` (the planner's `rng_` and any other RNG it owns). Samplers come from
-  /// `si` and are seeded by whoever built it (MotionPlanner::makeSetup).
+  /// `si` and are seeded by whoever built it (planning::makeSetup).
   using Factory =
-      std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr& si, std::uint64_t seed)>;
+      std::function<std::shared_ptr<ompl::base::Planner>(const std::shared_ptr<ompl::base::SpaceInformation>& si,
+                                                         std::uint64_t seed)>;
 
   struct Entry {
     Factory factory;
@@ -40,8 +47,8 @@ class PlannerRegistry {
   /// from stdout if nobody chose a handler yet (see silenceOmplLogs()).
   /// @throws skillseq::ConfigError "unknown planner 'X'; known: A, B, ..." or
   ///   "planner 'X' has no parameter 'p'; known: ..." or a bad parameter value.
-  ompl::base::PlannerPtr make(const ompl::base::SpaceInformationPtr& si, const PlannerConfig& config,
-                              std::uint64_t seed) const;
+  std::shared_ptr<ompl::base::Planner> make(const std::shared_ptr<ompl::base::SpaceInformation>& si,
+                                            const PlannerConfig& config, std::uint64_t seed) const;
 
   std::vector<std::string> names() const;  ///< Sorted; used by --help and tests.
   bool contains(const std::string& name) const;

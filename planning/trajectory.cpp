@@ -38,6 +38,10 @@ struct Cubic {
   }
 };
 
+}  // namespace
+
+namespace detail {
+
 /// Whether the segment p0->p1 with end velocities m0, m1 over duration h stays
 /// within the limits and is monotone in every joint (Fritsch-Carlson: the end
 /// slopes are at most 3x the secant slope and of its sign).
@@ -78,6 +82,13 @@ double accelerationBound(const Vector7d& delta, const Vector7d& m0, const Vector
   }
   return bound;
 }
+
+}  // namespace detail
+
+namespace {
+
+using detail::accelerationBound;
+using detail::segmentFeasible;
 
 /// Shortest feasible duration of a segment (to 1 %), or +inf if none (end
 /// speeds too high for it). Scans up from the mean-velocity bound. With both

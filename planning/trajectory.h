@@ -63,4 +63,15 @@ inline constexpr double kDefaultKnotSpacing = 0.05;
 JointTrajectory timeParameterize(const std::vector<Vector7d>& path, const Vector7d& vmax, const Vector7d& amax,
                                  double dt, double max_knot_spacing = kDefaultKnotSpacing);
 
+namespace detail {
+/// Whether the cubic Hermite segment p0 -> p1 with end velocities m0, m1 over
+/// duration h [s] stays within vmax / amax (exact maxima) and is monotone in
+/// every joint.
+bool segmentFeasible(const Vector7d& p0, const Vector7d& p1, const Vector7d& m0, const Vector7d& m1, double h,
+                     const Vector7d& vmax, const Vector7d& amax);
+/// A duration [s] below which some joint's end acceleration exceeds amax, so
+/// no shorter h is feasible (0 if none is known): what the duration scan skips.
+double accelerationBound(const Vector7d& delta, const Vector7d& m0, const Vector7d& m1, const Vector7d& amax);
+}  // namespace detail
+
 }  // namespace skillseq::planning

@@ -7,16 +7,15 @@ set(SKILLSEQ_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "Where the Pyt
 # pybind11 adds -flto unless this is defined; the libraries are not LTO-built,
 # so it only slows the link (and warns about serial LTRANS jobs).
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
-# The recorder (`env.record`) comes from bench/, compiled in as recording_test does.
 pybind11_add_module(_skillseq MODULE
   src/module.cpp
   src/task_overrides.cpp
-  ${PROJECT_SOURCE_DIR}/bench/episode_recorder.cpp
-  ${PROJECT_SOURCE_DIR}/bench/json_writer.cpp
 )
 target_include_directories(_skillseq PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(_skillseq PRIVATE SKILLSEQ_VERSION="${PROJECT_VERSION}")
-target_link_libraries(_skillseq PRIVATE skillseq::learning skillseq::skills skillseq::world yaml-cpp)
+# The recorder (`env.record`) comes from bench/record/.
+target_link_libraries(_skillseq PRIVATE skillseq_bench_record skillseq::learning skillseq::skills skillseq::world
+                      yaml-cpp)
 set_target_properties(_skillseq PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SKILLSEQ_PYTHON_DIR}/skillseq)
 # The static libraries' symbols stay inside the module: calls between them bind
 # directly (no PLT or interposition), as in the executables, and cannot clash

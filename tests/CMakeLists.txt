@@ -16,16 +16,14 @@ target_link_libraries(kinematics_test PRIVATE skillseq::planning)
 skillseq_add_test(collision_test)
 target_link_libraries(collision_test PRIVATE skillseq::planning)
 skillseq_add_test(planner_test)
-target_link_libraries(planner_test PRIVATE skillseq::planning)
+target_link_libraries(planner_test PRIVATE skillseq::planning ompl::ompl)
 skillseq_add_test(reachability_test)
 target_link_libraries(reachability_test PRIVATE skillseq::planning)
 add_dependencies(determinism_test skillseq)
 
 # bench: episode recording and the replay viewer
-skillseq_add_test(recording_test ${PROJECT_SOURCE_DIR}/bench/episode_recorder.cpp
-                  ${PROJECT_SOURCE_DIR}/bench/json_writer.cpp ${PROJECT_SOURCE_DIR}/bench/sweep_script.cpp
-                  ${PROJECT_SOURCE_DIR}/bench/episode_schema.cpp)
-target_link_libraries(recording_test PRIVATE skillseq::planning)
+skillseq_add_test(recording_test)
+target_link_libraries(recording_test PRIVATE skillseq_bench_record)
 if(TARGET skillseq)
   target_compile_definitions(recording_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
   add_dependencies(recording_test skillseq)
@@ -44,9 +42,8 @@ skillseq_add_test(skills_test)
 target_link_libraries(skills_test PRIVATE skillseq::skills)
 
 # bench: plan-bench's query set and planners on the real scene (runs the CLI too)
-skillseq_add_test(planning_bench_test ${PROJECT_SOURCE_DIR}/bench/plan_bench.cpp
-                  ${PROJECT_SOURCE_DIR}/bench/planner_ablation.cpp ${PROJECT_SOURCE_DIR}/bench/json_writer.cpp)
-target_link_libraries(planning_bench_test PRIVATE skillseq::skills)
+skillseq_add_test(planning_bench_test)
+target_link_libraries(planning_bench_test PRIVATE skillseq_bench_experiment ompl::ompl)
 target_compile_definitions(planning_bench_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
 add_dependencies(planning_bench_test skillseq)
 # The OMPL-log round trip through ompl_benchmark_statistics (ompl-demos) is its
@@ -63,8 +60,8 @@ target_link_libraries(learning_test PRIVATE skillseq::learning)
 target_compile_definitions(learning_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
 add_dependencies(learning_test skillseq)
 # every key of every shipped YAML mutated, and every subcommand with bad arguments
-skillseq_add_test(config_fuzz_test ${PROJECT_SOURCE_DIR}/bench/experiment_config.cpp)
-target_link_libraries(config_fuzz_test PRIVATE skillseq::learning yaml-cpp)
+skillseq_add_test(config_fuzz_test)
+target_link_libraries(config_fuzz_test PRIVATE skillseq_bench_experiment)
 target_compile_definitions(config_fuzz_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>"
                            SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(config_fuzz_test skillseq)
@@ -94,22 +91,21 @@ target_link_libraries(baselines_test PRIVATE skillseq::learning)
 set_tests_properties(baselines_test PROPERTIES TIMEOUT 300)
 
 # bench: the statistics module against known values (fast; in `make asan` too)
-skillseq_add_test(statistics_test ${PROJECT_SOURCE_DIR}/bench/statistics.cpp)
+skillseq_add_test(statistics_test)
+target_link_libraries(statistics_test PRIVATE skillseq_bench_report)
 
 # bench: experiment aggregation, and `skillseq compare` on
 # data/experiments/smoke.yaml (-j 1 vs -j 2, kill + resume, config errors)
-skillseq_add_test(bench_test ${PROJECT_SOURCE_DIR}/bench/aggregate.cpp ${PROJECT_SOURCE_DIR}/bench/plots.cpp
-                  ${PROJECT_SOURCE_DIR}/bench/statistics.cpp)
-target_link_libraries(bench_test PRIVATE yaml-cpp)
+skillseq_add_test(bench_test)
+target_link_libraries(bench_test PRIVATE skillseq_bench_report)
 target_compile_definitions(bench_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>"
                            SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_test skillseq)
 set_tests_properties(bench_test PROPERTIES TIMEOUT 400 LABELS heavy)
 
 # bench: `skillseq claims` on synthetic results directories (fast; runs the CLI for its exit codes)
-skillseq_add_test(claims_test ${PROJECT_SOURCE_DIR}/bench/claims.cpp ${PROJECT_SOURCE_DIR}/bench/aggregate.cpp
-                  ${PROJECT_SOURCE_DIR}/bench/plots.cpp ${PROJECT_SOURCE_DIR}/bench/statistics.cpp)
-target_link_libraries(claims_test PRIVATE yaml-cpp)
+skillseq_add_test(claims_test)
+target_link_libraries(claims_test PRIVATE skillseq_bench_report)
 target_compile_definitions(claims_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")
 add_dependencies(claims_test skillseq)
 
@@ -121,3 +117,21 @@ if(TARGET skillseq)
                    ${CMAKE_CURRENT_BINARY_DIR}/chaos_compare 7 8)
   set_tests_properties(chaos_compare_test PROPERTIES TIMEOUT 900 LABELS heavy)
 endif()
+
+# The layout the docs promise: bench/ by role with an opening comment per file,
+# OMPL only inside planning/ (grep over the sources; no build needed)
+add_test(NAME layout_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.sh ${PROJECT_SOURCE_DIR})
+
+# README.md's quick start, run line by line as written (each finishes in seconds)
+if(TARGET skillseq)
+  add_test(NAME readme_quickstart_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_quickstart_test.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:skillseq> ${CMAKE_BINARY_DIR}/python ${CMAKE_CURRENT_BINARY_DIR}/readme_quickstart)
+  set_tests_properties(readme_quickstart_test PROPERTIES TIMEOUT 600)
+endif()
+
+
+# docs/config-reference.md documents every key of the shipped scene, task and
+# learner files, and no key they lack
+add_test(NAME config_reference_check
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/config_reference_check.py ${PROJECT_SOURCE_DIR})

@@ -23,8 +23,8 @@
 #define BOOST_TEST_MODULE bench_test
 #include <boost/test/unit_test.hpp>
 
-#include "bench/aggregate.h"
-#include "bench/plots.h"
+#include "bench/report/aggregate.h"
+#include "bench/report/plots.h"
 #include "world/error.h"
 
 namespace fs = std::filesystem;

@@ -17,7 +17,9 @@
 #define BOOST_TEST_MODULE claims_test
 #include <boost/test/unit_test.hpp>
 
-#include "bench/claims.h"
+#include "bench/report/aggregate.h"
+#include "bench/report/claims.h"
+#include "bench/report/verdict.h"
 #include "tests/test_support.h"
 #include "world/error.h"
 
@@ -301,3 +303,48 @@ BOOST_AUTO_TEST_CASE(files_written_and_errors) {
   BOOST_TEST(run(cli + " claims " + (root / "nope").string() + " 2> /dev/null") != 0);
   BOOST_TEST(run(cli + " claims " + unfinished.string() + " 2> /dev/null") != 0);
 }
+
+// The closing lines of compare/aggregate: the best variant by stage 4, then the
+// furthest stage when nobody closed the drawer; the others' stage 4 beside it.
+BOOST_AUTO_TEST_CASE(verdict_names_the_variant_that_got_furthest) {
+  const fs::path root = tempDir("verdict");
+  const fs::path solved = root / "solved";
+  Synth low, high, mid;
+  low.success = {0.9, 0.1, 0.05, 0.05};
+  high.success = {1, 0.95, 0.9, 0.85};
+  mid.success = {1, 0.95, 0.9, 0.75};
+  for (int seed : {1, 2}) {
+    synthRun(solved, "improved", seed, low);
+    synthRun(solved, "improved-best", seed, seed == 1 ? high : mid);
+    synthRun(solved, "random", seed, Synth{});
+  }
+  const ResultsRuns runs = readFinishedRuns(solved.string());
+  const std::string v = verdictLine(runs);
+  BOOST_TEST_INFO(v);
+  BOOST_TEST(v.find("verdict: improved-best learned the task furthest: stage 4 (drawer closed over the block) in "
+                    "0.80 of the evaluation scenes (greedy policy after 100 steps, mean of 2 seeds, 20 scenes each)") ==
+             0u);
+  BOOST_TEST(v.find("; stage 4 of the others: improved 0.05, random 0.00") != std::string::npos);
+
+  const std::string lines = closingLines(solved.string(), runs, "build/bin/skillseq");
+  BOOST_TEST_INFO(lines);
+  BOOST_TEST(std::count(lines.begin(), lines.end(), '\n') == 3);
+  BOOST_TEST(lines.find("figures: " + solved.string() + "/figures/") == 0u);
+  BOOST_TEST(lines.find("\nverdict: improved-best") != std::string::npos);
+  BOOST_TEST(lines.find("\nwatch:   build/bin/skillseq record --policy " + solved.string() +
+                        "/runs/improved-best/seed1 --seed 1000000000 --out " + solved.string() + "/episode.json && "
+                        "build/bin/skillseq viewer " + solved.string() + "/episode.json --out ") != std::string::npos);
+
+  // Nobody reached stage 4: the furthest stage, ties broken by its success.
+  const fs::path unsolved = root / "unsolved";
+  Synth two, one;
+  two.success = {1, 0.3, 0, 0};
+  one.success = {1, 0, 0, 0};
+  synthRun(unsolved, "traditional", 1, one);
+  synthRun(unsolved, "improved", 1, two);
+  const std::string u = verdictLine(readFinishedRuns(unsolved.string()));
+  BOOST_TEST_INFO(u);
+  BOOST_TEST(u.find("verdict: no variant completed the task; improved got furthest: stage 2 (block grasped) in 0.30 "
+                    "of the evaluation scenes (greedy policy after 100 steps, mean of 1 seed, 20 scenes each)") == 0u);
+}
+

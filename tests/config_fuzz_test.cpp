@@ -27,7 +27,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "bench/experiment_config.h"
+#include "bench/experiment/experiment_config.h"
 #include "tests/test_support.h"
 #include "learning/agent.h"
 #include "learning/learner_config.h"

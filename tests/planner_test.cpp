@@ -21,12 +21,14 @@
 #include <ompl/util/Console.h>
 
 #include "planning/motion_planner.h"
+#include "planning/ompl_access.h"
 #include "planning/planner_config.h"
 #include "planning/planner_registry.h"
 #include "planning/trajectory.h"
 #include "world/config_reader.h"
 #include "world/error.h"
 #include "world/fnv_hash.h"
+#include "world/rng.h"
 
 namespace sp = skillseq::planning;
 using sp::Vector7d;
@@ -192,7 +194,7 @@ BOOST_AUTO_TEST_CASE(bad_planner_parameter_is_an_error) {
   // A good one is applied.
   c.params["range"] = "0.25";
   const sp::MotionPlanner planner = makePlanner(c);
-  auto setup = planner.makeSetup(kStart, kGoal, 1);
+  auto setup = sp::makeSetup(planner, kStart, kGoal, 1);
   std::string range;
   BOOST_TEST(setup->getPlanner()->params().getParam("range", range));
   BOOST_TEST(std::stod(range) == 0.25);
@@ -431,8 +433,8 @@ BOOST_AUTO_TEST_CASE(cross_process_paths_match) {
 BOOST_AUTO_TEST_CASE(setup_for_benchmarking_is_seeded) {
   const sp::MotionPlanner planner = makePlanner();
   const auto solve = [&](std::uint64_t seed) {
-    auto ss = planner.makeSetup(kStart, kGoal, seed);
-    BOOST_TEST(bool(ss->solve(planner.makeTermination(*ss))));
+    auto ss = sp::makeSetup(planner, kStart, kGoal, seed);
+    BOOST_TEST(bool(ss->solve(sp::makeTermination(planner, *ss))));
     std::vector<Vector7d> path;
     const auto& p = ss->getSolutionPath();
     for (std::size_t i = 0; i < p.getStateCount(); ++i)
@@ -524,6 +526,45 @@ BOOST_AUTO_TEST_CASE(time_parameterization_respects_limits_and_waypoints) {
   traj.sample(traj.duration() + 1.0, q, qd);
   BOOST_TEST((q == r.path.back()));
   BOOST_TEST(qd.norm() == 0.0);
+}
+
+// The duration scan skips every h below accelerationBound without testing it:
+// sound only if no such h is feasible. Random segments, durations from 1e-4 of
+// the bound up to it: none feasible; and the bound is not vacuous (for most
+// segments a feasible duration lies within 10x of it).
+BOOST_AUTO_TEST_CASE(acceleration_bound_never_excludes_a_feasible_duration) {
+  skillseq::Rng rng(20261218);
+  const Vector7d vmax = vec({1.5, 1.5, 1.5, 1.5, 4.0, 4.0, 4.0});
+  const Vector7d amax = vec({3.0, 3.0, 3.0, 3.0, 8.0, 8.0, 8.0});
+  int below_tested = 0, near_feasible = 0, with_bound = 0;
+  for (int n = 0; n < 2000; ++n) {
+    // As the knot pass makes them: end velocities along the segment [1/s x delta].
+    Vector7d p0, p1, m0, m1;
+    const double k0 = rng.uniform(0.0, 6.0), k1 = rng.bernoulli(0.2) ? 0.0 : rng.uniform(0.0, 6.0);
+    for (int j = 0; j < 7; ++j) {
+      p0[j] = rng.uniform(-1.0, 1.0);
+      p1[j] = p0[j] + (rng.bernoulli(0.1) ? 0.0 : rng.uniform(-0.2, 0.2));
+      m0[j] = k0 * (p1[j] - p0[j]);
+      m1[j] = k1 * (p1[j] - p0[j]);
+    }
+    const double bound = sp::detail::accelerationBound(p1 - p0, m0, m1, amax);
+    if (!(bound > 0.0)) continue;
+    ++with_bound;
+    for (double f = 1e-4; f < 1.0; f *= 1.07) {
+      BOOST_TEST_INFO("segment " << n << ", h = " << f << " x bound " << bound);
+      BOOST_TEST(!sp::detail::segmentFeasible(p0, p1, m0, m1, f * bound, vmax, amax));
+      ++below_tested;
+    }
+    for (double f = 1.0; f < 10.0; f *= 1.01)
+      if (sp::detail::segmentFeasible(p0, p1, m0, m1, f * bound, vmax, amax)) {
+        ++near_feasible;
+        break;
+      }
+  }
+  BOOST_TEST_MESSAGE(with_bound << " segments with a bound, " << below_tested << " durations below it (all infeasible), "
+                                << near_feasible << " feasible within 10x of it");
+  BOOST_TEST(with_bound > 1500);
+  BOOST_TEST(near_feasible > with_bound / 4);
 }
 
 BOOST_AUTO_TEST_CASE(time_parameterization_straight_line_and_corner) {

@@ -22,10 +22,11 @@
 #include <string>
 #include <vector>
 
-#include "bench/plan_bench.h"
-#include "bench/planner_ablation.h"
+#include "bench/experiment/plan_bench.h"
+#include "bench/experiment/planner_ablation.h"
 #include "planning/collision_model.h"
 #include "planning/motion_planner.h"
+#include "planning/ompl_access.h"
 #include "tests/test_support.h"
 #include "planning/planner_registry.h"
 #include "skills/task_config.h"

@@ -1,7 +1,7 @@
-// Episode recording (bench/episode_recorder): the written file's schema, its
+// Episode recording (bench/record/episode_recorder): the written file's schema, its
 // frame rate in simulated time, the geometry it stores, and that recording
 // leaves the simulation unchanged; the schema check `skillseq viewer` runs
-// (bench/episode_schema) on a recorded file, on broken copies of it and
+// (bench/record/episode_schema) on a recorded file, on broken copies of it and
 // through the CLI.
 #define BOOST_TEST_MODULE recording_test
 #include <boost/test/unit_test.hpp>
@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "bench/episode_recorder.h"
-#include "bench/episode_schema.h"
-#include "bench/json_writer.h"
-#include "bench/sweep_script.h"
+#include "bench/record/episode_recorder.h"
+#include "bench/record/episode_schema.h"
+#include "bench/record/json_writer.h"
+#include "bench/record/sweep_script.h"
 #include "world/error.h"
 #include "world/world.h"
 

@@ -1,4 +1,4 @@
-// bench/statistics: the t distribution, Welch, paired t, sign-flip permutation,
+// bench/report/statistics: the t distribution, Welch, paired t, sign-flip permutation,
 // Wilson, percentile bootstrap and Holm against textbook and closed-form values.
 // Known values: Student's sleep data (Cushny & Peebles, R `sleep`: t.test gives
 // Welch t = -1.8608, df = 17.776, p = 0.07939; paired t = -4.0621, df = 9,
@@ -10,7 +10,7 @@
 #define BOOST_TEST_MODULE statistics_test
 #include <boost/test/unit_test.hpp>
 
-#include "bench/statistics.h"
+#include "bench/report/statistics.h"
 #include "world/error.h"
 #include "world/rng.h"
 

@@ -83,7 +83,7 @@ struct PhysicsConfig {
   /// internal error" on a degenerate pivot) counts as diverged. Isolated ones with
   /// s ~ -1e-17 are round-off: of the claims study's 89 739 training episodes 125
   /// had one and 3 had two, none more; the oracle keeps 100/100 at any value
-  /// (docs/scene.md). 3 is the smallest that ends none of them.
+  /// (docs/scene-and-physics.md). 3 is the smallest that ends none of them.
   int max_solver_messages{3};
   /// Broad phase: "simple" (all pairs: at ~36 geoms cheaper than a grid that is
   /// rebuilt, with a malloc per cell, every step), "hash" or "sap" (sweep and prune).

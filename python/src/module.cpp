@@ -17,7 +17,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "bench/episode_recorder.h"
+#include "bench/record/episode_recorder.h"
 #include "learning/agent.h"
 #include "learning/evaluation.h"
 #include "learning/learner_config.h"
@@ -334,7 +334,7 @@ py::dict evalDict(const learning::EvalResult& e) {
   return d;
 }
 
-// `skillseq train` (bench/cmd_learning.cpp runTrain), for Python.
+// `skillseq train` (bench/cli/cmd_learning.cpp runTrain), for Python.
 py::dict train(const std::string& config_path, const std::string& method, std::uint64_t seed,
                std::uint64_t steps, const std::string& out, bool resume, bool overwrite, bool progress) {
   learning::AgentRegistry registry;

@@ -1,0 +1,235 @@
+// Loading and checking experiment configs (methods, variants, seeds, figures).
+#include "bench/experiment/experiment_config.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <set>
+
+#include "learning/learner_config.h"
+#include "planning/planner_registry.h"
+#include "world/config_reader.h"
+#include "world/error.h"
+
+namespace fs = std::filesystem;
+
+namespace skillseq::bench {
+namespace {
+
+[[noreturn]] void failAt(const std::string& file, const YAML::Node& n, const std::string& msg) {
+  const YAML::Mark m = n.Mark();
+  throw ConfigError(file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": " + msg);
+}
+
+void checkKeys(const std::string& file, const YAML::Node& map, const std::string& where,
+               const std::set<std::string>& known) {
+  if (!map.IsMap()) failAt(file, map, where + ": expected a mapping");
+  for (const auto& kv : map) {
+    const std::string k = kv.first.as<std::string>();
+    if (!known.count(k)) {
+      std::string list;
+      for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;
+      failAt(file, kv.first, "unknown key '" + (where.empty() ? "" : where + ".") + k + "'; known: " + list);
+    }
+  }
+}
+
+template <typename T>
+T scalar(const std::string& file, const YAML::Node& n, const std::string& key) {
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    failAt(file, n, key + ": bad value '" + (n.IsScalar() ? n.Scalar() : std::string("(not a scalar)")) + "'");
+  }
+}
+
+void rejectDuplicateKeys(const std::string& file, const YAML::Node& node) {
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(non-scalar key)");
+      if (!seen.insert(key).second) failAt(file, kv.first, "duplicate key '" + key + "'");
+      rejectDuplicateKeys(file, kv.second);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) rejectDuplicateKeys(file, item);
+  }
+}
+
+bool validName(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) return false;
+  return true;
+}
+
+std::vector<std::uint64_t> seedList(const std::string& file, const YAML::Node& list, const std::string& key) {
+  if (!list.IsSequence() || list.size() == 0) failAt(file, list, key + ": expected a non-empty list");
+  std::vector<std::uint64_t> seeds;
+  for (const auto& s : list) {
+    const auto v = scalar<long long>(file, s, key);
+    if (v < 0) failAt(file, s, key + ": must be >= 0");
+    if (std::find(seeds.begin(), seeds.end(), static_cast<std::uint64_t>(v)) != seeds.end())
+      failAt(file, s, key + ": duplicate " + std::to_string(v));
+    seeds.push_back(static_cast<std::uint64_t>(v));
+  }
+  return seeds;
+}
+
+}  // namespace
+
+std::vector<std::uint64_t> Experiment::allSeeds() const {
+  std::vector<std::uint64_t> all = seeds;
+  for (const Variant& v : variants)
+    for (std::uint64_t s : v.seeds)
+      if (std::find(all.begin(), all.end(), s) == all.end()) all.push_back(s);
+  return all;
+}
+
+Experiment loadExperiment(const std::string& path, const learning::AgentRegistry& agents) {
+  Experiment x;
+  x.path = fs::absolute(path).lexically_normal().string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(path + ": cannot open");
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  rejectDuplicateKeys(path, root);
+  checkKeys(path, root, "", {"learner", "steps", "seeds", "eval", "methods", "figures", "jobs"});
+  const fs::path dir = fs::path(x.path).parent_path();
+  x.learner = root["learner"] ? (dir / scalar<std::string>(path, root["learner"], "learner")).lexically_normal().string()
+                              : learning::defaultLearnerConfigPath();
+  if (root["learner"] && !fs::is_regular_file(x.learner))
+    failAt(path, root["learner"], "learner: no such file '" + x.learner + "'");
+  if (root["steps"]) {
+    const auto s = scalar<long long>(path, root["steps"], "steps");
+    if (s <= 0) failAt(path, root["steps"], "steps: must be > 0 (got " + std::to_string(s) + ")");
+    x.steps = static_cast<std::uint64_t>(s);
+  }
+  if (!root["seeds"]) failAt(path, root, "seeds: missing (a list of run seeds)");
+  x.seeds = seedList(path, root["seeds"], "seeds");
+  if (root["eval"]) {
+    checkKeys(path, root["eval"], "eval", {"every", "episodes", "seed_base"});
+    x.eval = root["eval"];
+  }
+  if (root["jobs"]) {
+    x.jobs = scalar<int>(path, root["jobs"], "jobs");
+    if (x.jobs < 1) failAt(path, root["jobs"], "jobs: must be >= 1");
+  }
+  if (!root["methods"] || !root["methods"].IsSequence() || root["methods"].size() == 0)
+    failAt(path, root["methods"] ? root["methods"] : root, "methods: expected a non-empty list");
+  planning::PlannerRegistry planners;
+  planning::addDefaultPlanners(planners);
+  for (const auto& m : root["methods"]) {
+    Variant v;
+    if (m.IsScalar()) {
+      v.name = v.method = m.as<std::string>();
+    } else {
+      checkKeys(path, m, "methods[]", {"name", "method", "learner", "planner", "seeds"});
+      if (!m["name"] && !m["method"]) failAt(path, m, "methods[]: needs name or method");
+      v.method = scalar<std::string>(path, m["method"] ? m["method"] : m["name"], "method");
+      v.name = m["name"] ? scalar<std::string>(path, m["name"], "name") : v.method;
+      if (m["learner"]) {
+        if (!m["learner"].IsMap()) failAt(path, m["learner"], "learner: expected a mapping of learner-config overrides");
+        if (m["learner"]["method"]) failAt(path, m["learner"]["method"], "learner.method: use the variant's method: key");
+        v.learner = m["learner"];
+      }
+      if (m["seeds"]) v.seeds = seedList(path, m["seeds"], "methods[].seeds");
+      if (m["planner"]) {
+        v.planner = scalar<std::string>(path, m["planner"], "planner");
+        if (!planners.contains(v.planner)) {
+          std::string list;
+          for (const auto& n : planners.names()) list += (list.empty() ? "" : ", ") + n;
+          failAt(path, m["planner"], "unknown planner '" + v.planner + "'; known: " + list);
+        }
+      }
+    }
+    const YAML::Node at = m.IsMap() && m["method"] ? m["method"] : (m.IsMap() && m["name"] ? m["name"] : m);
+    if (!agents.has(v.method)) {
+      std::string list;
+      for (const auto& n : agents.names()) list += (list.empty() ? "" : ", ") + n;
+      failAt(path, at, "unknown method '" + v.method + "'; known: " + list);
+    }
+    if (!validName(v.name)) failAt(path, at, "name '" + v.name + "': use letters, digits, '-', '_', '.'");
+    for (const auto& o : x.variants)
+      if (o.name == v.name) failAt(path, at, "duplicate variant name '" + v.name + "'");
+    x.variants.push_back(v);
+    x.index.variants.emplace_back(v.name, v.method);
+  }
+  if (root["figures"]) {
+    checkKeys(path, root["figures"], "figures", {"samples", "undersampling", "planner"});
+    for (const auto& kv : root["figures"]) {
+      std::vector<std::string> names;
+      if (!kv.second.IsSequence()) failAt(path, kv.second, "figures." + kv.first.as<std::string>() + ": expected a list of variant names");
+      for (const auto& n : kv.second) {
+        const std::string s = scalar<std::string>(path, n, "figures");
+        if (std::none_of(x.variants.begin(), x.variants.end(), [&](const Variant& v) { return v.name == s; }))
+          failAt(path, n, "figures: unknown variant '" + s + "'");
+        names.push_back(s);
+      }
+      x.index.figures.emplace_back(kv.first.as<std::string>(), names);
+    }
+  }
+  x.index.steps = x.steps;
+  // The base learner config must load on its own, and with the eval: and each
+  // method's learner: overrides merged in (what compare will write and run);
+  // an error in an override is reported at the override in this file.
+  learning::LearnerConfig::load(x.learner, agents.names());
+  const auto check_merged = [&](const YAML::Node& at, const Variant* v) {
+    YAML::Node y = YAML::LoadFile(x.learner);
+    if (!y || y.IsNull()) y = YAML::Node(YAML::NodeType::Map);
+    if (x.eval) {
+      if (!y["eval"]) y["eval"] = YAML::Node(YAML::NodeType::Map);
+      mergeYaml(y["eval"], x.eval);
+    }
+    if (v && v->learner.IsMap()) mergeYaml(y, v->learner);
+    if (v) y["method"] = v->method;
+    // A method's environment.task is relative to this file (as compare writes it).
+    if (v && v->learner.IsMap() && v->learner["environment"] && v->learner["environment"].IsMap() &&
+        v->learner["environment"]["task"] && v->learner["environment"]["task"].IsScalar())
+      y["environment"]["task"] =
+          (fs::path(x.path).parent_path() / v->learner["environment"]["task"].Scalar()).lexically_normal().string();
+    YAML::Emitter e;
+    e << y;
+    const std::string origin = "(merged)";
+    try {
+      ConfigMap map = ConfigMap::fromString(e.c_str(), origin);
+      learning::LearnerConfig::read(map, fs::path(x.learner).parent_path().string(), agents.names());
+      map.finish();
+    } catch (const ConfigError& err) {
+      std::string what = err.what();
+      // Drop the merged text's own location; the key path says where.
+      if (what.rfind(origin, 0) == 0) {
+        const std::size_t colon = what.find(": ");
+        if (colon != std::string::npos) what = what.substr(colon + 2);
+      }
+      failAt(path, at, (v ? "methods[] '" + v->name + "': learner overrides" : std::string("eval overrides")) + ": " + what);
+    }
+  };
+  if (x.eval) check_merged(root["eval"], nullptr);
+  for (std::size_t i = 0; i < x.variants.size(); ++i)
+    if (x.variants[i].learner.IsMap()) check_merged(root["methods"][i]["learner"], &x.variants[i]);
+  return x;
+}
+
+void mergeYaml(YAML::Node dst, const YAML::Node& src) {
+  for (const auto& kv : src) {
+    const std::string k = kv.first.as<std::string>();
+    if (kv.second.IsMap() && dst[k] && dst[k].IsMap()) mergeYaml(dst[k], kv.second);
+    else dst[k] = YAML::Clone(kv.second);
+  }
+}
+
+bool isExperimentConfig(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return root.IsMap() && (root["methods"] || root["seeds"]);
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+}  // namespace skillseq::bench

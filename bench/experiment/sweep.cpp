@@ -1,0 +1,59 @@
+// sweep's jobs file: one self-contained, resumable shell command per run.
+#include "bench/experiment/sweep.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/experiment/experiment_config.h"
+#include "bench/experiment/run_spec.h"
+#include "learning/agent.h"
+#include "learning/trainer.h"
+
+namespace fs = std::filesystem;
+
+namespace skillseq::bench {
+namespace {
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
+void runSweep(const SweepOptions& c) {
+  learning::AgentRegistry agents;
+  learning::addDefaultAgents(agents);
+  const Experiment x = loadExperiment(c.config, agents);
+  const std::string out = c.out.empty() ? "results/" + fs::path(c.config).stem().string() : c.out;
+  const std::vector<RunSpec> runs = prepareRuns(x, out, agents, false);
+  const std::string exe = selfExe();
+  std::ostringstream jobs;
+  for (const RunSpec& r : runs) {
+    // Skip if done; resume if started; time it; write the marker last.
+    const auto join = [](const std::vector<std::string>& a) {
+      std::string s;
+      for (const auto& w : a) s += (s.empty() ? "" : " ") + shellQuote(w);
+      return s;
+    };
+    jobs << "test -e " << shellQuote(r.marker) << " || { mkdir -p " << shellQuote(fs::path(r.dir).parent_path().string())
+         << " && t0=$(date +%s%N) && if test -e " << shellQuote(r.dir + "/config.yaml") << "; then "
+         << join(trainArgs(exe, r, x.steps, true)) << "; else " << join(trainArgs(exe, r, x.steps, false))
+         << "; fi >> " << shellQuote(r.log) << " 2>&1 && echo \"wall_seconds $(( ($(date +%s%N) - t0) / 1000000 ))e-3\" > "
+         << shellQuote(r.marker + ".tmp") << " && mv " << shellQuote(r.marker + ".tmp") << " " << shellQuote(r.marker)
+         << "; }\n";
+  }
+  if (c.jobs_file.empty() || c.jobs_file == "-") {
+    std::fputs(jobs.str().c_str(), stdout);
+  } else {
+    writeText(c.jobs_file, jobs.str());
+    std::fprintf(stderr, "sweep: %zu jobs -> %s (e.g. `parallel -j 32 < %s`), then `%s aggregate %s`\n", runs.size(),
+                 c.jobs_file.c_str(), c.jobs_file.c_str(), exe.c_str(), fs::absolute(out).string().c_str());
+  }
+}
+
+}  // namespace skillseq::bench
