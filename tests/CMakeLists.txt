@@ -135,3 +135,6 @@ endif()
 # learner files, and no key they lack
 add_test(NAME config_reference_check
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/config_reference_check.py ${PROJECT_SOURCE_DIR})
+
+# every relative link and anchor in README.md and docs/ resolves
+add_test(NAME docs_links_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_links_check.py ${PROJECT_SOURCE_DIR})

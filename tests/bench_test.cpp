@@ -397,6 +397,16 @@ BOOST_AUTO_TEST_CASE(compare_is_independent_of_jobs_and_resumes_after_a_kill) {
   BOOST_REQUIRE_EQUAL(run(base + " -j 2 --out " + (d / "j2").string() + " > " + (d / "j2.log").string() + " 2>&1"), 0);
   requireSameCsvs(d / "j1", d / "j2");
   BOOST_TEST(readFile(d / "j1/summary.csv").find("improved,improved,2,") != std::string::npos);
+  // compare ends with the three lines `make run` shows: figures, verdict, watch.
+  const std::string log = readFile(d / "j1.log");
+  const std::size_t figures = log.rfind("\nfigures: " + (d / "j1").string() + "/figures/");
+  BOOST_TEST_INFO(log);
+  BOOST_REQUIRE(figures != std::string::npos);
+  const std::size_t verdict = log.find("\nverdict: ", figures), watch = log.find("\nwatch:   ", figures);
+  BOOST_TEST((verdict != std::string::npos && watch != std::string::npos && verdict < watch));
+  BOOST_TEST(log.find(" record --policy " + (d / "j1").string() + "/runs/", watch) != std::string::npos);
+  const std::size_t end = log.find('\n', watch + 1);
+  BOOST_TEST((end != std::string::npos && end + 1 == log.size()));  // the watch line is the last
 
   // The same study as a jobs file run by GNU parallel (Debian `parallel`, from
   // make deps), then aggregated: the same CSVs as compare's.

@@ -321,7 +321,7 @@ BOOST_AUTO_TEST_CASE(verdict_names_the_variant_that_got_furthest) {
   const ResultsRuns runs = readFinishedRuns(solved.string());
   const std::string v = verdictLine(runs);
   BOOST_TEST_INFO(v);
-  BOOST_TEST(v.find("verdict: improved-best learned the task furthest: stage 4 (drawer closed over the block) in "
+  BOOST_TEST(v.find("verdict: best is improved-best: stage 4 (drawer closed over the block) in "
                     "0.80 of the evaluation scenes (greedy policy after 100 steps, mean of 2 seeds, 20 scenes each)") ==
              0u);
   BOOST_TEST(v.find("; stage 4 of the others: improved 0.05, random 0.00") != std::string::npos);
@@ -330,7 +330,7 @@ BOOST_AUTO_TEST_CASE(verdict_names_the_variant_that_got_furthest) {
   BOOST_TEST_INFO(lines);
   BOOST_TEST(std::count(lines.begin(), lines.end(), '\n') == 3);
   BOOST_TEST(lines.find("figures: " + solved.string() + "/figures/") == 0u);
-  BOOST_TEST(lines.find("\nverdict: improved-best") != std::string::npos);
+  BOOST_TEST(lines.find("\nverdict: best is improved-best:") != std::string::npos);
   BOOST_TEST(lines.find("\nwatch:   build/bin/skillseq record --policy " + solved.string() +
                         "/runs/improved-best/seed1 --seed 1000000000 --out " + solved.string() + "/episode.json && "
                         "build/bin/skillseq viewer " + solved.string() + "/episode.json --out ") != std::string::npos);
@@ -344,7 +344,7 @@ BOOST_AUTO_TEST_CASE(verdict_names_the_variant_that_got_furthest) {
   synthRun(unsolved, "improved", 1, two);
   const std::string u = verdictLine(readFinishedRuns(unsolved.string()));
   BOOST_TEST_INFO(u);
-  BOOST_TEST(u.find("verdict: no variant completed the task; improved got furthest: stage 2 (block grasped) in 0.30 "
+  BOOST_TEST(u.find("verdict: no variant completed the task; furthest is improved: stage 2 (block grasped) in 0.30 "
                     "of the evaluation scenes (greedy policy after 100 steps, mean of 1 seed, 20 scenes each)") == 0u);
 }
 

@@ -36,5 +36,9 @@ for f in $(find planning -name '*.h' | sort); do
 done
 grep -q '#include <ompl/' planning/ompl_access.h || bad "planning/ompl_access.h no longer includes OMPL (check this test's rules)"
 
+# The README stays a front door (issue 16: at most about 200 lines).
+lines=$(wc -l < README.md)
+[ "$lines" -le 200 ] || bad "README.md has $lines lines (at most 200: move detail to docs/)"
+
 [ "$fail" -eq 0 ] && echo "layout: $n bench files in their role folders, each with an opening comment; OMPL only inside planning/"
 exit "$fail"

@@ -68,10 +68,10 @@ std::string verdictLine(const ResultsRuns& runs) {
   const RunData& r0 = v.runs.front();
   std::string line = "verdict: ";
   if (b.stage4 > 0.0) {
-    line += v.name + " learned the task furthest: stage 4 (" + kStageNames[3] + ") in " + fixed2(b.stage4) +
+    line += "best is " + v.name + ": stage 4 (" + std::string(kStageNames[3]) + ") in " + fixed2(b.stage4) +
             " of the evaluation scenes";
   } else if (b.stage >= 0) {
-    line += "no variant completed the task; " + v.name + " got furthest: stage " + std::to_string(b.stage + 1) + " (" +
+    line += "no variant completed the task; furthest is " + v.name + ": stage " + std::to_string(b.stage + 1) + " (" +
             kStageNames[b.stage] + ") in " + fixed2(b.success) + " of the evaluation scenes";
   } else {
     line += "no variant reached even stage 1 (" + std::string(kStageNames[0]) + ")";
