@@ -1,5 +1,7 @@
 # The long-horizon task: put the block into the drawer and close it (paper §IV).
-# Every key is optional; shown here with its default. Lengths m, times s, angles rad.
+# Every key is optional; shown here with its default, but for ik.preferred (default: the scene's
+# control.home) and collision.allowed_self_pairs (planning/collision_model.cpp's list; see
+# docs/config-reference.md). Lengths m, times s, angles rad.
 scene: scenes/drawer.yaml
 
 planner:                 # OMPL joint-space planning (see planning/planner_config.h)
@@ -7,22 +9,30 @@ planner:                 # OMPL joint-space planning (see planning/planner_confi
   range: 0.0             # 0 = OMPL's default extension
   goal_bias: 0.05
   max_checks: 5000       # the budget is validity checks: deterministic; 100/100 of plan-bench at 5000 (README, Performance)
+  max_iterations: 0      # planner iterations (termination-condition evaluations), integer >= 0; 0 = no limit
   time_limit: 0.0        # wall-clock limit, 0 = none (only on request: breaks determinism)
   check_resolution: 0.001  # 0.012 rad between checked states (the joint box diagonal is 12.4 rad)
   simplify: true
   simplify_max_checks: 300 # validity checks shortcutting may spend (README, Performance); 0 = simplifyMax, no limit
+  try_direct: true       # return the straight joint-space line when it is valid
+  stop_on_first_solution: true  # optimizing planners (RRT*, ...) return their first exact solution
+  params: {}             # OMPL ParamSet values, e.g. {intermediate_states: 1} or "name=value, ..."; none by default
 
 ik:
   max_iterations: 100
   restarts: 24
   position_tolerance: 1.0e-4
   orientation_tolerance: 1.0e-3
+  damping: 1.0e-4        # [0, 1000]: lambda = |e|^2 / 2 + damping in (J'J + lambda I) dq = J'e
+  max_step: 0.4          # rad, [1e-9, 10]: clip of each step (max-norm)
+  nullspace_gain: 0.1    # [0, 1]: fraction of (preferred - q) added per step in the null space; 0 = off
 
 collision:
   padding: 0.01         # keeps planned motions 1 cm off obstacles (tracking deviates a little)
 
 cartesian:
   step: 0.005
+  rotation_step: 0.05    # rad, [1e-6, 3.2]: largest TCP rotation between points of a line
   max_joint_jump: 0.3
 
 motion:
