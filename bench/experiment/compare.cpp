@@ -21,7 +21,6 @@
 #include "bench/report/aggregate.h"
 #include "bench/report/verdict.h"
 #include "learning/agent.h"
-#include "learning/trainer.h"
 #include "world/error.h"
 
 namespace fs = std::filesystem;

@@ -10,7 +10,6 @@
 #include "bench/experiment/experiment_config.h"
 #include "bench/experiment/run_spec.h"
 #include "learning/agent.h"
-#include "learning/trainer.h"
 
 namespace fs = std::filesystem;
 
