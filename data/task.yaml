@@ -101,3 +101,5 @@ env:
     stage: [60, 70, 80, 100]
     invalid: -2
     collision: -8
+  observe_block_yaw: false  # true: the learner also observes the block's yaw, folded to [-pi/4, pi/4)
+                            #   (a cube repeats every quarter turn); the paper observes positions only

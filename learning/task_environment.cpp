@@ -1,14 +1,32 @@
 #include "learning/task_environment.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 namespace skillseq::learning {
 namespace {
 
-Observation toVector(const skills::Observation& o) { return Observation(o.begin(), o.end()); }
+constexpr double kQuarterTurn = std::numbers::pi / 2;
+
+/// The block's yaw [rad] folded into [-pi/4, pi/4): a cube's faces repeat every
+/// quarter turn, and the Grasp aligns with the nearest one.
+double foldedBlockYaw(const world::World& world) {
+  const Eigen::Matrix3d R = world.state().X_WBlock.rotation();
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  return yaw - kQuarterTurn * std::floor((yaw + kQuarterTurn / 2) / kQuarterTurn);
+}
 
 }  // namespace
 
+Observation TaskEnvironment::observe(const skills::Observation& o) const {
+  Observation v(o.begin(), o.end());
+  if (observe_yaw_) v.push_back(foldedBlockYaw(env_->world()));
+  return v;
+}
+
 TaskEnvironment::TaskEnvironment(const skills::TaskConfig& config)
-    : env_(std::make_unique<skills::TaskEnv>(config)) {
+    : env_(std::make_unique<skills::TaskEnv>(config)), observe_yaw_(config.env.observe_block_yaw) {
   const world::TableConfig& t = config.scene.table;
   spec_.observation_size = skills::kObservationSize;
   spec_.observation_low = {t.x[0], t.y[0], t.top_z, t.x[0], t.y[0], t.top_z};
@@ -20,7 +38,7 @@ TaskEnvironment::TaskEnvironment(const skills::TaskConfig& config)
   // drawer's handle setback (world.cpp drawerPose) and less the opening, 0 to
   // drawer.travel over an episode. The heights are not sampled (block on the
   // table or lifted, handle at a fixed height) and keep the workspace range; the
-  // block yaw is not observed.
+  // block yaw is observed only with env.observe_block_yaw (below).
   const world::SceneConfig& sc = config.scene;
   const world::RandomizationConfig& rz = sc.randomization;
   const double setback = sc.cabinet.depth - sc.cabinet.side_wall - sc.drawer.back_gap - sc.drawer.depth - sc.handle.offset;
@@ -39,9 +57,16 @@ TaskEnvironment::TaskEnvironment(const skills::TaskConfig& config)
   spec_.reference[static_cast<std::size_t>(SkillId::kPut)] = {3, 4, drawer_centre, 0.0};
   spec_.relative_bounds = config.relative_bounds;
   spec_.max_steps = config.env.max_steps;
+  if (observe_yaw_) {  // index 6: the folded yaw; its sampled range is the scene's, folded
+    spec_.observation_size += 1;
+    spec_.observation_low.push_back(-kQuarterTurn / 2);
+    spec_.observation_high.push_back(kQuarterTurn / 2);
+    spec_.sampled_low.push_back(std::max(-kQuarterTurn / 2, rz.block_yaw[0]));
+    spec_.sampled_high.push_back(std::min(kQuarterTurn / 2, rz.block_yaw[1]));
+  }
 }
 
-Observation TaskEnvironment::reset(std::uint64_t seed) { return toVector(env_->reset(seed)); }
+Observation TaskEnvironment::reset(std::uint64_t seed) { return observe(env_->reset(seed)); }
 
 EnvStep TaskEnvironment::step(SkillId skill, double x, double y) {
   last_ = env_->step(skill, x, y);
@@ -49,7 +74,7 @@ EnvStep TaskEnvironment::step(SkillId skill, double x, double y) {
   last_ms_ = r.outcome.totalMs();
   EnvStep s;
   s.reward = r.reward;
-  s.observation = toVector(r.observation);
+  s.observation = observe(r.observation);
   s.done = r.done;
   s.stage = r.stage;
   s.new_stage = r.new_stage;

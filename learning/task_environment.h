@@ -8,9 +8,10 @@
 
 namespace skillseq::learning {
 
-/// Observation = skills::Observation (block xyz, handle xyz) [m]; normalization
-/// bounds are the workspace: the table's x and y extents, z from the table top
-/// to 0.5 m above it.
+/// Observation = skills::Observation (block xyz, handle xyz) [m], and with
+/// env.observe_block_yaw the block's yaw folded into [-pi/4, pi/4) [rad] at
+/// index 6; normalization bounds are the workspace: the table's x and y
+/// extents, z from the table top to 0.5 m above it (the yaw: its fold).
 class TaskEnvironment final : public Environment {
  public:
   explicit TaskEnvironment(const skills::TaskConfig& config);
@@ -28,7 +29,10 @@ class TaskEnvironment final : public Environment {
   double lastSkillMs() const { return last_ms_; }
 
  private:
+  Observation observe(const skills::Observation& o) const;
+
   std::unique_ptr<skills::TaskEnv> env_;
+  bool observe_yaw_{false};
   EnvSpec spec_;
   double last_ms_{0.0};
   skills::StepResult last_;

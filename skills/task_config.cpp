@@ -152,6 +152,7 @@ TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
   rewards.read("stage", c.env.rewards.stage);
   rewards.read("invalid", c.env.rewards.invalid);
   rewards.read("collision", c.env.rewards.collision);
+  env.read("observe_block_yaw", c.env.observe_block_yaw);
   return c;
 }
 

@@ -82,6 +82,10 @@ struct RewardConfig {
 struct EnvConfig {
   int max_steps{10};  ///< Skill calls per episode; in [1, 1000].
   RewardConfig rewards;
+  /// The learner's observation also carries the block's yaw (learning::TaskEnvironment),
+  /// folded into [-pi/4, pi/4): the cube looks the same every quarter turn. The
+  /// paper observes positions only (false).
+  bool observe_block_yaw{false};
 };
 
 /// The task's planner settings where they differ from the planning library's

@@ -26,6 +26,7 @@
 #include "skills/task_config.h"
 #include "world/config_reader.h"
 #include "world/fnv_hash.h"
+#include "world/scene.h"
 #include "world/scene_config.h"
 
 namespace sl = skillseq::learning;
@@ -212,6 +213,41 @@ BOOST_AUTO_TEST_CASE(sampled_ranges_and_reference_points_match_the_real_scene) {
       }
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(observe_block_yaw_appends_the_folded_yaw_and_changes_nothing_else) {
+  // env.observe_block_yaw: a 7th entry, the block's yaw folded into [-pi/4, pi/4)
+  // (the scene samples it in that range, so at reset it is the layout's yaw);
+  // the first six entries and the episode itself are the default's.
+  skillseq::skills::TaskConfig task = skillseq::skills::TaskConfig::load(skillseq::skills::defaultTaskPath());
+  sl::TaskEnvironment plain(task);
+  task.env.observe_block_yaw = true;
+  sl::TaskEnvironment yaw(task);
+  BOOST_TEST(plain.spec().observation_size == 6);
+  BOOST_TEST_REQUIRE(yaw.spec().observation_size == 7);
+  for (const auto* v : {&yaw.spec().observation_low, &yaw.spec().observation_high, &yaw.spec().sampled_low,
+                        &yaw.spec().sampled_high})
+    BOOST_TEST(v->size() == 7u);
+  BOOST_TEST(yaw.spec().observation_high[6] - yaw.spec().observation_low[6] == std::acos(-1.0) / 2);
+  int turned = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    BOOST_TEST_CONTEXT("seed " << seed) {
+      const sl::Observation a = plain.reset(seed), b = yaw.reset(seed);
+      BOOST_TEST_REQUIRE(b.size() == 7u);
+      for (std::size_t i = 0; i < 6; ++i) BOOST_TEST(a[i] == b[i]);
+      const double layout = skillseq::world::layoutForSeed(task.scene, seed).block_yaw;
+      BOOST_TEST(std::abs(b[6] - layout) < 1e-3);  // bodies settle a little at reset
+      BOOST_TEST((b[6] >= -std::acos(-1.0) / 4 && b[6] < std::acos(-1.0) / 4));
+      turned += std::abs(layout) > 0.1;
+      const auto act = *plain.expertAction();
+      const sl::EnvStep sa = plain.step(act.skill, act.x, act.y), sb = yaw.step(act.skill, act.x, act.y);
+      BOOST_TEST(sb.observation.size() == 7u);
+      BOOST_TEST(sa.reward == sb.reward);
+      BOOST_TEST(sa.stage == sb.stage);
+      for (std::size_t i = 0; i < 6; ++i) BOOST_TEST(sa.observation[i] == sb.observation[i]);
+    }
+  }
+  BOOST_TEST(turned >= 3);  // the yaw is not trivially zero
 }
 
 BOOST_AUTO_TEST_CASE(a_short_run_reaches_stage_2_and_matches_the_golden_values) {

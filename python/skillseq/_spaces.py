@@ -210,14 +210,19 @@ if gymnasium is not None:  # pragma: no cover - depends on the machine
 
 
 def observation_space(spec):
-    """Box of the 6 observation entries (block xyz, handle xyz) [m], float64.
+    """Box of the observation entries (block xyz, handle xyz) [m], float64, and
+    with env.observe_block_yaw the block's folded yaw [rad] after them.
 
     The learners' normalization box (the table's extent, z from the table top to
     0.5 m above it) widened by 0.5 m in x and y and down to 1 m below the table
-    top (below the floor), so a falling block's last observation stays inside.
+    top (below the floor), so a falling block's last observation stays inside;
+    the yaw keeps its fold [-pi/4, pi/4].
     """
-    low = np.asarray(spec["observation_low"], dtype=np.float64) - np.array([0.5, 0.5, 1.0] * 2)
-    high = np.asarray(spec["observation_high"], dtype=np.float64) + np.array([0.5, 0.5, 0.0] * 2)
+    low = np.asarray(spec["observation_low"], dtype=np.float64)
+    high = np.asarray(spec["observation_high"], dtype=np.float64)
+    extra = len(low) - 6
+    low = low - np.array([0.5, 0.5, 1.0] * 2 + [0.0] * extra)
+    high = high + np.array([0.5, 0.5, 0.0] * 2 + [0.0] * extra)
     return Box(low, high, dtype=np.float64)
 
 
