@@ -8,15 +8,27 @@ set grid lc rgb '#dddddd'
 set style fill transparent solid 0.18 noborder
 data = 'fig4_reward.csv'
 do for [fmt in 'png svg'] {
-  if (fmt eq 'png') { set terminal pngcairo size 640,475 font 'Sans,10'; set output 'fig4.png' }
-  if (fmt eq 'svg') { set terminal svg size 640,475 font 'Sans,10' background '#ffffff'; set output 'fig4.svg' }
+  if (fmt eq 'png') { set terminal pngcairo size 640,520 font 'Sans,10'; set output 'fig4.png' }
+  if (fmt eq 'svg') { set terminal svg size 640,520 font 'Sans,10' background '#ffffff'; set output 'fig4.svg' }
   set multiplot layout 1,1 title 'Fig. 4: reward curves (mean over seeds, band +- 1 std)'
   set title 'Training return (mean of the last 20 episodes)'
   set xlabel 'environment steps'
   set ylabel 'return'
   set yrange [*:*]
   plot data using 1:($2-$3):($2+$3) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:2 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world'
+       data using 1:2 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
+       data using 1:($4-$5):($4+$5) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:4 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-object', \
+       data using 1:($6-$7):($6+$7) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:6 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-world', \
+       data using 1:($8-$9):($8+$9) with filledcurves lc rgb '#CC79A7' notitle, \
+       data using 1:8 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object', \
+       data using 1:($10-$11):($10+$11) with filledcurves lc rgb '#E69F00' notitle, \
+       data using 1:10 with lines lw 2 dt 1 lc rgb '#E69F00' title 'improved-uniform-object-shifted', \
+       data using 1:($12-$13):($12+$13) with filledcurves lc rgb '#56B4E9' notitle, \
+       data using 1:12 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'improved-gaussian-object-shifted', \
+       data using 1:($14-$15):($14+$15) with filledcurves lc rgb '#000000' notitle, \
+       data using 1:14 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-uniform-world'
   unset multiplot
   unset output
 }

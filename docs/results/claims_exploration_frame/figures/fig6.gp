@@ -8,33 +8,49 @@ set grid lc rgb '#dddddd'
 set style fill transparent solid 0.18 noborder
 data = 'fig6.csv'
 do for [fmt in 'png svg'] {
-  if (fmt eq 'png') { set terminal pngcairo size 1160,890 font 'Sans,10'; set output 'fig6.png' }
-  if (fmt eq 'svg') { set terminal svg size 1160,890 font 'Sans,10' background '#ffffff'; set output 'fig6.svg' }
+  if (fmt eq 'png') { set terminal pngcairo size 1160,920 font 'Sans,10'; set output 'fig6.png' }
+  if (fmt eq 'svg') { set terminal svg size 1160,920 font 'Sans,10' background '#ffffff'; set output 'fig6.svg' }
   set multiplot layout 2,2 title 'Fig. 6: cumulative positive samples per stage (mean over seeds, band +- 1 std)'
   set title 'Stage 1 positive samples'
   set xlabel 'environment steps'
   set ylabel 'cumulative samples'
   set yrange [*:*]
   plot data using 1:(($2-$3) < 0 ? 0 : ($2-$3)):(($2+$3) < 0 ? 0 : ($2+$3)) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:2 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world'
+       data using 1:2 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
+       data using 1:(($4-$5) < 0 ? 0 : ($4-$5)):(($4+$5) < 0 ? 0 : ($4+$5)) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:4 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-gaussian-object', \
+       data using 1:(($6-$7) < 0 ? 0 : ($6-$7)):(($6+$7) < 0 ? 0 : ($6+$7)) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:6 with lines lw 2 dt 1 lc rgb '#009E73' title 'traditional-uniform-world'
   set title 'Stage 2 positive samples'
   set xlabel 'environment steps'
   set ylabel 'cumulative samples'
   set yrange [*:*]
-  plot data using 1:(($4-$5) < 0 ? 0 : ($4-$5)):(($4+$5) < 0 ? 0 : ($4+$5)) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:4 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world'
+  plot data using 1:(($8-$9) < 0 ? 0 : ($8-$9)):(($8+$9) < 0 ? 0 : ($8+$9)) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:8 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
+       data using 1:(($10-$11) < 0 ? 0 : ($10-$11)):(($10+$11) < 0 ? 0 : ($10+$11)) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:10 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-gaussian-object', \
+       data using 1:(($12-$13) < 0 ? 0 : ($12-$13)):(($12+$13) < 0 ? 0 : ($12+$13)) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:12 with lines lw 2 dt 1 lc rgb '#009E73' title 'traditional-uniform-world'
   set title 'Stage 3 positive samples'
   set xlabel 'environment steps'
   set ylabel 'cumulative samples'
   set yrange [*:*]
-  plot data using 1:(($6-$7) < 0 ? 0 : ($6-$7)):(($6+$7) < 0 ? 0 : ($6+$7)) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:6 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world'
+  plot data using 1:(($14-$15) < 0 ? 0 : ($14-$15)):(($14+$15) < 0 ? 0 : ($14+$15)) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:14 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
+       data using 1:(($16-$17) < 0 ? 0 : ($16-$17)):(($16+$17) < 0 ? 0 : ($16+$17)) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:16 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-gaussian-object', \
+       data using 1:(($18-$19) < 0 ? 0 : ($18-$19)):(($18+$19) < 0 ? 0 : ($18+$19)) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:18 with lines lw 2 dt 1 lc rgb '#009E73' title 'traditional-uniform-world'
   set title 'Stage 4 positive samples'
   set xlabel 'environment steps'
   set ylabel 'cumulative samples'
   set yrange [*:*]
-  plot data using 1:(($8-$9) < 0 ? 0 : ($8-$9)):(($8+$9) < 0 ? 0 : ($8+$9)) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:8 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world'
+  plot data using 1:(($20-$21) < 0 ? 0 : ($20-$21)):(($20+$21) < 0 ? 0 : ($20+$21)) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:20 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
+       data using 1:(($22-$23) < 0 ? 0 : ($22-$23)):(($22+$23) < 0 ? 0 : ($22+$23)) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:22 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-gaussian-object', \
+       data using 1:(($24-$25) < 0 ? 0 : ($24-$25)):(($24+$25) < 0 ? 0 : ($24+$25)) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:24 with lines lw 2 dt 1 lc rgb '#009E73' title 'traditional-uniform-world'
   unset multiplot
   unset output
 }
