@@ -9,7 +9,7 @@ DEB_PACKAGES := cmake g++ make pkg-config \
 	libode-dev libompl-dev libfcl-dev libccd-dev libeigen3-dev \
 	libboost-test-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev \
 	gnuplot-nox ompl-demos parallel \
-	pybind11-dev python3-dev python3-numpy python3-pytest
+	pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml
 
 # The replay viewer's tools, as COMMAND:DEBIAN_PACKAGE: installed only when the
 # command is missing (node and npm may come from outside Debian's packages),
