@@ -11,17 +11,17 @@ constexpr double kQuarterTurn = std::numbers::pi / 2;
 
 /// The block's yaw [rad] folded into [-pi/4, pi/4): a cube's faces repeat every
 /// quarter turn, and the Grasp aligns with the nearest one.
-double foldedBlockYaw(const world::World& world) {
-  const Eigen::Matrix3d R = world.state().X_WBlock.rotation();
+double foldedBlockYaw(const world::WorldState& w) {
+  const Eigen::Matrix3d R = w.X_WBlock.rotation();
   const double yaw = std::atan2(R(1, 0), R(0, 0));
   return yaw - kQuarterTurn * std::floor((yaw + kQuarterTurn / 2) / kQuarterTurn);
 }
 
 }  // namespace
 
-Observation TaskEnvironment::observe(const skills::Observation& o) const {
+Observation TaskEnvironment::observe(const skills::Observation& o, const world::WorldState* w) const {
   Observation v(o.begin(), o.end());
-  if (observe_yaw_) v.push_back(foldedBlockYaw(env_->world()));
+  if (observe_yaw_) v.push_back(foldedBlockYaw(w ? *w : env_->world().state()));
   return v;
 }
 
@@ -74,14 +74,14 @@ EnvStep TaskEnvironment::step(SkillId skill, double x, double y) {
   last_ms_ = r.outcome.totalMs();
   EnvStep s;
   s.reward = r.reward;
-  s.observation = observe(r.observation);
+  const world::WorldState w = env_->world().state();  // one snapshot: yaw and physics flags
+  s.observation = observe(r.observation, &w);
   s.done = r.done;
   s.stage = r.stage;
   s.new_stage = r.new_stage;
   s.invalid = r.invalid;
   s.collision = r.collision;
   s.end_reason = r.end_reason;
-  const world::WorldState w = env_->world().state();
   s.solver_messages = w.solver_messages;
   s.diverged = w.diverged;
   return s;

@@ -29,7 +29,8 @@ class TaskEnvironment final : public Environment {
   double lastSkillMs() const { return last_ms_; }
 
  private:
-  Observation observe(const skills::Observation& o) const;
+  /// The learner's observation; `w` (the world's state after `o`) saves a snapshot.
+  Observation observe(const skills::Observation& o, const world::WorldState* w = nullptr) const;
 
   std::unique_ptr<skills::TaskEnv> env_;
   bool observe_yaw_{false};

@@ -58,10 +58,11 @@ void addCompareCommands(CLI::App& app) {
     AggregateOptions o;
     o.plots = !a->no_plots;
     o.allow_mixed = a->allow_mixed;
-    const int n = aggregate(a->dir, o);
+    ResultsRuns aggregated;
+    const int n = aggregate(a->dir, o, &aggregated);
     std::printf("aggregate: %d runs -> %s/summary.md, %s/summary.csv, %s/figures/\n", n, a->dir.c_str(),
                 a->dir.c_str(), a->dir.c_str());
-    std::fputs(closingLines(a->dir, readFinishedRuns(a->dir), displayExe()).c_str(), stdout);
+    std::fputs(closingLines(a->dir, aggregated, displayExe()).c_str(), stdout);
   });
 }
 }  // namespace skillseq::bench

@@ -145,10 +145,11 @@ void runCompare(const CompareOptions& c) {
   if (c.aggregate && done > 0) {
     AggregateOptions o;
     o.plots = c.plots;
-    const int n = aggregate(out, o);
+    ResultsRuns aggregated;
+    const int n = aggregate(out, o, &aggregated);
     std::printf("compare: aggregated %d runs -> %s/summary.md, %s/summary.csv, %s/figures/\n", n, out.c_str(),
                 out.c_str(), out.c_str());
-    std::fputs(closingLines(out, readFinishedRuns(out), displayExe()).c_str(), stdout);
+    std::fputs(closingLines(out, aggregated, displayExe()).c_str(), stdout);
   }
   if (!failed.empty()) {
     std::string list;

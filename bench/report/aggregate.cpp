@@ -397,7 +397,7 @@ std::vector<double> finalValues(const VariantRuns& v, int what) {
   return x;
 }
 
-int aggregate(const std::string& results_dir, const AggregateOptions& options) {
+int aggregate(const std::string& results_dir, const AggregateOptions& options, ResultsRuns* runs) {
   ResultsRuns loaded = readFinishedRuns(results_dir);
   const ExperimentIndex& index = loaded.index;
   std::vector<VariantRuns>& variants = loaded.variants;
@@ -884,6 +884,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options) {
   write(results_dir + "/summary.csv", csv.str());
   write(results_dir + "/summary.md", md.str());
   write(results_dir + "/walltime.csv", "variant,runs,wall_seconds_mean,wall_seconds_std\n" + wall.str());
+  if (runs) *runs = std::move(loaded);
   return used;
 }
 

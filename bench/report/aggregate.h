@@ -122,6 +122,7 @@ struct AggregateOptions {
 /// @throws Error if the runs mix git revisions (or dirty and clean builds),
 /// scene or URDF files, or, within one variant, learner or task files, unless
 /// options.allow_mixed; summary.md lists the revisions and input hashes.
-int aggregate(const std::string& results_dir, const AggregateOptions& options = {});
+/// `runs`, if given, receives the runs it aggregated (for the closing lines).
+int aggregate(const std::string& results_dir, const AggregateOptions& options = {}, ResultsRuns* runs = nullptr);
 
 }  // namespace skillseq::bench

@@ -1,6 +1,7 @@
 // The closing lines of compare and aggregate: figures, verdict, viewer command.
 #include "bench/report/verdict.h"
 
+#include <array>
 #include <cstdio>
 #include <string>
 #include <vector>
