@@ -189,7 +189,10 @@ void MotionExecutor::checkContactsImpl() {
 
 bool MotionExecutor::track(const std::vector<double>& t, const std::vector<Vector7d>& q,
                            const std::vector<Vector7d>& qd, LineMode mode, const std::string& phase) {
+  // A guard ends the line when the arm stalls: that takes every joint's force limit.
+  world_.setWholeArmCompliance(mode == LineMode::kGuarded);
   const bool ok = trackImpl(t, q, qd, mode, phase);
+  world_.setWholeArmCompliance(false);
   if (trace_) {
     const world::WorldState s = world_.state();
     std::fprintf(stderr, "  [%s] %s  %.2f s, err %.4f rad, drawer %.4f, block (%.3f %.3f %.3f), fingers %.4f%s\n",

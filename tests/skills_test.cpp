@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "planning/kinematics.h"
 #include "planning/motion_planner.h"
@@ -86,6 +87,30 @@ BOOST_AUTO_TEST_CASE(a_gripper_action_ends_once_the_fingers_are_still) {
   BOOST_TEST(early < full);
   // Closed on the 40 mm block either way (the fingers' closed gap is 16 mm).
   BOOST_TEST(early_opening == full_opening, boost::test_tools::tolerance(1e-3));
+}
+
+BOOST_AUTO_TEST_CASE(guarded_moves_get_the_whole_arm_and_other_contact_only_the_wrist) {
+  // physics.contact_dynamic_links 3: the pull stroke drags the drawer with a
+  // dynamic wrist on a kinematic upper arm; the push stroke is guarded (it
+  // ends when the arm stalls on the closed drawer), so all 7 links are dynamic.
+  BOOST_REQUIRE(config.scene.physics.contact_dynamic_links == 3);
+  std::map<SkillId, std::map<int, int>> contact_steps;  // skill -> kinematic links -> steps
+  SkillId running = SkillId::kPull;
+  env.world().setStepObserver([&](const skillseq::world::World& w) {
+    const int links = w.state().kinematic_links;
+    if (links < 7) ++contact_steps[running][links];
+  });
+  env.reset(2);
+  while (!env.done()) {
+    const sk::Action a = sk::oracleAction(env);
+    running = a.skill;
+    env.step(a.skill, a.x, a.y);
+  }
+  env.world().setStepObserver({});
+  BOOST_TEST(env.stage() == 4);
+  BOOST_TEST(contact_steps[SkillId::kPull].size() == 1u);
+  BOOST_TEST(contact_steps[SkillId::kPull][4] > 100);
+  BOOST_TEST(contact_steps[SkillId::kPush][0] > 50);
 }
 
 BOOST_AUTO_TEST_CASE(pull_and_grasp_fail_with_far_off_parameters) {

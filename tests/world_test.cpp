@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "world/error.h"
 #include "world/robot_model.h"
@@ -245,6 +246,49 @@ BOOST_AUTO_TEST_CASE(hybrid_arm_turns_dynamic_in_contact) {
   BOOST_TEST(!w.state().diverged);
   // The motors stall on the table: the arm stays short of its target.
   BOOST_TEST((w.state().q - down).cwiseAbs().maxCoeff() > 0.05);
+}
+
+BOOST_AUTO_TEST_CASE(in_contact_only_the_wrist_is_dynamic_unless_the_whole_arm_is_asked_for) {
+  // physics.contact_dynamic_links 3: pressed onto the table, the links up to
+  // the elbow land exactly on the servo law (kinematic) and the wrist's
+  // force-limited motors take the load; setWholeArmCompliance (guarded moves)
+  // makes every link dynamic, until reset().
+  sw::SceneConfig c = withArm(config, "hybrid");
+  c.physics.contact_dynamic_links = 3;
+  sw::World w(robot, c);
+  for (const char* run : {"wrist", "whole arm", "after reset"}) {
+    BOOST_TEST_CONTEXT(run) {
+      const bool whole = std::string(run) == "whole arm";
+      w.reset(3);
+      w.setWholeArmCompliance(whole);
+      Vector7d down = w.state().q;
+      down[1] += 0.9;  // as in hybrid_arm_turns_dynamic_in_contact
+      down[5] -= 0.8;
+      w.setArmTarget(down);
+      int contact_steps = 0;
+      std::set<int> kinematic_links;  // on contact steps
+      double servo_error = 0.0;       // of the kinematic joints, against the servo law
+      for (int i = 0; i < 750; ++i) {
+        const Vector7d q = w.jointPositions();
+        w.step();
+        const sw::WorldState s = w.state();
+        if (s.kinematic_links == 7) continue;  // nothing touched
+        ++contact_steps;
+        kinematic_links.insert(s.kinematic_links);
+        for (int j = 0; j < s.kinematic_links; ++j) {
+          const sw::Link& l = robot->link(robot->arm().joints[static_cast<std::size_t>(j)]);
+          const double v = std::clamp(c.control.arm_gain * (down[j] - q[j]), -l.velocity, l.velocity);
+          const double expected = std::clamp(q[j] + c.physics.dt * v, l.lower, l.upper);
+          servo_error = std::max(servo_error, std::abs(s.q[j] - expected));
+        }
+      }
+      BOOST_TEST(contact_steps > 50);
+      BOOST_TEST((kinematic_links == std::set<int>{whole ? 0 : 4}));
+      BOOST_TEST(servo_error < 1e-6);
+      BOOST_TEST(!w.state().diverged);
+      BOOST_TEST((w.state().q - down).cwiseAbs().maxCoeff() > 0.05);  // the dynamic joints stall
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(broad_phases_and_arm_modes_agree_on_a_resting_scene) {

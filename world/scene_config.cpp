@@ -81,6 +81,7 @@ SceneConfig SceneConfig::read(ConfigMap& top) {
   physics.read("max_solver_messages", c.physics.max_solver_messages, 1, 1000000);
   physics.readChoice("broad_phase", c.physics.broad_phase, {"simple", "hash", "sap"});
   physics.readChoice("arm", c.physics.arm, {"hybrid", "dynamic", "kinematic"});
+  physics.read("contact_dynamic_links", c.physics.contact_dynamic_links, 1, 7);
   physics.read("auto_disable", c.physics.auto_disable);
 
   ConfigMap control = top.section("control");

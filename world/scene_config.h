@@ -95,6 +95,12 @@ struct PhysicsConfig {
   /// (never stalls, so guarded moves cannot end: diagnostics only). Fingers,
   /// block and drawer are always dynamic.
   std::string arm{"hybrid"};
+  /// physics.arm "hybrid", on steps where a robot part touches something: how
+  /// many arm links, counted from the hand, are dynamic (their motors and force
+  /// limits act); the links nearer the base stay kinematic on the servo law.
+  /// Guarded moves ask for the whole arm (World::setWholeArmCompliance).
+  /// 3: the wrist; 7: the whole arm. In [1, 7].
+  int contact_dynamic_links{3};
   /// Block and drawer fall asleep at rest (ODE auto-disable, default
   /// thresholds); a contact or an applied force wakes them.
   bool auto_disable{true};

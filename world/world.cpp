@@ -129,7 +129,8 @@ struct World::Impl {
   };
   std::vector<Body> bodies;
   std::vector<int> arm_bodies;                 // bodies of the 7 arm links (not the fingers)
-  bool arm_kinematic{false};                   // the arm bodies are kinematic this step
+  std::size_t kinematic_links{0};              // arm bodies kinematic this step, from the base
+  bool whole_arm_compliance{false};            // setWholeArmCompliance
   enum class ArmMode { kHybrid, kDynamic, kKinematic } arm_mode{ArmMode::kHybrid};  // physics.arm, parsed once
   Vector7d q_now{Vector7d::Zero()};            // hinge angles after the last step (read once per step)
   std::uint64_t kinematic_steps{0};
@@ -501,7 +502,7 @@ struct World::Impl {
   void applyControls() {
     const auto& links = robot->links();
     const ControlConfig& k = config.control;
-    for (std::size_t j = 0; j < 7 && !arm_kinematic; ++j) {
+    for (std::size_t j = kinematic_links; j < 7; ++j) {  // joint j drives body j
       const Link& link = links[static_cast<std::size_t>(robot->arm().joints[j])];
       const double q = q_now[static_cast<Eigen::Index>(j)];
       const double qd = dJointGetHingeAngleRate(hinges[j]);
@@ -605,21 +606,30 @@ struct World::Impl {
     return q_next;
   }
 
-  // Makes the arm bodies kinematic with the velocities that carry them onto
-  // FK(q_next) in one step (finite rotation: the rotation lands exactly).
-  // Velocities, not poses: contacts read body velocities.
-  void driveKinematic() {
+  // Makes the first `count` arm bodies (from the base) kinematic with the
+  // velocities that carry them onto FK(q_next) in one step (finite rotation:
+  // the rotation lands exactly), the others dynamic. Velocities, not poses:
+  // contacts read body velocities.
+  void setKinematicLinks(std::size_t count) {
     const double h = config.physics.dt;
-    const std::vector<Eigen::Isometry3d> X_WL = robot->linkPoses(servoStep(), 0.0);
-    for (int bi : arm_bodies) {
-      const Body& body = bodies[static_cast<std::size_t>(bi)];
+    const std::vector<Eigen::Isometry3d> X_WL =
+        count > 0 ? robot->linkPoses(servoStep(), 0.0) : std::vector<Eigen::Isometry3d>{};
+    for (std::size_t i = 0; i < arm_bodies.size(); ++i) {
+      const Body& body = bodies[static_cast<std::size_t>(arm_bodies[i])];
+      if (i >= count) {
+        if (i < kinematic_links) {
+          dBodySetDynamic(body.id);  // re-applies the stored mass
+          dBodySetFiniteRotationMode(body.id, 0);
+        }
+        continue;
+      }
       const Eigen::Isometry3d X_des =
           X_WL[static_cast<std::size_t>(body.ref_link)] * translation(body.com.x(), body.com.y(), body.com.z());
       const Eigen::Isometry3d X = bodyPose(body.id);
       const Eigen::Vector3d v = (X_des.translation() - X.translation()) / h;
       const Eigen::AngleAxisd turn(X_des.linear() * X.linear().transpose());
       const Eigen::Vector3d w = turn.axis() * (turn.angle() / h);
-      if (!arm_kinematic) {
+      if (i >= kinematic_links) {
         dBodySetKinematic(body.id);
         dBodySetFiniteRotationMode(body.id, 1);
         dBodySetFiniteRotationAxis(body.id, 0, 0, 0);
@@ -627,18 +637,8 @@ struct World::Impl {
       dBodySetLinearVel(body.id, v.x(), v.y(), v.z());
       dBodySetAngularVel(body.id, w.x(), w.y(), w.z());
     }
-    arm_kinematic = true;
-    ++kinematic_steps;
-  }
-
-  void makeArmDynamic() {
-    if (!arm_kinematic) return;
-    for (int bi : arm_bodies) {
-      const dBodyID b = bodies[static_cast<std::size_t>(bi)].id;
-      dBodySetDynamic(b);  // re-applies the stored mass
-      dBodySetFiniteRotationMode(b, 0);
-    }
-    arm_kinematic = false;
+    kinematic_links = count;
+    if (count == arm_bodies.size()) ++kinematic_steps;
   }
 
   void stepOnce() {
@@ -646,11 +646,12 @@ struct World::Impl {
     dSpaceCollide(space, this, &nearCallback);
     std::sort(touching.begin(), touching.end());
     touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
-    if (arm_mode == ArmMode::kKinematic || (arm_mode == ArmMode::kHybrid && !armNeedsDynamics())) {
-      driveKinematic();
-    } else {
-      makeArmDynamic();
-    }
+    if (arm_mode == ArmMode::kKinematic || (arm_mode == ArmMode::kHybrid && !armNeedsDynamics()))
+      setKinematicLinks(arm_bodies.size());
+    else if (arm_mode == ArmMode::kHybrid && !whole_arm_compliance)
+      setKinematicLinks(arm_bodies.size() - static_cast<std::size_t>(config.physics.contact_dynamic_links));
+    else
+      setKinematicLinks(0);
     applyControls();
     const int before = g_ode_messages;
     if (config.physics.stepper == "quickstep")
@@ -683,8 +684,9 @@ struct World::Impl {
     grasp_touch_steps = 0;
     closing = false;
     messages = 0;
-    arm_kinematic = false;
+    kinematic_links = 0;
     kinematic_steps = 0;
+    whole_arm_compliance = false;
     arm_mode = config.physics.arm == "dynamic"     ? ArmMode::kDynamic
                : config.physics.arm == "kinematic" ? ArmMode::kKinematic
                                                    : ArmMode::kHybrid;
@@ -747,6 +749,7 @@ struct World::Impl {
     s.diverged = diverged;
     s.solver_messages = messages;
     s.kinematic_steps = kinematic_steps;
+    s.kinematic_links = static_cast<int>(kinematic_links);
     return s;
   }
 
@@ -801,6 +804,7 @@ void World::setGripperTarget(double finger_q) {
 void World::openGripper() { setGripperTarget(impl_->finger_travel); }
 void World::closeGripper() { setGripperTarget(0.0); }
 void World::setGraspAttach(bool enabled) { impl_->grasp_attach = enabled; }
+void World::setWholeArmCompliance(bool enabled) { impl_->whole_arm_compliance = enabled; }
 bool World::graspAttached() const { return impl_->grasp_joint != nullptr; }
 double World::fingerTravel() const { return impl_->finger_travel; }
 

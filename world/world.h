@@ -53,6 +53,11 @@ class World {
   void setGraspAttach(bool enabled);
   bool graspAttached() const;  ///< The assist joint exists now.
 
+  /// Guarded moves (motions that end when the arm stalls) need the whole
+  /// arm's compliance: while set, every arm link is dynamic on contact steps
+  /// whatever physics.contact_dynamic_links says. Cleared by reset().
+  void setWholeArmCompliance(bool enabled);
+
   /// Adds a force [N] at the centre of mass of the block or drawer part for
   /// the next step only: a perturbation hook for tests and disturbance studies.
   /// @throws skillseq::Error for other parts.

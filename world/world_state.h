@@ -49,6 +49,9 @@ struct WorldState {
   bool diverged{false};        ///< NaN, runaway speed or an ODE solver error happened.
   int solver_messages{0};      ///< ODE messages (e.g. LCP errors) since reset.
   std::uint64_t kinematic_steps{0};  ///< Steps with a kinematic arm (physics.arm) since reset.
+  /// Arm links that were kinematic on the last step, counted from the base
+  /// (7: the whole arm; 7 - physics.contact_dynamic_links on a contact step).
+  int kinematic_links{0};
 };
 
 /// Gripper opening: distance the fingers' pads are apart beyond the closed gap [m].

@@ -240,15 +240,18 @@ void runPerf(const PerfCli& c) {
       const char* arm;
       const char* broad_phase;
       bool auto_disable;
+      int contact_links;  // physics.contact_dynamic_links
     };
-    for (const Mode& m : {Mode{"dynamic_hash", "dynamic", "hash", false}, Mode{"dynamic_simple", "dynamic", "simple", false},
-                          Mode{"hybrid_simple", "hybrid", "simple", false},
-                          Mode{"hybrid_simple_autodisable", "hybrid", "simple", true}}) {
+    for (const Mode& m : {Mode{"dynamic_hash", "dynamic", "hash", false, 7}, Mode{"dynamic_simple", "dynamic", "simple", false, 7},
+                          Mode{"hybrid_simple", "hybrid", "simple", false, 7},
+                          Mode{"hybrid_simple_autodisable", "hybrid", "simple", true, 7},
+                          Mode{"hybrid_wrist_simple_autodisable", "hybrid", "simple", true, 3}}) {
       guarded(std::string("physics_") + m.name, [&] {
         skills::TaskConfig mc = config;
         mc.scene.physics.arm = m.arm;
         mc.scene.physics.broad_phase = m.broad_phase;
         mc.scene.physics.auto_disable = m.auto_disable;
+        mc.scene.physics.contact_dynamic_links = m.contact_links;
         skills::TaskEnv menv(mc);
         std::vector<double> per_step;
         std::uint64_t kinematic = 0, steps = 0;
@@ -268,11 +271,11 @@ void runPerf(const PerfCli& c) {
           steps += menv.world().state().step;
           done4 += menv.stage() >= 4 ? 1 : 0;
         }
-        char note[200];
+        char note[240];
         std::snprintf(note, sizeof note,
-                      "physics.arm %s, broad_phase %s, auto_disable %s: per step of the oracle's skills; %.0f%% of steps "
-                      "kinematic; stage 4 in %d/%d",
-                      m.arm, m.broad_phase, m.auto_disable ? "on" : "off",
+                      "physics.arm %s, contact_dynamic_links %d, broad_phase %s, auto_disable %s: per step of the "
+                      "oracle's skills; %.0f%% of steps kinematic; stage 4 in %d/%d",
+                      m.arm, m.contact_links, m.broad_phase, m.auto_disable ? "on" : "off",
                       steps > 0 ? 100.0 * static_cast<double>(kinematic) / static_cast<double>(steps) : 0.0, done4, R);
         rows.push_back({std::string("physics_step_") + m.name, medianOf(per_step), R, note});
       });

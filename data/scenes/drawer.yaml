@@ -62,6 +62,7 @@ physics:
   max_solver_messages: 3   # an episode reaching this many ODE LCP messages counts as diverged (isolated ones are round-off)
   broad_phase: simple    # simple | hash | sap (README, Performance)
   arm: hybrid            # hybrid: kinematic arm on contact-free steps | dynamic | kinematic (breaks guarded moves)
+  contact_dynamic_links: 3  # hybrid, contact steps outside guarded moves: dynamic arm links from the hand (3: the wrist; 7: all)
   auto_disable: true     # block and drawer sleep at rest
 
 control:
