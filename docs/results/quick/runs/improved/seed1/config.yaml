@@ -2,12 +2,12 @@
 run:
   seed: 1
   steps: 2000
-  git_revision: c59bd38cc8ed874516b74a7bdbed4d12ee97443c
+  git_revision: 735144ce00a7a5deff7aab3aa35035380f4904e8
   git_dirty: false
   inputs:
     learner: {path: "/work/main/results/quick/configs/improved.yaml", fnv1a: "4be3067d9a38e79a"}
-    task: {path: "/work/main/data/task.yaml", fnv1a: "748ebd1d031dd20a"}
-    scene: {path: "/work/main/data/scenes/drawer.yaml", fnv1a: "5a6519dac67f55f0"}
+    task: {path: "/work/main/data/task.yaml", fnv1a: "91319d83cfb00e73"}
+    scene: {path: "/work/main/data/scenes/drawer.yaml", fnv1a: "3b84160803301b13"}
     urdf: {path: "/work/main/data/robots/baxter/baxter_right_arm.urdf", fnv1a: "b527d769a03dff0a"}
   config: "/work/main/results/quick/configs/improved.yaml"
 method: improved
