@@ -1,8 +1,8 @@
-# skillseq: variant 'improved-gaussian-object-shifted' of /work/study170/data/experiments/claims/exploration_frame.yaml (base /work/study170/data/experiments/learner.yaml)
+# skillseq: variant 'improved-gaussian-object-shifted' of /work/study735/data/experiments/claims/exploration_frame.yaml (base /work/study735/data/experiments/learner.yaml)
 method: improved
 environment:
   kind: task
-  task: /work/study170/data/experiments/claims/task_shifted.yaml
+  task: /work/study735/data/experiments/claims/task_shifted.yaml
   toy:
     tolerance: 0.05
     travel: 0.2

@@ -1,8 +1,8 @@
-# skillseq: variant 'improved-uniform-object' of /work/study170/data/experiments/claims/exploration_frame.yaml (base /work/study170/data/experiments/learner.yaml)
+# skillseq: variant 'improved-uniform-object' of /work/study735/data/experiments/claims/exploration_frame.yaml (base /work/study735/data/experiments/learner.yaml)
 method: improved
 environment:
   kind: task
-  task: /work/study170/data/task.yaml
+  task: /work/study735/data/task.yaml
   toy:
     tolerance: 0.05
     travel: 0.2

@@ -8,8 +8,8 @@ set grid lc rgb '#dddddd'
 set style fill transparent solid 0.18 noborder
 data = 'fig4_reward.csv'
 do for [fmt in 'png svg'] {
-  if (fmt eq 'png') { set terminal pngcairo size 640,520 font 'Sans,10'; set output 'fig4.png' }
-  if (fmt eq 'svg') { set terminal svg size 640,520 font 'Sans,10' background '#ffffff'; set output 'fig4.svg' }
+  if (fmt eq 'png') { set terminal pngcairo size 640,535 font 'Sans,10'; set output 'fig4.png' }
+  if (fmt eq 'svg') { set terminal svg size 640,535 font 'Sans,10' background '#ffffff'; set output 'fig4.svg' }
   set multiplot layout 1,1 title 'Fig. 4: reward curves (mean over seeds, band +- 1 std)'
   set title 'Training return (mean of the last 20 episodes)'
   set xlabel 'environment steps'
@@ -28,7 +28,13 @@ do for [fmt in 'png svg'] {
        data using 1:($12-$13):($12+$13) with filledcurves lc rgb '#56B4E9' notitle, \
        data using 1:12 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'improved-gaussian-object-shifted', \
        data using 1:($14-$15):($14+$15) with filledcurves lc rgb '#000000' notitle, \
-       data using 1:14 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-uniform-world'
+       data using 1:14 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-uniform-world', \
+       data using 1:($16-$17):($16+$17) with filledcurves lc rgb '#F0E442' notitle, \
+       data using 1:16 with lines lw 2 dt 1 lc rgb '#F0E442' title 'traditional-uniform-object', \
+       data using 1:($18-$19):($18+$19) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:18 with lines lw 2 dt 2 lc rgb '#0072B2' title 'traditional-gaussian-world', \
+       data using 1:($20-$21):($20+$21) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:20 with lines lw 2 dt 2 lc rgb '#D55E00' title 'traditional-gaussian-object'
   unset multiplot
   unset output
 }

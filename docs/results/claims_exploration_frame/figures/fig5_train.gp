@@ -8,8 +8,8 @@ set grid lc rgb '#dddddd'
 set style fill transparent solid 0.18 noborder
 data = 'fig5_train.csv'
 do for [fmt in 'png svg'] {
-  if (fmt eq 'png') { set terminal pngcairo size 1160,980 font 'Sans,10'; set output 'fig5_train.png' }
-  if (fmt eq 'svg') { set terminal svg size 1160,980 font 'Sans,10' background '#ffffff'; set output 'fig5_train.svg' }
+  if (fmt eq 'png') { set terminal pngcairo size 1160,1010 font 'Sans,10'; set output 'fig5_train.png' }
+  if (fmt eq 'svg') { set terminal svg size 1160,1010 font 'Sans,10' background '#ffffff'; set output 'fig5_train.svg' }
   set multiplot layout 2,2 title 'Per-stage success of the training episodes (last 20 episodes; mean over seeds, band +- 1 std)'
   set title 'Stage 1 success'
   set xlabel 'environment steps'
@@ -28,61 +28,85 @@ do for [fmt in 'png svg'] {
        data using 1:((($12-$13) < 0 ? 0 : ($12-$13)) > 1 ? 1 : (($12-$13) < 0 ? 0 : ($12-$13))):((($12+$13) < 0 ? 0 : ($12+$13)) > 1 ? 1 : (($12+$13) < 0 ? 0 : ($12+$13))) with filledcurves lc rgb '#56B4E9' notitle, \
        data using 1:12 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'improved-gaussian-object-shifted', \
        data using 1:((($14-$15) < 0 ? 0 : ($14-$15)) > 1 ? 1 : (($14-$15) < 0 ? 0 : ($14-$15))):((($14+$15) < 0 ? 0 : ($14+$15)) > 1 ? 1 : (($14+$15) < 0 ? 0 : ($14+$15))) with filledcurves lc rgb '#000000' notitle, \
-       data using 1:14 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-uniform-world'
+       data using 1:14 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-uniform-world', \
+       data using 1:((($16-$17) < 0 ? 0 : ($16-$17)) > 1 ? 1 : (($16-$17) < 0 ? 0 : ($16-$17))):((($16+$17) < 0 ? 0 : ($16+$17)) > 1 ? 1 : (($16+$17) < 0 ? 0 : ($16+$17))) with filledcurves lc rgb '#F0E442' notitle, \
+       data using 1:16 with lines lw 2 dt 1 lc rgb '#F0E442' title 'traditional-uniform-object', \
+       data using 1:((($18-$19) < 0 ? 0 : ($18-$19)) > 1 ? 1 : (($18-$19) < 0 ? 0 : ($18-$19))):((($18+$19) < 0 ? 0 : ($18+$19)) > 1 ? 1 : (($18+$19) < 0 ? 0 : ($18+$19))) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:18 with lines lw 2 dt 2 lc rgb '#0072B2' title 'traditional-gaussian-world', \
+       data using 1:((($20-$21) < 0 ? 0 : ($20-$21)) > 1 ? 1 : (($20-$21) < 0 ? 0 : ($20-$21))):((($20+$21) < 0 ? 0 : ($20+$21)) > 1 ? 1 : (($20+$21) < 0 ? 0 : ($20+$21))) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:20 with lines lw 2 dt 2 lc rgb '#D55E00' title 'traditional-gaussian-object'
   set title 'Stage 2 success'
   set xlabel 'environment steps'
   set ylabel 'success rate'
   set yrange [0:1.05]
-  plot data using 1:((($16-$17) < 0 ? 0 : ($16-$17)) > 1 ? 1 : (($16-$17) < 0 ? 0 : ($16-$17))):((($16+$17) < 0 ? 0 : ($16+$17)) > 1 ? 1 : (($16+$17) < 0 ? 0 : ($16+$17))) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:16 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
-       data using 1:((($18-$19) < 0 ? 0 : ($18-$19)) > 1 ? 1 : (($18-$19) < 0 ? 0 : ($18-$19))):((($18+$19) < 0 ? 0 : ($18+$19)) > 1 ? 1 : (($18+$19) < 0 ? 0 : ($18+$19))) with filledcurves lc rgb '#D55E00' notitle, \
-       data using 1:18 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-object', \
-       data using 1:((($20-$21) < 0 ? 0 : ($20-$21)) > 1 ? 1 : (($20-$21) < 0 ? 0 : ($20-$21))):((($20+$21) < 0 ? 0 : ($20+$21)) > 1 ? 1 : (($20+$21) < 0 ? 0 : ($20+$21))) with filledcurves lc rgb '#009E73' notitle, \
-       data using 1:20 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-world', \
-       data using 1:((($22-$23) < 0 ? 0 : ($22-$23)) > 1 ? 1 : (($22-$23) < 0 ? 0 : ($22-$23))):((($22+$23) < 0 ? 0 : ($22+$23)) > 1 ? 1 : (($22+$23) < 0 ? 0 : ($22+$23))) with filledcurves lc rgb '#CC79A7' notitle, \
-       data using 1:22 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object', \
-       data using 1:((($24-$25) < 0 ? 0 : ($24-$25)) > 1 ? 1 : (($24-$25) < 0 ? 0 : ($24-$25))):((($24+$25) < 0 ? 0 : ($24+$25)) > 1 ? 1 : (($24+$25) < 0 ? 0 : ($24+$25))) with filledcurves lc rgb '#E69F00' notitle, \
-       data using 1:24 with lines lw 2 dt 1 lc rgb '#E69F00' title 'improved-uniform-object-shifted', \
-       data using 1:((($26-$27) < 0 ? 0 : ($26-$27)) > 1 ? 1 : (($26-$27) < 0 ? 0 : ($26-$27))):((($26+$27) < 0 ? 0 : ($26+$27)) > 1 ? 1 : (($26+$27) < 0 ? 0 : ($26+$27))) with filledcurves lc rgb '#56B4E9' notitle, \
-       data using 1:26 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'improved-gaussian-object-shifted', \
-       data using 1:((($28-$29) < 0 ? 0 : ($28-$29)) > 1 ? 1 : (($28-$29) < 0 ? 0 : ($28-$29))):((($28+$29) < 0 ? 0 : ($28+$29)) > 1 ? 1 : (($28+$29) < 0 ? 0 : ($28+$29))) with filledcurves lc rgb '#000000' notitle, \
-       data using 1:28 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-uniform-world'
+  plot data using 1:((($22-$23) < 0 ? 0 : ($22-$23)) > 1 ? 1 : (($22-$23) < 0 ? 0 : ($22-$23))):((($22+$23) < 0 ? 0 : ($22+$23)) > 1 ? 1 : (($22+$23) < 0 ? 0 : ($22+$23))) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:22 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
+       data using 1:((($24-$25) < 0 ? 0 : ($24-$25)) > 1 ? 1 : (($24-$25) < 0 ? 0 : ($24-$25))):((($24+$25) < 0 ? 0 : ($24+$25)) > 1 ? 1 : (($24+$25) < 0 ? 0 : ($24+$25))) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:24 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-object', \
+       data using 1:((($26-$27) < 0 ? 0 : ($26-$27)) > 1 ? 1 : (($26-$27) < 0 ? 0 : ($26-$27))):((($26+$27) < 0 ? 0 : ($26+$27)) > 1 ? 1 : (($26+$27) < 0 ? 0 : ($26+$27))) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:26 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-world', \
+       data using 1:((($28-$29) < 0 ? 0 : ($28-$29)) > 1 ? 1 : (($28-$29) < 0 ? 0 : ($28-$29))):((($28+$29) < 0 ? 0 : ($28+$29)) > 1 ? 1 : (($28+$29) < 0 ? 0 : ($28+$29))) with filledcurves lc rgb '#CC79A7' notitle, \
+       data using 1:28 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object', \
+       data using 1:((($30-$31) < 0 ? 0 : ($30-$31)) > 1 ? 1 : (($30-$31) < 0 ? 0 : ($30-$31))):((($30+$31) < 0 ? 0 : ($30+$31)) > 1 ? 1 : (($30+$31) < 0 ? 0 : ($30+$31))) with filledcurves lc rgb '#E69F00' notitle, \
+       data using 1:30 with lines lw 2 dt 1 lc rgb '#E69F00' title 'improved-uniform-object-shifted', \
+       data using 1:((($32-$33) < 0 ? 0 : ($32-$33)) > 1 ? 1 : (($32-$33) < 0 ? 0 : ($32-$33))):((($32+$33) < 0 ? 0 : ($32+$33)) > 1 ? 1 : (($32+$33) < 0 ? 0 : ($32+$33))) with filledcurves lc rgb '#56B4E9' notitle, \
+       data using 1:32 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'improved-gaussian-object-shifted', \
+       data using 1:((($34-$35) < 0 ? 0 : ($34-$35)) > 1 ? 1 : (($34-$35) < 0 ? 0 : ($34-$35))):((($34+$35) < 0 ? 0 : ($34+$35)) > 1 ? 1 : (($34+$35) < 0 ? 0 : ($34+$35))) with filledcurves lc rgb '#000000' notitle, \
+       data using 1:34 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-uniform-world', \
+       data using 1:((($36-$37) < 0 ? 0 : ($36-$37)) > 1 ? 1 : (($36-$37) < 0 ? 0 : ($36-$37))):((($36+$37) < 0 ? 0 : ($36+$37)) > 1 ? 1 : (($36+$37) < 0 ? 0 : ($36+$37))) with filledcurves lc rgb '#F0E442' notitle, \
+       data using 1:36 with lines lw 2 dt 1 lc rgb '#F0E442' title 'traditional-uniform-object', \
+       data using 1:((($38-$39) < 0 ? 0 : ($38-$39)) > 1 ? 1 : (($38-$39) < 0 ? 0 : ($38-$39))):((($38+$39) < 0 ? 0 : ($38+$39)) > 1 ? 1 : (($38+$39) < 0 ? 0 : ($38+$39))) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:38 with lines lw 2 dt 2 lc rgb '#0072B2' title 'traditional-gaussian-world', \
+       data using 1:((($40-$41) < 0 ? 0 : ($40-$41)) > 1 ? 1 : (($40-$41) < 0 ? 0 : ($40-$41))):((($40+$41) < 0 ? 0 : ($40+$41)) > 1 ? 1 : (($40+$41) < 0 ? 0 : ($40+$41))) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:40 with lines lw 2 dt 2 lc rgb '#D55E00' title 'traditional-gaussian-object'
   set title 'Stage 3 success'
   set xlabel 'environment steps'
   set ylabel 'success rate'
   set yrange [0:1.05]
-  plot data using 1:((($30-$31) < 0 ? 0 : ($30-$31)) > 1 ? 1 : (($30-$31) < 0 ? 0 : ($30-$31))):((($30+$31) < 0 ? 0 : ($30+$31)) > 1 ? 1 : (($30+$31) < 0 ? 0 : ($30+$31))) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:30 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
-       data using 1:((($32-$33) < 0 ? 0 : ($32-$33)) > 1 ? 1 : (($32-$33) < 0 ? 0 : ($32-$33))):((($32+$33) < 0 ? 0 : ($32+$33)) > 1 ? 1 : (($32+$33) < 0 ? 0 : ($32+$33))) with filledcurves lc rgb '#D55E00' notitle, \
-       data using 1:32 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-object', \
-       data using 1:((($34-$35) < 0 ? 0 : ($34-$35)) > 1 ? 1 : (($34-$35) < 0 ? 0 : ($34-$35))):((($34+$35) < 0 ? 0 : ($34+$35)) > 1 ? 1 : (($34+$35) < 0 ? 0 : ($34+$35))) with filledcurves lc rgb '#009E73' notitle, \
-       data using 1:34 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-world', \
-       data using 1:((($36-$37) < 0 ? 0 : ($36-$37)) > 1 ? 1 : (($36-$37) < 0 ? 0 : ($36-$37))):((($36+$37) < 0 ? 0 : ($36+$37)) > 1 ? 1 : (($36+$37) < 0 ? 0 : ($36+$37))) with filledcurves lc rgb '#CC79A7' notitle, \
-       data using 1:36 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object', \
-       data using 1:((($38-$39) < 0 ? 0 : ($38-$39)) > 1 ? 1 : (($38-$39) < 0 ? 0 : ($38-$39))):((($38+$39) < 0 ? 0 : ($38+$39)) > 1 ? 1 : (($38+$39) < 0 ? 0 : ($38+$39))) with filledcurves lc rgb '#E69F00' notitle, \
-       data using 1:38 with lines lw 2 dt 1 lc rgb '#E69F00' title 'improved-uniform-object-shifted', \
-       data using 1:((($40-$41) < 0 ? 0 : ($40-$41)) > 1 ? 1 : (($40-$41) < 0 ? 0 : ($40-$41))):((($40+$41) < 0 ? 0 : ($40+$41)) > 1 ? 1 : (($40+$41) < 0 ? 0 : ($40+$41))) with filledcurves lc rgb '#56B4E9' notitle, \
-       data using 1:40 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'improved-gaussian-object-shifted', \
-       data using 1:((($42-$43) < 0 ? 0 : ($42-$43)) > 1 ? 1 : (($42-$43) < 0 ? 0 : ($42-$43))):((($42+$43) < 0 ? 0 : ($42+$43)) > 1 ? 1 : (($42+$43) < 0 ? 0 : ($42+$43))) with filledcurves lc rgb '#000000' notitle, \
-       data using 1:42 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-uniform-world'
+  plot data using 1:((($42-$43) < 0 ? 0 : ($42-$43)) > 1 ? 1 : (($42-$43) < 0 ? 0 : ($42-$43))):((($42+$43) < 0 ? 0 : ($42+$43)) > 1 ? 1 : (($42+$43) < 0 ? 0 : ($42+$43))) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:42 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
+       data using 1:((($44-$45) < 0 ? 0 : ($44-$45)) > 1 ? 1 : (($44-$45) < 0 ? 0 : ($44-$45))):((($44+$45) < 0 ? 0 : ($44+$45)) > 1 ? 1 : (($44+$45) < 0 ? 0 : ($44+$45))) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:44 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-object', \
+       data using 1:((($46-$47) < 0 ? 0 : ($46-$47)) > 1 ? 1 : (($46-$47) < 0 ? 0 : ($46-$47))):((($46+$47) < 0 ? 0 : ($46+$47)) > 1 ? 1 : (($46+$47) < 0 ? 0 : ($46+$47))) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:46 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-world', \
+       data using 1:((($48-$49) < 0 ? 0 : ($48-$49)) > 1 ? 1 : (($48-$49) < 0 ? 0 : ($48-$49))):((($48+$49) < 0 ? 0 : ($48+$49)) > 1 ? 1 : (($48+$49) < 0 ? 0 : ($48+$49))) with filledcurves lc rgb '#CC79A7' notitle, \
+       data using 1:48 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object', \
+       data using 1:((($50-$51) < 0 ? 0 : ($50-$51)) > 1 ? 1 : (($50-$51) < 0 ? 0 : ($50-$51))):((($50+$51) < 0 ? 0 : ($50+$51)) > 1 ? 1 : (($50+$51) < 0 ? 0 : ($50+$51))) with filledcurves lc rgb '#E69F00' notitle, \
+       data using 1:50 with lines lw 2 dt 1 lc rgb '#E69F00' title 'improved-uniform-object-shifted', \
+       data using 1:((($52-$53) < 0 ? 0 : ($52-$53)) > 1 ? 1 : (($52-$53) < 0 ? 0 : ($52-$53))):((($52+$53) < 0 ? 0 : ($52+$53)) > 1 ? 1 : (($52+$53) < 0 ? 0 : ($52+$53))) with filledcurves lc rgb '#56B4E9' notitle, \
+       data using 1:52 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'improved-gaussian-object-shifted', \
+       data using 1:((($54-$55) < 0 ? 0 : ($54-$55)) > 1 ? 1 : (($54-$55) < 0 ? 0 : ($54-$55))):((($54+$55) < 0 ? 0 : ($54+$55)) > 1 ? 1 : (($54+$55) < 0 ? 0 : ($54+$55))) with filledcurves lc rgb '#000000' notitle, \
+       data using 1:54 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-uniform-world', \
+       data using 1:((($56-$57) < 0 ? 0 : ($56-$57)) > 1 ? 1 : (($56-$57) < 0 ? 0 : ($56-$57))):((($56+$57) < 0 ? 0 : ($56+$57)) > 1 ? 1 : (($56+$57) < 0 ? 0 : ($56+$57))) with filledcurves lc rgb '#F0E442' notitle, \
+       data using 1:56 with lines lw 2 dt 1 lc rgb '#F0E442' title 'traditional-uniform-object', \
+       data using 1:((($58-$59) < 0 ? 0 : ($58-$59)) > 1 ? 1 : (($58-$59) < 0 ? 0 : ($58-$59))):((($58+$59) < 0 ? 0 : ($58+$59)) > 1 ? 1 : (($58+$59) < 0 ? 0 : ($58+$59))) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:58 with lines lw 2 dt 2 lc rgb '#0072B2' title 'traditional-gaussian-world', \
+       data using 1:((($60-$61) < 0 ? 0 : ($60-$61)) > 1 ? 1 : (($60-$61) < 0 ? 0 : ($60-$61))):((($60+$61) < 0 ? 0 : ($60+$61)) > 1 ? 1 : (($60+$61) < 0 ? 0 : ($60+$61))) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:60 with lines lw 2 dt 2 lc rgb '#D55E00' title 'traditional-gaussian-object'
   set title 'Stage 4 success'
   set xlabel 'environment steps'
   set ylabel 'success rate'
   set yrange [0:1.05]
-  plot data using 1:((($44-$45) < 0 ? 0 : ($44-$45)) > 1 ? 1 : (($44-$45) < 0 ? 0 : ($44-$45))):((($44+$45) < 0 ? 0 : ($44+$45)) > 1 ? 1 : (($44+$45) < 0 ? 0 : ($44+$45))) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:44 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
-       data using 1:((($46-$47) < 0 ? 0 : ($46-$47)) > 1 ? 1 : (($46-$47) < 0 ? 0 : ($46-$47))):((($46+$47) < 0 ? 0 : ($46+$47)) > 1 ? 1 : (($46+$47) < 0 ? 0 : ($46+$47))) with filledcurves lc rgb '#D55E00' notitle, \
-       data using 1:46 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-object', \
-       data using 1:((($48-$49) < 0 ? 0 : ($48-$49)) > 1 ? 1 : (($48-$49) < 0 ? 0 : ($48-$49))):((($48+$49) < 0 ? 0 : ($48+$49)) > 1 ? 1 : (($48+$49) < 0 ? 0 : ($48+$49))) with filledcurves lc rgb '#009E73' notitle, \
-       data using 1:48 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-world', \
-       data using 1:((($50-$51) < 0 ? 0 : ($50-$51)) > 1 ? 1 : (($50-$51) < 0 ? 0 : ($50-$51))):((($50+$51) < 0 ? 0 : ($50+$51)) > 1 ? 1 : (($50+$51) < 0 ? 0 : ($50+$51))) with filledcurves lc rgb '#CC79A7' notitle, \
-       data using 1:50 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object', \
-       data using 1:((($52-$53) < 0 ? 0 : ($52-$53)) > 1 ? 1 : (($52-$53) < 0 ? 0 : ($52-$53))):((($52+$53) < 0 ? 0 : ($52+$53)) > 1 ? 1 : (($52+$53) < 0 ? 0 : ($52+$53))) with filledcurves lc rgb '#E69F00' notitle, \
-       data using 1:52 with lines lw 2 dt 1 lc rgb '#E69F00' title 'improved-uniform-object-shifted', \
-       data using 1:((($54-$55) < 0 ? 0 : ($54-$55)) > 1 ? 1 : (($54-$55) < 0 ? 0 : ($54-$55))):((($54+$55) < 0 ? 0 : ($54+$55)) > 1 ? 1 : (($54+$55) < 0 ? 0 : ($54+$55))) with filledcurves lc rgb '#56B4E9' notitle, \
-       data using 1:54 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'improved-gaussian-object-shifted', \
-       data using 1:((($56-$57) < 0 ? 0 : ($56-$57)) > 1 ? 1 : (($56-$57) < 0 ? 0 : ($56-$57))):((($56+$57) < 0 ? 0 : ($56+$57)) > 1 ? 1 : (($56+$57) < 0 ? 0 : ($56+$57))) with filledcurves lc rgb '#000000' notitle, \
-       data using 1:56 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-uniform-world'
+  plot data using 1:((($62-$63) < 0 ? 0 : ($62-$63)) > 1 ? 1 : (($62-$63) < 0 ? 0 : ($62-$63))):((($62+$63) < 0 ? 0 : ($62+$63)) > 1 ? 1 : (($62+$63) < 0 ? 0 : ($62+$63))) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:62 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
+       data using 1:((($64-$65) < 0 ? 0 : ($64-$65)) > 1 ? 1 : (($64-$65) < 0 ? 0 : ($64-$65))):((($64+$65) < 0 ? 0 : ($64+$65)) > 1 ? 1 : (($64+$65) < 0 ? 0 : ($64+$65))) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:64 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-object', \
+       data using 1:((($66-$67) < 0 ? 0 : ($66-$67)) > 1 ? 1 : (($66-$67) < 0 ? 0 : ($66-$67))):((($66+$67) < 0 ? 0 : ($66+$67)) > 1 ? 1 : (($66+$67) < 0 ? 0 : ($66+$67))) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:66 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-world', \
+       data using 1:((($68-$69) < 0 ? 0 : ($68-$69)) > 1 ? 1 : (($68-$69) < 0 ? 0 : ($68-$69))):((($68+$69) < 0 ? 0 : ($68+$69)) > 1 ? 1 : (($68+$69) < 0 ? 0 : ($68+$69))) with filledcurves lc rgb '#CC79A7' notitle, \
+       data using 1:68 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object', \
+       data using 1:((($70-$71) < 0 ? 0 : ($70-$71)) > 1 ? 1 : (($70-$71) < 0 ? 0 : ($70-$71))):((($70+$71) < 0 ? 0 : ($70+$71)) > 1 ? 1 : (($70+$71) < 0 ? 0 : ($70+$71))) with filledcurves lc rgb '#E69F00' notitle, \
+       data using 1:70 with lines lw 2 dt 1 lc rgb '#E69F00' title 'improved-uniform-object-shifted', \
+       data using 1:((($72-$73) < 0 ? 0 : ($72-$73)) > 1 ? 1 : (($72-$73) < 0 ? 0 : ($72-$73))):((($72+$73) < 0 ? 0 : ($72+$73)) > 1 ? 1 : (($72+$73) < 0 ? 0 : ($72+$73))) with filledcurves lc rgb '#56B4E9' notitle, \
+       data using 1:72 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'improved-gaussian-object-shifted', \
+       data using 1:((($74-$75) < 0 ? 0 : ($74-$75)) > 1 ? 1 : (($74-$75) < 0 ? 0 : ($74-$75))):((($74+$75) < 0 ? 0 : ($74+$75)) > 1 ? 1 : (($74+$75) < 0 ? 0 : ($74+$75))) with filledcurves lc rgb '#000000' notitle, \
+       data using 1:74 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-uniform-world', \
+       data using 1:((($76-$77) < 0 ? 0 : ($76-$77)) > 1 ? 1 : (($76-$77) < 0 ? 0 : ($76-$77))):((($76+$77) < 0 ? 0 : ($76+$77)) > 1 ? 1 : (($76+$77) < 0 ? 0 : ($76+$77))) with filledcurves lc rgb '#F0E442' notitle, \
+       data using 1:76 with lines lw 2 dt 1 lc rgb '#F0E442' title 'traditional-uniform-object', \
+       data using 1:((($78-$79) < 0 ? 0 : ($78-$79)) > 1 ? 1 : (($78-$79) < 0 ? 0 : ($78-$79))):((($78+$79) < 0 ? 0 : ($78+$79)) > 1 ? 1 : (($78+$79) < 0 ? 0 : ($78+$79))) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:78 with lines lw 2 dt 2 lc rgb '#0072B2' title 'traditional-gaussian-world', \
+       data using 1:((($80-$81) < 0 ? 0 : ($80-$81)) > 1 ? 1 : (($80-$81) < 0 ? 0 : ($80-$81))):((($80+$81) < 0 ? 0 : ($80+$81)) > 1 ? 1 : (($80+$81) < 0 ? 0 : ($80+$81))) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:80 with lines lw 2 dt 2 lc rgb '#D55E00' title 'traditional-gaussian-object'
   unset multiplot
   unset output
 }

@@ -20,37 +20,45 @@ do for [fmt in 'png svg'] {
        data using 1:(($4-$5) < 0 ? 0 : ($4-$5)):(($4+$5) < 0 ? 0 : ($4+$5)) with filledcurves lc rgb '#D55E00' notitle, \
        data using 1:4 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-gaussian-object', \
        data using 1:(($6-$7) < 0 ? 0 : ($6-$7)):(($6+$7) < 0 ? 0 : ($6+$7)) with filledcurves lc rgb '#009E73' notitle, \
-       data using 1:6 with lines lw 2 dt 1 lc rgb '#009E73' title 'traditional-uniform-world'
+       data using 1:6 with lines lw 2 dt 1 lc rgb '#009E73' title 'traditional-uniform-world', \
+       data using 1:(($8-$9) < 0 ? 0 : ($8-$9)):(($8+$9) < 0 ? 0 : ($8+$9)) with filledcurves lc rgb '#CC79A7' notitle, \
+       data using 1:8 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'traditional-gaussian-object'
   set title 'Stage 2 positive samples'
   set xlabel 'environment steps'
   set ylabel 'cumulative samples'
   set yrange [*:*]
-  plot data using 1:(($8-$9) < 0 ? 0 : ($8-$9)):(($8+$9) < 0 ? 0 : ($8+$9)) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:8 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
-       data using 1:(($10-$11) < 0 ? 0 : ($10-$11)):(($10+$11) < 0 ? 0 : ($10+$11)) with filledcurves lc rgb '#D55E00' notitle, \
-       data using 1:10 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-gaussian-object', \
-       data using 1:(($12-$13) < 0 ? 0 : ($12-$13)):(($12+$13) < 0 ? 0 : ($12+$13)) with filledcurves lc rgb '#009E73' notitle, \
-       data using 1:12 with lines lw 2 dt 1 lc rgb '#009E73' title 'traditional-uniform-world'
+  plot data using 1:(($10-$11) < 0 ? 0 : ($10-$11)):(($10+$11) < 0 ? 0 : ($10+$11)) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:10 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
+       data using 1:(($12-$13) < 0 ? 0 : ($12-$13)):(($12+$13) < 0 ? 0 : ($12+$13)) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:12 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-gaussian-object', \
+       data using 1:(($14-$15) < 0 ? 0 : ($14-$15)):(($14+$15) < 0 ? 0 : ($14+$15)) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:14 with lines lw 2 dt 1 lc rgb '#009E73' title 'traditional-uniform-world', \
+       data using 1:(($16-$17) < 0 ? 0 : ($16-$17)):(($16+$17) < 0 ? 0 : ($16+$17)) with filledcurves lc rgb '#CC79A7' notitle, \
+       data using 1:16 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'traditional-gaussian-object'
   set title 'Stage 3 positive samples'
   set xlabel 'environment steps'
   set ylabel 'cumulative samples'
   set yrange [*:*]
-  plot data using 1:(($14-$15) < 0 ? 0 : ($14-$15)):(($14+$15) < 0 ? 0 : ($14+$15)) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:14 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
-       data using 1:(($16-$17) < 0 ? 0 : ($16-$17)):(($16+$17) < 0 ? 0 : ($16+$17)) with filledcurves lc rgb '#D55E00' notitle, \
-       data using 1:16 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-gaussian-object', \
-       data using 1:(($18-$19) < 0 ? 0 : ($18-$19)):(($18+$19) < 0 ? 0 : ($18+$19)) with filledcurves lc rgb '#009E73' notitle, \
-       data using 1:18 with lines lw 2 dt 1 lc rgb '#009E73' title 'traditional-uniform-world'
+  plot data using 1:(($18-$19) < 0 ? 0 : ($18-$19)):(($18+$19) < 0 ? 0 : ($18+$19)) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:18 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
+       data using 1:(($20-$21) < 0 ? 0 : ($20-$21)):(($20+$21) < 0 ? 0 : ($20+$21)) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:20 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-gaussian-object', \
+       data using 1:(($22-$23) < 0 ? 0 : ($22-$23)):(($22+$23) < 0 ? 0 : ($22+$23)) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:22 with lines lw 2 dt 1 lc rgb '#009E73' title 'traditional-uniform-world', \
+       data using 1:(($24-$25) < 0 ? 0 : ($24-$25)):(($24+$25) < 0 ? 0 : ($24+$25)) with filledcurves lc rgb '#CC79A7' notitle, \
+       data using 1:24 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'traditional-gaussian-object'
   set title 'Stage 4 positive samples'
   set xlabel 'environment steps'
   set ylabel 'cumulative samples'
   set yrange [*:*]
-  plot data using 1:(($20-$21) < 0 ? 0 : ($20-$21)):(($20+$21) < 0 ? 0 : ($20+$21)) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:20 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
-       data using 1:(($22-$23) < 0 ? 0 : ($22-$23)):(($22+$23) < 0 ? 0 : ($22+$23)) with filledcurves lc rgb '#D55E00' notitle, \
-       data using 1:22 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-gaussian-object', \
-       data using 1:(($24-$25) < 0 ? 0 : ($24-$25)):(($24+$25) < 0 ? 0 : ($24+$25)) with filledcurves lc rgb '#009E73' notitle, \
-       data using 1:24 with lines lw 2 dt 1 lc rgb '#009E73' title 'traditional-uniform-world'
+  plot data using 1:(($26-$27) < 0 ? 0 : ($26-$27)):(($26+$27) < 0 ? 0 : ($26+$27)) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:26 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world', \
+       data using 1:(($28-$29) < 0 ? 0 : ($28-$29)):(($28+$29) < 0 ? 0 : ($28+$29)) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:28 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-gaussian-object', \
+       data using 1:(($30-$31) < 0 ? 0 : ($30-$31)):(($30+$31) < 0 ? 0 : ($30+$31)) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:30 with lines lw 2 dt 1 lc rgb '#009E73' title 'traditional-uniform-world', \
+       data using 1:(($32-$33) < 0 ? 0 : ($32-$33)):(($32+$33) < 0 ? 0 : ($32+$33)) with filledcurves lc rgb '#CC79A7' notitle, \
+       data using 1:32 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'traditional-gaussian-object'
   unset multiplot
   unset output
 }

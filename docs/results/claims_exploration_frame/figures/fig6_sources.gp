@@ -8,8 +8,8 @@ set grid lc rgb '#dddddd'
 set style fill transparent solid 0.18 noborder
 data = 'fig6_sources.csv'
 do for [fmt in 'png svg'] {
-  if (fmt eq 'png') { set terminal pngcairo size 1160,950 font 'Sans,10'; set output 'fig6_sources.png' }
-  if (fmt eq 'svg') { set terminal svg size 1160,950 font 'Sans,10' background '#ffffff'; set output 'fig6_sources.svg' }
+  if (fmt eq 'png') { set terminal pngcairo size 1160,980 font 'Sans,10'; set output 'fig6_sources.png' }
+  if (fmt eq 'svg') { set terminal svg size 1160,980 font 'Sans,10' background '#ffffff'; set output 'fig6_sources.svg' }
   set multiplot layout 2,2 title 'Fig. 6 by source: positive samples whose theta came from the network or an exploratory draw'
   set title 'Stage 1 positive samples by theta source'
   set xlabel 'environment steps'
@@ -26,55 +26,71 @@ do for [fmt in 'png svg'] {
        data using 1:(($10-$11) < 0 ? 0 : ($10-$11)):(($10+$11) < 0 ? 0 : ($10+$11)) with filledcurves lc rgb '#E69F00' notitle, \
        data using 1:10 with lines lw 2 dt 1 lc rgb '#E69F00' title 'traditional-uniform-world network', \
        data using 1:(($12-$13) < 0 ? 0 : ($12-$13)):(($12+$13) < 0 ? 0 : ($12+$13)) with filledcurves lc rgb '#56B4E9' notitle, \
-       data using 1:12 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'traditional-uniform-world explored'
+       data using 1:12 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'traditional-uniform-world explored', \
+       data using 1:(($14-$15) < 0 ? 0 : ($14-$15)):(($14+$15) < 0 ? 0 : ($14+$15)) with filledcurves lc rgb '#000000' notitle, \
+       data using 1:14 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-gaussian-object network', \
+       data using 1:(($16-$17) < 0 ? 0 : ($16-$17)):(($16+$17) < 0 ? 0 : ($16+$17)) with filledcurves lc rgb '#F0E442' notitle, \
+       data using 1:16 with lines lw 2 dt 1 lc rgb '#F0E442' title 'traditional-gaussian-object explored'
   set title 'Stage 2 positive samples by theta source'
   set xlabel 'environment steps'
   set ylabel 'cumulative samples'
   set yrange [*:*]
-  plot data using 1:(($14-$15) < 0 ? 0 : ($14-$15)):(($14+$15) < 0 ? 0 : ($14+$15)) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:14 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world network', \
-       data using 1:(($16-$17) < 0 ? 0 : ($16-$17)):(($16+$17) < 0 ? 0 : ($16+$17)) with filledcurves lc rgb '#D55E00' notitle, \
-       data using 1:16 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-world explored', \
-       data using 1:(($18-$19) < 0 ? 0 : ($18-$19)):(($18+$19) < 0 ? 0 : ($18+$19)) with filledcurves lc rgb '#009E73' notitle, \
-       data using 1:18 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-object network', \
-       data using 1:(($20-$21) < 0 ? 0 : ($20-$21)):(($20+$21) < 0 ? 0 : ($20+$21)) with filledcurves lc rgb '#CC79A7' notitle, \
-       data using 1:20 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object explored', \
-       data using 1:(($22-$23) < 0 ? 0 : ($22-$23)):(($22+$23) < 0 ? 0 : ($22+$23)) with filledcurves lc rgb '#E69F00' notitle, \
-       data using 1:22 with lines lw 2 dt 1 lc rgb '#E69F00' title 'traditional-uniform-world network', \
-       data using 1:(($24-$25) < 0 ? 0 : ($24-$25)):(($24+$25) < 0 ? 0 : ($24+$25)) with filledcurves lc rgb '#56B4E9' notitle, \
-       data using 1:24 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'traditional-uniform-world explored'
+  plot data using 1:(($18-$19) < 0 ? 0 : ($18-$19)):(($18+$19) < 0 ? 0 : ($18+$19)) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:18 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world network', \
+       data using 1:(($20-$21) < 0 ? 0 : ($20-$21)):(($20+$21) < 0 ? 0 : ($20+$21)) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:20 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-world explored', \
+       data using 1:(($22-$23) < 0 ? 0 : ($22-$23)):(($22+$23) < 0 ? 0 : ($22+$23)) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:22 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-object network', \
+       data using 1:(($24-$25) < 0 ? 0 : ($24-$25)):(($24+$25) < 0 ? 0 : ($24+$25)) with filledcurves lc rgb '#CC79A7' notitle, \
+       data using 1:24 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object explored', \
+       data using 1:(($26-$27) < 0 ? 0 : ($26-$27)):(($26+$27) < 0 ? 0 : ($26+$27)) with filledcurves lc rgb '#E69F00' notitle, \
+       data using 1:26 with lines lw 2 dt 1 lc rgb '#E69F00' title 'traditional-uniform-world network', \
+       data using 1:(($28-$29) < 0 ? 0 : ($28-$29)):(($28+$29) < 0 ? 0 : ($28+$29)) with filledcurves lc rgb '#56B4E9' notitle, \
+       data using 1:28 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'traditional-uniform-world explored', \
+       data using 1:(($30-$31) < 0 ? 0 : ($30-$31)):(($30+$31) < 0 ? 0 : ($30+$31)) with filledcurves lc rgb '#000000' notitle, \
+       data using 1:30 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-gaussian-object network', \
+       data using 1:(($32-$33) < 0 ? 0 : ($32-$33)):(($32+$33) < 0 ? 0 : ($32+$33)) with filledcurves lc rgb '#F0E442' notitle, \
+       data using 1:32 with lines lw 2 dt 1 lc rgb '#F0E442' title 'traditional-gaussian-object explored'
   set title 'Stage 3 positive samples by theta source'
   set xlabel 'environment steps'
   set ylabel 'cumulative samples'
   set yrange [*:*]
-  plot data using 1:(($26-$27) < 0 ? 0 : ($26-$27)):(($26+$27) < 0 ? 0 : ($26+$27)) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:26 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world network', \
-       data using 1:(($28-$29) < 0 ? 0 : ($28-$29)):(($28+$29) < 0 ? 0 : ($28+$29)) with filledcurves lc rgb '#D55E00' notitle, \
-       data using 1:28 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-world explored', \
-       data using 1:(($30-$31) < 0 ? 0 : ($30-$31)):(($30+$31) < 0 ? 0 : ($30+$31)) with filledcurves lc rgb '#009E73' notitle, \
-       data using 1:30 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-object network', \
-       data using 1:(($32-$33) < 0 ? 0 : ($32-$33)):(($32+$33) < 0 ? 0 : ($32+$33)) with filledcurves lc rgb '#CC79A7' notitle, \
-       data using 1:32 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object explored', \
-       data using 1:(($34-$35) < 0 ? 0 : ($34-$35)):(($34+$35) < 0 ? 0 : ($34+$35)) with filledcurves lc rgb '#E69F00' notitle, \
-       data using 1:34 with lines lw 2 dt 1 lc rgb '#E69F00' title 'traditional-uniform-world network', \
-       data using 1:(($36-$37) < 0 ? 0 : ($36-$37)):(($36+$37) < 0 ? 0 : ($36+$37)) with filledcurves lc rgb '#56B4E9' notitle, \
-       data using 1:36 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'traditional-uniform-world explored'
+  plot data using 1:(($34-$35) < 0 ? 0 : ($34-$35)):(($34+$35) < 0 ? 0 : ($34+$35)) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:34 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world network', \
+       data using 1:(($36-$37) < 0 ? 0 : ($36-$37)):(($36+$37) < 0 ? 0 : ($36+$37)) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:36 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-world explored', \
+       data using 1:(($38-$39) < 0 ? 0 : ($38-$39)):(($38+$39) < 0 ? 0 : ($38+$39)) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:38 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-object network', \
+       data using 1:(($40-$41) < 0 ? 0 : ($40-$41)):(($40+$41) < 0 ? 0 : ($40+$41)) with filledcurves lc rgb '#CC79A7' notitle, \
+       data using 1:40 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object explored', \
+       data using 1:(($42-$43) < 0 ? 0 : ($42-$43)):(($42+$43) < 0 ? 0 : ($42+$43)) with filledcurves lc rgb '#E69F00' notitle, \
+       data using 1:42 with lines lw 2 dt 1 lc rgb '#E69F00' title 'traditional-uniform-world network', \
+       data using 1:(($44-$45) < 0 ? 0 : ($44-$45)):(($44+$45) < 0 ? 0 : ($44+$45)) with filledcurves lc rgb '#56B4E9' notitle, \
+       data using 1:44 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'traditional-uniform-world explored', \
+       data using 1:(($46-$47) < 0 ? 0 : ($46-$47)):(($46+$47) < 0 ? 0 : ($46+$47)) with filledcurves lc rgb '#000000' notitle, \
+       data using 1:46 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-gaussian-object network', \
+       data using 1:(($48-$49) < 0 ? 0 : ($48-$49)):(($48+$49) < 0 ? 0 : ($48+$49)) with filledcurves lc rgb '#F0E442' notitle, \
+       data using 1:48 with lines lw 2 dt 1 lc rgb '#F0E442' title 'traditional-gaussian-object explored'
   set title 'Stage 4 positive samples by theta source'
   set xlabel 'environment steps'
   set ylabel 'cumulative samples'
   set yrange [*:*]
-  plot data using 1:(($38-$39) < 0 ? 0 : ($38-$39)):(($38+$39) < 0 ? 0 : ($38+$39)) with filledcurves lc rgb '#0072B2' notitle, \
-       data using 1:38 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world network', \
-       data using 1:(($40-$41) < 0 ? 0 : ($40-$41)):(($40+$41) < 0 ? 0 : ($40+$41)) with filledcurves lc rgb '#D55E00' notitle, \
-       data using 1:40 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-world explored', \
-       data using 1:(($42-$43) < 0 ? 0 : ($42-$43)):(($42+$43) < 0 ? 0 : ($42+$43)) with filledcurves lc rgb '#009E73' notitle, \
-       data using 1:42 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-object network', \
-       data using 1:(($44-$45) < 0 ? 0 : ($44-$45)):(($44+$45) < 0 ? 0 : ($44+$45)) with filledcurves lc rgb '#CC79A7' notitle, \
-       data using 1:44 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object explored', \
-       data using 1:(($46-$47) < 0 ? 0 : ($46-$47)):(($46+$47) < 0 ? 0 : ($46+$47)) with filledcurves lc rgb '#E69F00' notitle, \
-       data using 1:46 with lines lw 2 dt 1 lc rgb '#E69F00' title 'traditional-uniform-world network', \
-       data using 1:(($48-$49) < 0 ? 0 : ($48-$49)):(($48+$49) < 0 ? 0 : ($48+$49)) with filledcurves lc rgb '#56B4E9' notitle, \
-       data using 1:48 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'traditional-uniform-world explored'
+  plot data using 1:(($50-$51) < 0 ? 0 : ($50-$51)):(($50+$51) < 0 ? 0 : ($50+$51)) with filledcurves lc rgb '#0072B2' notitle, \
+       data using 1:50 with lines lw 2 dt 1 lc rgb '#0072B2' title 'improved-uniform-world network', \
+       data using 1:(($52-$53) < 0 ? 0 : ($52-$53)):(($52+$53) < 0 ? 0 : ($52+$53)) with filledcurves lc rgb '#D55E00' notitle, \
+       data using 1:52 with lines lw 2 dt 1 lc rgb '#D55E00' title 'improved-uniform-world explored', \
+       data using 1:(($54-$55) < 0 ? 0 : ($54-$55)):(($54+$55) < 0 ? 0 : ($54+$55)) with filledcurves lc rgb '#009E73' notitle, \
+       data using 1:54 with lines lw 2 dt 1 lc rgb '#009E73' title 'improved-gaussian-object network', \
+       data using 1:(($56-$57) < 0 ? 0 : ($56-$57)):(($56+$57) < 0 ? 0 : ($56+$57)) with filledcurves lc rgb '#CC79A7' notitle, \
+       data using 1:56 with lines lw 2 dt 1 lc rgb '#CC79A7' title 'improved-gaussian-object explored', \
+       data using 1:(($58-$59) < 0 ? 0 : ($58-$59)):(($58+$59) < 0 ? 0 : ($58+$59)) with filledcurves lc rgb '#E69F00' notitle, \
+       data using 1:58 with lines lw 2 dt 1 lc rgb '#E69F00' title 'traditional-uniform-world network', \
+       data using 1:(($60-$61) < 0 ? 0 : ($60-$61)):(($60+$61) < 0 ? 0 : ($60+$61)) with filledcurves lc rgb '#56B4E9' notitle, \
+       data using 1:60 with lines lw 2 dt 1 lc rgb '#56B4E9' title 'traditional-uniform-world explored', \
+       data using 1:(($62-$63) < 0 ? 0 : ($62-$63)):(($62+$63) < 0 ? 0 : ($62+$63)) with filledcurves lc rgb '#000000' notitle, \
+       data using 1:62 with lines lw 2 dt 1 lc rgb '#000000' title 'traditional-gaussian-object network', \
+       data using 1:(($64-$65) < 0 ? 0 : ($64-$65)):(($64+$65) < 0 ? 0 : ($64+$65)) with filledcurves lc rgb '#F0E442' notitle, \
+       data using 1:64 with lines lw 2 dt 1 lc rgb '#F0E442' title 'traditional-gaussian-object explored'
   unset multiplot
   unset output
 }

@@ -1,8 +1,8 @@
-# skillseq: variant 'improved-h1-skills-outcomes' of /work/study170/data/experiments/claims/history_state.yaml (base /work/study170/data/experiments/learner.yaml)
+# skillseq: variant 'improved-h1-skills-outcomes' of /work/study735/data/experiments/claims/history_state.yaml (base /work/study735/data/experiments/learner.yaml)
 method: improved
 environment:
   kind: task
-  task: /work/study170/data/task.yaml
+  task: /work/study735/data/task.yaml
   toy:
     tolerance: 0.05
     travel: 0.2

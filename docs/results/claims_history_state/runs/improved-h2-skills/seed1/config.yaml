@@ -2,18 +2,18 @@
 run:
   seed: 1
   steps: 10000
-  git_revision: 170ff905b7aebb40a05d57fa84b057496f89f4ad
+  git_revision: 735144ce00a7a5deff7aab3aa35035380f4904e8
   git_dirty: false
   inputs:
-    learner: {path: "/tmp/hs/configs/improved-h2-skills.yaml", fnv1a: "fa593eb38846ee18"}
-    task: {path: "/work/main/data/task.yaml", fnv1a: "748ebd1d031dd20a"}
-    scene: {path: "/work/main/data/scenes/drawer.yaml", fnv1a: "5a6519dac67f55f0"}
-    urdf: {path: "/work/main/data/robots/baxter/baxter_right_arm.urdf", fnv1a: "b527d769a03dff0a"}
-  config: "/tmp/hs/configs/improved-h2-skills.yaml"
+    learner: {path: "/work/study735/results/claims_history_state/configs/improved-h2-skills.yaml", fnv1a: "73160d6f6193e29b"}
+    task: {path: "/work/study735/data/task.yaml", fnv1a: "91319d83cfb00e73"}
+    scene: {path: "/work/study735/data/scenes/drawer.yaml", fnv1a: "3b84160803301b13"}
+    urdf: {path: "/work/study735/data/robots/baxter/baxter_right_arm.urdf", fnv1a: "b527d769a03dff0a"}
+  config: "/work/study735/results/claims_history_state/configs/improved-h2-skills.yaml"
 method: improved
 environment:
   kind: task
-  task: "/work/main/data/task.yaml"
+  task: "/work/study735/data/task.yaml"
   toy:
     tolerance: 0.05
     travel: 0.2
