@@ -36,6 +36,22 @@ sw::SceneConfig withArm(sw::SceneConfig c, const char* arm) {
   return c;
 }
 
+// Joint j's position one step after q under the servo law toward `target`
+// (no feed-forward): q + dt clamp(k (target - q), v_max), within the limits.
+double servoStep(const sw::RobotModel& robot, const sw::SceneConfig& c, const Vector7d& q,
+                 const Vector7d& target, int j) {
+  const sw::Link& l = robot.link(robot.arm().joints[static_cast<std::size_t>(j)]);
+  const double v = std::clamp(c.control.arm_gain * (target[j] - q[j]), -l.velocity, l.velocity);
+  return std::clamp(q[j] + c.physics.dt * v, l.lower, l.upper);
+}
+
+// A target from q that presses the fingertips into the table: s1 down, w1 up.
+Vector7d pressedIntoTable(Vector7d q) {
+  q[1] += 0.9;
+  q[5] -= 0.8;
+  return q;
+}
+
 }  // namespace
 
 BOOST_FIXTURE_TEST_SUITE(robot_description, SceneFixture)
@@ -204,11 +220,7 @@ BOOST_AUTO_TEST_CASE(hybrid_arm_is_kinematic_in_free_space_and_follows_the_servo
   for (int i = 0; i < 200; ++i) {
     const Vector7d q = w.jointPositions();
     Vector7d expected;
-    for (int j = 0; j < 7; ++j) {
-      const sw::Link& l = robot->link(robot->arm().joints[static_cast<std::size_t>(j)]);
-      const double v = std::clamp(c.control.arm_gain * (target[j] - q[j]), -l.velocity, l.velocity);
-      expected[j] = std::clamp(q[j] + c.physics.dt * v, l.lower, l.upper);
-    }
+    for (int j = 0; j < 7; ++j) expected[j] = servoStep(*robot, c, q, target, j);
     w.step();
     worst = std::max(worst, (w.jointPositions() - expected).cwiseAbs().maxCoeff());
   }
@@ -223,9 +235,7 @@ BOOST_AUTO_TEST_CASE(hybrid_arm_turns_dynamic_in_contact) {
   const sw::SceneConfig c = withArm(config, "hybrid");
   sw::World w(robot, c);
   w.reset(3);
-  Vector7d down = w.state().q;
-  down[1] += 0.9;  // s1 down and w1 up: the fingertips press into the table
-  down[5] -= 0.8;
+  const Vector7d down = pressedIntoTable(w.state().q);
   w.setArmTarget(down);
   std::uint64_t kinematic_in_contact = 0, contact_steps = 0;
   for (int i = 0; i < 750; ++i) {
@@ -261,9 +271,7 @@ BOOST_AUTO_TEST_CASE(in_contact_only_the_wrist_is_dynamic_unless_the_whole_arm_i
       const bool whole = std::string(run) == "whole arm";
       w.reset(3);
       w.setWholeArmCompliance(whole);
-      Vector7d down = w.state().q;
-      down[1] += 0.9;  // as in hybrid_arm_turns_dynamic_in_contact
-      down[5] -= 0.8;
+      const Vector7d down = pressedIntoTable(w.state().q);
       w.setArmTarget(down);
       int contact_steps = 0;
       std::set<int> kinematic_links;  // on contact steps
@@ -275,12 +283,8 @@ BOOST_AUTO_TEST_CASE(in_contact_only_the_wrist_is_dynamic_unless_the_whole_arm_i
         if (s.kinematic_links == 7) continue;  // nothing touched
         ++contact_steps;
         kinematic_links.insert(s.kinematic_links);
-        for (int j = 0; j < s.kinematic_links; ++j) {
-          const sw::Link& l = robot->link(robot->arm().joints[static_cast<std::size_t>(j)]);
-          const double v = std::clamp(c.control.arm_gain * (down[j] - q[j]), -l.velocity, l.velocity);
-          const double expected = std::clamp(q[j] + c.physics.dt * v, l.lower, l.upper);
-          servo_error = std::max(servo_error, std::abs(s.q[j] - expected));
-        }
+        for (int j = 0; j < s.kinematic_links; ++j)
+          servo_error = std::max(servo_error, std::abs(s.q[j] - servoStep(*robot, c, q, down, j)));
       }
       BOOST_TEST(contact_steps > 50);
       BOOST_TEST((kinematic_links == std::set<int>{whole ? 0 : 4}));
