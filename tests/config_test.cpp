@@ -86,6 +86,8 @@ BOOST_AUTO_TEST_CASE(out_of_range_values_are_rejected) {
   expectError(path, {path + ":" + std::to_string(lineOf(path, "dt: 0.5")), "physics.dt",
                      "expected a number in [0.0001, 0.01]", "got 0.5"});
   expectError(sceneWith("  max_contacts: 4", "  max_contacts: 40"), {"contact.max_contacts", "[1, 16]"});
+  expectError(sceneWith("  contact_dynamic_links: 3", "  contact_dynamic_links: 8"),
+              {"physics.contact_dynamic_links", "[1, 7]", "got 8"});
   expectError(sceneWith("  stepper: dantzig", "  stepper: euler"),
               {"physics.stepper", "expected one of dantzig, quickstep", "'euler'"});
   expectError(sceneWith("  block_x: [0.47, 0.65]", "  block_x: [0.65, 0.47]"),
