@@ -122,6 +122,8 @@ std::string configYaml(const LearnerConfig& config, const TrainOptions& o) {
   return y.str();
 }
 
+}  // namespace
+
 std::string formatDuration(double seconds) {
   if (!(seconds >= 0) || seconds > 1e8) return "?";
   const long s = static_cast<long>(seconds + 0.5);
@@ -131,8 +133,6 @@ std::string formatDuration(double seconds) {
   else std::snprintf(buf, sizeof buf, "%lds", s);
   return buf;
 }
-
-}  // namespace
 
 std::string checkpointPath(const std::string& dir) { return (fs::path(dir) / "checkpoint.txt").string(); }
 

@@ -80,4 +80,8 @@ LoadedRun loadRun(const std::string& dir, const EnvSpec& spec, const AgentRegist
 
 std::string checkpointPath(const std::string& dir);  ///< dir/checkpoint.txt
 
+/// A wall time for progress lines: "42s", "3m07s", "2h05m"; "?" when negative, NaN or
+/// past 1e8 s (an ETA with no rate yet).
+std::string formatDuration(double seconds);
+
 }  // namespace skillseq::learning

@@ -106,7 +106,7 @@ std::string trim(const std::string& s) {
 
 void PlannerConfig::validate() const {
   if (const auto problem = firstProblem(*this))
-    throw ConfigError("planning." + problem->field + " " + problem->message);
+    throw ConfigError("planner." + problem->field + " " + problem->message);
 }
 
 PlannerConfig PlannerConfig::read(ConfigMap& map) { return read(map, PlannerConfig{}); }

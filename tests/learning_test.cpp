@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -698,6 +699,17 @@ BOOST_AUTO_TEST_CASE(an_existing_run_is_not_overwritten_by_accident) {
   o.resume = true;
   o.seed = 99;  // a resume must match the run
   BOOST_CHECK_THROW(sl::train(toyConfig("improved"), o, env, registry()), skillseq::Error);
+}
+
+BOOST_AUTO_TEST_CASE(progress_durations_round_to_the_unit_shown) {
+  BOOST_TEST(sl::formatDuration(0.0) == "0s");
+  BOOST_TEST(sl::formatDuration(59.4) == "59s");
+  BOOST_TEST(sl::formatDuration(59.6) == "1m00s");
+  BOOST_TEST(sl::formatDuration(187.0) == "3m07s");
+  BOOST_TEST(sl::formatDuration(7530.0) == "2h05m");
+  BOOST_TEST(sl::formatDuration(-1.0) == "?");  // no rate yet
+  BOOST_TEST(sl::formatDuration(std::numeric_limits<double>::quiet_NaN()) == "?");
+  BOOST_TEST(sl::formatDuration(std::numeric_limits<double>::infinity()) == "?");
 }
 
 BOOST_AUTO_TEST_CASE(training_and_eval_seeds_are_disjoint_and_eval_is_reproducible) {

@@ -204,7 +204,7 @@ BOOST_AUTO_TEST_CASE(config_validate_names_field) {
   sp::PlannerConfig c;
   c.goal_bias = 1.5;
   BOOST_CHECK_EXCEPTION(c.validate(), skillseq::ConfigError, [](const skillseq::ConfigError& e) {
-    return std::string(e.what()).find("planning.goal_bias") != std::string::npos;
+    return std::string(e.what()).find("planner.goal_bias") != std::string::npos;
   });
   c = {};
   c.max_checks = 0;

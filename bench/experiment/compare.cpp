@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
@@ -21,23 +20,12 @@
 #include "bench/report/aggregate.h"
 #include "bench/report/verdict.h"
 #include "learning/agent.h"
+#include "learning/trainer.h"
 #include "world/error.h"
 
 namespace fs = std::filesystem;
 
 namespace skillseq::bench {
-namespace {
-
-std::string duration(double s) {
-  if (!(s >= 0) || std::isinf(s)) return "?";
-  char buf[32];
-  const long t = std::lround(s);
-  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, t / 60 % 60);
-  else std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-  return buf;
-}
-
-}  // namespace
 
 void runCompare(const CompareOptions& c) {
   learning::AgentRegistry agents;
@@ -83,7 +71,7 @@ void runCompare(const CompareOptions& c) {
     std::fprintf(stderr, "%scompare: %zu/%zu runs done, %zu running, %llu/%llu steps, %.1f steps/s, %s %s%s",
                  tty ? "\r\033[K" : "", done, runs.size(), running.size(), static_cast<unsigned long long>(steps),
                  static_cast<unsigned long long>(total_steps), rate, final ? "elapsed" : "ETA",
-                 duration(final ? el : (rate > 0 ? (total_steps - steps) / rate : -1)).c_str(),
+                 learning::formatDuration(final ? el : (rate > 0 ? (total_steps - steps) / rate : -1)).c_str(),
                  tty && !final ? "" : "\n");
     std::fflush(stderr);
   };

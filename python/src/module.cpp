@@ -403,7 +403,6 @@ PYBIND11_MODULE(_skillseq, m) {
 
   m.attr("__version__") = SKILLSEQ_VERSION;
   m.attr("skill_names") = py::make_tuple("pull", "grasp", "push", "put");
-  m.attr("observation_size") = skills::kObservationSize;
   m.def("skill_index", &skillIndex, "Skill name -> index; ValueError naming the known ones.");
   m.def("planners", [] { return planning::defaultPlannerRegistry().names(); },
         "Names of the planner registry (task key planner.planner).");
