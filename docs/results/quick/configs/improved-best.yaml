@@ -16,7 +16,7 @@ high_level:
   terminal: bootstrap
   state: skills
 low_level:
-  epsilon: 0.15
+  epsilon: 0.5
   hidden: [32, 64, 32]
   activation: relu
   shared: true

@@ -2,10 +2,10 @@
 run:
   seed: 3
   steps: 2000
-  git_revision: 735144ce00a7a5deff7aab3aa35035380f4904e8
+  git_revision: d08ab2d5cb1c7b457af23b0c8dbc8cee99638fdf
   git_dirty: false
   inputs:
-    learner: {path: "/work/main/results/quick/configs/improved-best.yaml", fnv1a: "db8868f49520506b"}
+    learner: {path: "/work/main/results/quick/configs/improved-best.yaml", fnv1a: "8641bb8222a94f60"}
     task: {path: "/work/main/data/task.yaml", fnv1a: "91319d83cfb00e73"}
     scene: {path: "/work/main/data/scenes/drawer.yaml", fnv1a: "3b84160803301b13"}
     urdf: {path: "/work/main/data/robots/baxter/baxter_right_arm.urdf", fnv1a: "b527d769a03dff0a"}
@@ -30,7 +30,7 @@ high_level:
   terminal: bootstrap
   state: skills
 low_level:
-  epsilon: 0.15
+  epsilon: 0.5
   hidden: [32, 64, 32]
   activation: relu
   shared: true

@@ -2,7 +2,7 @@
 run:
   seed: 1
   steps: 2000
-  git_revision: 735144ce00a7a5deff7aab3aa35035380f4904e8
+  git_revision: d08ab2d5cb1c7b457af23b0c8dbc8cee99638fdf
   git_dirty: false
   inputs:
     learner: {path: "/work/main/results/quick/configs/improved.yaml", fnv1a: "4be3067d9a38e79a"}
