@@ -23,7 +23,8 @@ high_level:                 # Q-learning over skill histories, eq. (1)
                             #   whether it finished a stage (ablation of the history's aliasing)
 
 low_level:                  # the parameter MLP, eq. (2)
-  epsilon: 0.15             # P(theta uniform in the skill's bounds)
+  epsilon: 0.15             # P(theta from the exploratory draw, see exploration) (paper §IV-B); 0.5 is
+                            #   the best-known value with the object frame (claims/best_lowexp.yaml)
   hidden: [32, 64, 32]      # paper §IV-B
   activation: relu
   shared: true              # one network with a skill one-hot; false: one per skill (ablation)
