@@ -5,6 +5,9 @@
 # inside the success region persists. More exploratory draws, and wider ones, feed the
 # regression samples that pull it toward the region's centre. improved-best (low-level
 # epsilon 0.15, noise 0.2) is the paired control: same seeds, same scenes.
+# Measured (docs/results.md): epsilon 0.5 lifts the Grasp (stage 2 0.952 -> 0.99) and meets
+# the stage-3 target at seeds 1-5, but the greedy offset hardly moves (0.80 -> 0.72 cm): the
+# pull toward the centre is not what the samples show.
 #   skillseq compare --config data/experiments/claims/best_lowexp.yaml -j 2 --out results/claims_best_lowexp
 # 30 runs of 10 000 steps (2-3 min each, two at a time: about 35 min on 2 idle cores); 10 seeds,
 # so that a paired test can reach p < 0.05 (seeds 1-5 were run first, 6-10 added).
