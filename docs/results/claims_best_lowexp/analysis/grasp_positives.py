@@ -34,6 +34,10 @@ def describe(values):
     return "%+.2f ± %.2f" % (statistics.mean(values), statistics.stdev(values)) if len(values) > 1 else "n/a"
 
 
+# Over all runs given: the pooled share of each source, and the mean over runs of the
+# distance of that source's mean offset from the block centre.
+pooled = {0: 0, 1: 0}
+distance = {0: [], 1: []}
 for run in sys.argv[1:]:
     rows = grasp_positives(run.rstrip("/") + "/checkpoint.txt")
     print(run)
@@ -42,3 +46,13 @@ for run in sys.argv[1:]:
         print("  %-8s %5d of %5d (%4.1f %%)  dx %s cm  dy %s cm" % (
             name, len(part), len(rows), 100.0 * len(part) / max(1, len(rows)),
             describe([r[1] for r in part]), describe([r[2] for r in part])))
+        pooled[explored] += len(part)
+        if part:
+            dx = statistics.mean(r[1] for r in part)
+            dy = statistics.mean(r[2] for r in part)
+            distance[explored].append((dx * dx + dy * dy) ** 0.5)
+total = max(1, pooled[0] + pooled[1])
+for explored, name in ((0, "network"), (1, "explored")):
+    print("all %d runs, %-8s %6d of %6d (%4.1f %%), mean over runs of |mean offset| %.2f cm" % (
+        len(sys.argv) - 1, name, pooled[explored], total, 100.0 * pooled[explored] / total,
+        statistics.mean(distance[explored]) if distance[explored] else float("nan")))
