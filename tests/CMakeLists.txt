@@ -130,6 +130,13 @@ if(TARGET skillseq)
   set_tests_properties(readme_quickstart_test PROPERTIES TIMEOUT 600)
 endif()
 
+# The committed claims table and results.md's mapping tables regenerate from
+# the committed runs in docs/results/ (about a second)
+if(TARGET skillseq)
+  add_test(NAME committed_results_check
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/committed_results_check.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:skillseq> ${CMAKE_CURRENT_BINARY_DIR}/committed_results)
+endif()
 
 # docs/config-reference.md documents every key of the shipped scene, task and
 # learner files, and no key they lack

@@ -3,8 +3,10 @@
 # improved and traditional; the two -shifted variants move the relative boxes off the
 # oracle's aim points (task_shifted.yaml), separating the frame from the boxes' prior.
 #   skillseq compare --config data/experiments/claims/exploration_frame.yaml -j 2 --out results/claims_xf
-# 50 runs of 10 000 steps (~10 min each on an idle core with 10-scene evaluations; the
-# 20 evaluations on 50 scenes add up to 10 000 greedy skill calls a run). Not run yet. Schema: ../paper.yaml.
+# 60 runs of 10 000 steps (90-770 s each at 735144c, the object frame's the longest). The
+# uniform object-frame pair has 10 seeds: it decides claim 2 where improved collects more
+# positives, and 5 paired seeds cannot reach p < 0.05 (sign-flip's smallest p is 2/2^n).
+# Results: docs/results/claims_exploration_frame/. Schema: ../paper.yaml.
 learner: ../learner.yaml
 steps: 10000
 seeds: [1, 2, 3, 4, 5]
@@ -16,6 +18,7 @@ methods:
     learner: {low_level: {exploration: uniform, parameter_frame: world}}
   - name: improved-uniform-object
     method: improved
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
     learner: {low_level: {exploration: uniform, parameter_frame: object}}
   - name: improved-gaussian-world
     method: improved
@@ -34,6 +37,7 @@ methods:
     learner: {low_level: {exploration: uniform, parameter_frame: world}}
   - name: traditional-uniform-object
     method: traditional
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
     learner: {low_level: {exploration: uniform, parameter_frame: object}}
   - name: traditional-gaussian-world
     method: traditional

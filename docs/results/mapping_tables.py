@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""results.md's tables of the three mapping studies, from their committed files.
+
+Usage: python3 docs/results/mapping_tables.py [RESULTS_ROOT]   (default: docs/results)
+
+Reads claims_{exploration_frame,history_state,eps}/summary.csv (written by
+`skillseq aggregate`) and the runs' .done markers, and prints the run counts,
+the wall-time sums and the markdown tables that docs/results.md quotes, so that
+every number there can be regenerated from the committed data.
+"""
+import csv
+import os
+import sys
+
+ROOT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__))
+STUDIES = ["exploration_frame", "history_state", "eps"]
+PAPER = {"improved-uniform-world", "traditional-uniform-world"}
+
+
+def num(x):
+    """Summary values as the tables print them: at most 3 decimals, no trailing zeros."""
+    v = round(float(x), 3)
+    s = f"{v:.3f}".rstrip("0").rstrip(".")
+    return s if s != "-0" else "0"
+
+
+def summary(study):
+    with open(os.path.join(ROOT, f"claims_{study}", "summary.csv"), newline="") as f:
+        return {r["variant"]: r for r in csv.DictReader(f)}
+
+
+def done_markers(study):
+    """(runs, summed wall seconds, min, max) over the study's .done markers."""
+    runs_dir = os.path.join(ROOT, f"claims_{study}", "runs")
+    walls = []
+    for variant in sorted(os.listdir(runs_dir)):
+        vdir = os.path.join(runs_dir, variant)
+        for name in sorted(os.listdir(vdir)):
+            if name.endswith(".done"):
+                with open(os.path.join(vdir, name)) as f:
+                    walls.append(float(f.read().split()[1]))
+    return len(walls), sum(walls), min(walls), max(walls)
+
+
+def stage4(r):
+    return f"{num(r['success_4'])} [{num(r['success_4_ci_lo'])}, {num(r['success_4_ci_hi'])}]"
+
+
+def main():
+    for study in STUDIES:
+        n, total, lo, hi = done_markers(study)
+        print(f"{study}: {n} runs, wall {total:.0f} s ({total / 3600:.2f} h), per run {lo:.0f}-{hi:.0f} s")
+    print()
+
+    rows = summary("exploration_frame")
+    print("| exploration_frame | n | stage 2 | stage 3 | stage 4 [95 % CI] |")
+    print("|---|---|---|---|---|")
+    for v, r in rows.items():
+        name = f"{v} (the paper)" if v in PAPER else v
+        print(f"| {name} | {r['seeds']} | {num(r['success_2'])} | {num(r['success_3'])} | {stage4(r)} |")
+    print()
+
+    rows = summary("history_state")
+    print("| history_state (improved, paper's low level) | n | stage 2 | stage 4 [95 % CI] |")
+    print("|---|---|---|---|")
+    for v, r in rows.items():
+        print(f"| {v} | {r['seeds']} | {num(r['success_2'])} | {stage4(r)} |")
+    print()
+
+    rows = summary("eps")
+    eps = ["0.15", "0.3", "0.5", "0.7"]
+    for metric, title in (("success_4", "stage 4"), ("success_2", "stage 2")):
+        print(f"| eps (both levels' ε), {title} (n) | " + " | ".join(eps) + " |")
+        print("|---|" + "---|" * len(eps))
+        for method in ("traditional", "improved", "improved-literal"):
+            cells = []
+            for e in eps:
+                r = rows[f"{method}-eps{e}"]
+                cells.append(f"{num(r[metric])} ({r['seeds']})")
+            print(f"| {method} | " + " | ".join(cells) + " |")
+        print()
+
+
+if __name__ == "__main__":
+    main()

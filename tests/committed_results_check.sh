@@ -1,0 +1,44 @@
+#!/bin/bash
+# The committed tables regenerate from the committed runs: `skillseq claims`
+# over the results directories that docs/results/claims_all/claims.csv names
+# reproduces claims.csv and claims.md byte for byte, and every table row that
+# docs/results/mapping_tables.py prints appears verbatim in docs/results.md.
+# Usage: committed_results_check.sh SOURCE_DIR SKILLSEQ_BINARY WORK_DIR
+set -u
+src=${1:?source dir}
+exe=${2:?skillseq binary}
+work=${3:?work dir}
+rm -rf "$work" && mkdir -p "$work" || exit 2
+cd "$src" || exit 2
+fail=0
+bad() { echo "committed results: $*"; fail=1; }
+
+committed=docs/results/claims_all
+mapfile -t dirs < <(/usr/bin/python3 - "$committed/claims.csv" <<'EOF'
+import csv, sys
+seen = []
+for row in csv.DictReader(open(sys.argv[1], newline="")):
+    if row["results_dir"] not in seen:
+        seen.append(row["results_dir"])
+print("\n".join(seen))
+EOF
+)
+[ "${#dirs[@]}" -ge 2 ] || bad "$committed/claims.csv names ${#dirs[@]} results directories (expected several)"
+if "$exe" claims "${dirs[@]}" --out "$work/claims_all" > "$work/claims.log" 2>&1; then
+  for f in claims.csv claims.md; do
+    cmp -s "$committed/$f" "$work/claims_all/$f" \
+      || { bad "$committed/$f differs from \`skillseq claims ${dirs[*]}\`:"; diff "$committed/$f" "$work/claims_all/$f" | head -20; }
+  done
+else
+  bad "skillseq claims ${dirs[*]} failed:"; tail -5 "$work/claims.log"
+fi
+
+rows=0
+while IFS= read -r line; do
+  rows=$((rows + 1))
+  grep -qxF -- "$line" docs/results.md || bad "docs/results.md lacks the row: $line"
+done < <(/usr/bin/python3 docs/results/mapping_tables.py docs/results | grep '^| [a-z]')
+[ "$rows" -ge 20 ] || bad "mapping_tables.py printed only $rows table rows"
+
+[ "$fail" -eq 0 ] && echo "committed results: claims over ${#dirs[@]} directories reproduce $committed; $rows mapping-table rows found in docs/results.md"
+exit "$fail"
