@@ -1,18 +1,22 @@
 #!/usr/bin/env python3
 """results.md's tables of the three mapping studies, from their committed files.
 
-Usage: python3 docs/results/mapping_tables.py [RESULTS_ROOT]   (default: docs/results)
+Usage: python3 docs/results/mapping_tables.py [RESULTS_ROOT] [--write RESULTS_MD]
+(RESULTS_ROOT defaults to docs/results.)
 
 Reads claims_{exploration_frame,history_state,eps}/summary.csv (written by
 `skillseq aggregate`) and the runs' .done markers, and prints the run counts,
 the wall-time sums and the markdown tables that docs/results.md quotes, so that
-every number there can be regenerated from the committed data.
+every number there can be regenerated from the committed data. With --write,
+each table in RESULTS_MD whose header row starts like one printed here is
+replaced by it (the text around the tables is left to the author).
 """
+import argparse
 import csv
 import os
 import sys
 
-ROOT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__))
+ROOT = os.path.dirname(os.path.abspath(__file__))
 STUDIES = ["exploration_frame", "history_state", "eps"]
 PAPER = {"improved-uniform-world", "traditional-uniform-world"}
 
@@ -46,7 +50,10 @@ def stage4(r):
     return f"{num(r['success_4'])} [{num(r['success_4_ci_lo'])}, {num(r['success_4_ci_hi'])}]"
 
 
-def main():
+def tables():
+    """The printed text as lines: the counts, then the tables separated by blank lines."""
+    out = []
+    print = lambda line="": out.append(line)  # noqa: E731 (collects instead of printing)
     for study in STUDIES:
         n, total, lo, hi = done_markers(study)
         print(f"{study}: {n} runs, wall {total:.0f} s ({total / 3600:.2f} h), per run {lo:.0f}-{hi:.0f} s")
@@ -79,6 +86,43 @@ def main():
                 cells.append(f"{num(r[metric])} ({r['seeds']})")
             print(f"| {method} | " + " | ".join(cells) + " |")
         print()
+    return out
+
+
+def write(path, lines):
+    """Replaces each table of `path` whose header's first cell matches a printed table's."""
+    blocks, cur = [], []
+    for line in lines + [""]:
+        if line.startswith("|"):
+            cur.append(line)
+        elif cur:
+            blocks.append(cur)
+            cur = []
+    text = open(path).read().split("\n")
+    for block in blocks:
+        head = block[0].split("|")[1]
+        starts = [i for i, l in enumerate(text) if l.startswith("|") and l.split("|")[1] == head]
+        if len(starts) != 1:
+            sys.exit(f"{path}: {len(starts)} tables start with '|{head}|' (expected 1)")
+        i = starts[0]
+        j = i
+        while j < len(text) and text[j].startswith("|"):
+            j += 1
+        text[i:j] = block
+    open(path, "w").write("\n".join(text))
+
+
+def main():
+    global ROOT
+    parser = argparse.ArgumentParser(description="results.md's mapping-study tables")
+    parser.add_argument("root", nargs="?", default=ROOT, help="the committed results (default: docs/results)")
+    parser.add_argument("--write", metavar="RESULTS_MD", help="replace these tables in this file")
+    args = parser.parse_args()
+    ROOT = args.root
+    lines = tables()
+    if args.write:
+        write(args.write, lines)
+    sys.stdout.write("\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":
