@@ -16,7 +16,7 @@ import csv
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.abspath(__file__))
+DEFAULT_ROOT = os.path.dirname(os.path.abspath(__file__))
 STUDIES = ["exploration_frame", "history_state", "eps"]
 PAPER = {"improved-uniform-world", "traditional-uniform-world"}
 
@@ -28,14 +28,14 @@ def num(x):
     return s if s != "-0" else "0"
 
 
-def summary(study):
-    with open(os.path.join(ROOT, f"claims_{study}", "summary.csv"), newline="") as f:
+def summary(root, study):
+    with open(os.path.join(root, f"claims_{study}", "summary.csv"), newline="") as f:
         return {r["variant"]: r for r in csv.DictReader(f)}
 
 
-def done_markers(study):
+def done_markers(root, study):
     """(runs, summed wall seconds, min, max) over the study's .done markers."""
-    runs_dir = os.path.join(ROOT, f"claims_{study}", "runs")
+    runs_dir = os.path.join(root, f"claims_{study}", "runs")
     walls = []
     for variant in sorted(os.listdir(runs_dir)):
         vdir = os.path.join(runs_dir, variant)
@@ -50,42 +50,45 @@ def stage4(r):
     return f"{num(r['success_4'])} [{num(r['success_4_ci_lo'])}, {num(r['success_4_ci_hi'])}]"
 
 
-def tables():
+def tables(root):
     """The printed text as lines: the counts, then the tables separated by blank lines."""
     out = []
-    print = lambda line="": out.append(line)  # noqa: E731 (collects instead of printing)
-    for study in STUDIES:
-        n, total, lo, hi = done_markers(study)
-        print(f"{study}: {n} runs, wall {total:.0f} s ({total / 3600:.2f} h), per run {lo:.0f}-{hi:.0f} s")
-    print()
 
-    rows = summary("exploration_frame")
-    print("| exploration_frame | n | stage 2 | stage 3 | stage 4 [95 % CI] |")
-    print("|---|---|---|---|---|")
+    def emit(line=""):
+        out.append(line)
+
+    for study in STUDIES:
+        n, total, lo, hi = done_markers(root, study)
+        emit(f"{study}: {n} runs, wall {total:.0f} s ({total / 3600:.2f} h), per run {lo:.0f}-{hi:.0f} s")
+    emit()
+
+    rows = summary(root, "exploration_frame")
+    emit("| exploration_frame | n | stage 2 | stage 3 | stage 4 [95 % CI] |")
+    emit("|---|---|---|---|---|")
     for v, r in rows.items():
         name = f"{v} (the paper)" if v in PAPER else v
-        print(f"| {name} | {r['seeds']} | {num(r['success_2'])} | {num(r['success_3'])} | {stage4(r)} |")
-    print()
+        emit(f"| {name} | {r['seeds']} | {num(r['success_2'])} | {num(r['success_3'])} | {stage4(r)} |")
+    emit()
 
-    rows = summary("history_state")
-    print("| history_state (improved, paper's low level) | n | stage 2 | stage 4 [95 % CI] |")
-    print("|---|---|---|---|")
+    rows = summary(root, "history_state")
+    emit("| history_state (improved, paper's low level) | n | stage 2 | stage 4 [95 % CI] |")
+    emit("|---|---|---|---|")
     for v, r in rows.items():
-        print(f"| {v} | {r['seeds']} | {num(r['success_2'])} | {stage4(r)} |")
-    print()
+        emit(f"| {v} | {r['seeds']} | {num(r['success_2'])} | {stage4(r)} |")
+    emit()
 
-    rows = summary("eps")
+    rows = summary(root, "eps")
     eps = ["0.15", "0.3", "0.5", "0.7"]
     for metric, title in (("success_4", "stage 4"), ("success_2", "stage 2")):
-        print(f"| eps (both levels' ε), {title} (n) | " + " | ".join(eps) + " |")
-        print("|---|" + "---|" * len(eps))
+        emit(f"| eps (both levels' ε), {title} (n) | " + " | ".join(eps) + " |")
+        emit("|---|" + "---|" * len(eps))
         for method in ("traditional", "improved", "improved-literal"):
             cells = []
             for e in eps:
                 r = rows[f"{method}-eps{e}"]
                 cells.append(f"{num(r[metric])} ({r['seeds']})")
-            print(f"| {method} | " + " | ".join(cells) + " |")
-        print()
+            emit(f"| {method} | " + " | ".join(cells) + " |")
+        emit()
     return out
 
 
@@ -113,13 +116,11 @@ def write(path, lines):
 
 
 def main():
-    global ROOT
     parser = argparse.ArgumentParser(description="results.md's mapping-study tables")
-    parser.add_argument("root", nargs="?", default=ROOT, help="the committed results (default: docs/results)")
+    parser.add_argument("root", nargs="?", default=DEFAULT_ROOT, help="the committed results (default: docs/results)")
     parser.add_argument("--write", metavar="RESULTS_MD", help="replace these tables in this file")
     args = parser.parse_args()
-    ROOT = args.root
-    lines = tables()
+    lines = tables(args.root)
     if args.write:
         write(args.write, lines)
     sys.stdout.write("\n".join(lines) + "\n")
