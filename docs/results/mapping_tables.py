@@ -62,20 +62,18 @@ def tables(root):
         emit(f"{study}: {n} runs, wall {total:.0f} s ({total / 3600:.2f} h), per run {lo:.0f}-{hi:.0f} s")
     emit()
 
-    rows = summary(root, "exploration_frame")
-    emit("| exploration_frame | n | stage 2 | stage 3 | stage 4 [95 % CI] |")
-    emit("|---|---|---|---|---|")
-    for v, r in rows.items():
-        name = f"{v} (the paper)" if v in PAPER else v
-        emit(f"| {name} | {r['seeds']} | {num(r['success_2'])} | {num(r['success_3'])} | {stage4(r)} |")
-    emit()
+    def variant_table(study, title, stages, label=lambda v: v):
+        """One row per variant: seeds, the given stages' success, stage 4 with its interval."""
+        emit(f"| {title} | n | " + "".join(f"stage {k} | " for k in stages) + "stage 4 [95 % CI] |")
+        emit("|---|---|" + "---|" * len(stages) + "---|")
+        for v, r in summary(root, study).items():
+            cells = "".join(f"{num(r[f'success_{k}'])} | " for k in stages)
+            emit(f"| {label(v)} | {r['seeds']} | {cells}{stage4(r)} |")
+        emit()
 
-    rows = summary(root, "history_state")
-    emit("| history_state (improved, paper's low level) | n | stage 2 | stage 4 [95 % CI] |")
-    emit("|---|---|---|---|")
-    for v, r in rows.items():
-        emit(f"| {v} | {r['seeds']} | {num(r['success_2'])} | {stage4(r)} |")
-    emit()
+    variant_table("exploration_frame", "exploration_frame", (2, 3),
+                  lambda v: f"{v} (the paper)" if v in PAPER else v)
+    variant_table("history_state", "history_state (improved, paper's low level)", (2,))
 
     rows = summary(root, "eps")
     eps = ["0.15", "0.3", "0.5", "0.7"]
