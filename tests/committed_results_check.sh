@@ -2,7 +2,8 @@
 # The committed tables regenerate from the committed runs: `skillseq claims`
 # over the results directories that docs/results/claims_all/claims.csv names
 # reproduces claims.csv and claims.md byte for byte, and every table row that
-# docs/results/mapping_tables.py prints appears verbatim in docs/results.md.
+# docs/results/mapping_tables.py prints appears verbatim in docs/results.md, and
+# its --write leaves docs/results.md unchanged.
 # Usage: committed_results_check.sh SOURCE_DIR SKILLSEQ_BINARY WORK_DIR
 set -u
 src=${1:?source dir}
@@ -39,6 +40,11 @@ while IFS= read -r line; do
   grep -qxF -- "$line" docs/results.md || bad "docs/results.md lacks the row: $line"
 done < <(/usr/bin/python3 docs/results/mapping_tables.py docs/results | grep '^| [a-z]')
 [ "$rows" -ge 20 ] || bad "mapping_tables.py printed only $rows table rows"
+# --write on a copy must leave it as it is: the tables stand whole and in place.
+cp docs/results.md "$work/results.md"
+/usr/bin/python3 docs/results/mapping_tables.py docs/results --write "$work/results.md" > /dev/null \
+  && cmp -s docs/results.md "$work/results.md" \
+  || bad "mapping_tables.py --write changes docs/results.md (regenerate its tables with it)"
 
 [ "$fail" -eq 0 ] && echo "committed results: claims over ${#dirs[@]} directories reproduce $committed; $rows mapping-table rows found in docs/results.md"
 exit "$fail"
