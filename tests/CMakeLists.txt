@@ -6,6 +6,7 @@ function(skillseq_add_test name)
 endfunction()
 
 skillseq_add_test(world_test)
+skillseq_add_test(free_motion_test)
 skillseq_add_test(config_test)
 skillseq_add_test(determinism_test)
 target_compile_definitions(determinism_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>")

@@ -5,7 +5,9 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "world/scene_config.h"
@@ -79,6 +81,44 @@ BOOST_AUTO_TEST_CASE(sim_hash_is_identical_across_processes_and_differs_by_seed)
   BOOST_TEST(h7a.size() == 16u);
   BOOST_TEST(h7a == h7b);
   BOOST_TEST(h7a != h8);
+}
+
+namespace {
+
+// The scene file with physics.free_motion set to `mode` (robot path made
+// absolute), written next to the test's working directory.
+std::string sceneWithFreeMotion(const std::string& mode) {
+  std::ifstream in(sw::defaultScenePath());
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const std::string key = "free_motion: skip";
+  BOOST_REQUIRE(s.find(key) != std::string::npos);
+  s.replace(s.find(key), key.size(), "free_motion: " + mode);
+  const std::string robot = "robot: ../robots/";
+  BOOST_REQUIRE(s.find(robot) != std::string::npos);
+  s.replace(s.find(robot), robot.size(), "robot: " + sw::dataDir() + "/robots/");
+  const std::string path = "determinism_free_motion_" + mode + ".yaml";
+  std::ofstream(path) << s;
+  return path;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(free_motion_skip_and_step_give_one_hash_and_dynamic_keeps_5d49059s) {
+  // skip leaves out contact passes that step makes: the same simulation. And
+  // dynamic, the physics before free motion, still gives the hash of main at
+  // 5d49059 for this command (6575d1e42b3629f1, docs/performance.md): the
+  // committed studies' physics stays one setting away.
+  const std::string cli = SKILLSEQ_CLI;
+  const auto hash = [&](const std::string& mode) {
+    return jsonString(run(cli + " sim --scene " + sceneWithFreeMotion(mode) + " --seed 7 --steps 5000 --json"), "hash");
+  };
+  const std::string skip = hash("skip");
+  BOOST_TEST(skip.size() == 16u);
+  BOOST_TEST(skip == hash("step"));
+  BOOST_TEST(hash("dynamic") == "6575d1e42b3629f1");
+  BOOST_TEST(skip == jsonString(run(cli + " sim --seed 7 --steps 5000 --json"), "hash"));  // the default
 }
 
 BOOST_AUTO_TEST_CASE(sim_json_mode_prints_exactly_one_object) {

@@ -11,6 +11,7 @@ add_library(skillseq_world
   scene.cpp
   stages.cpp
   world.cpp
+  detail/motion_bound.cpp
 )
 add_library(skillseq::world ALIAS skillseq_world)
 target_link_libraries(skillseq_world

@@ -207,7 +207,14 @@ int RobotModel::linkIndex(std::string_view name) const {
 
 std::vector<Eigen::Isometry3d> RobotModel::linkPoses(const Eigen::Matrix<double, 7, 1>& q,
                                                      double finger_q) const {
-  std::vector<Eigen::Isometry3d> X_WL(links_.size(), Eigen::Isometry3d::Identity());
+  std::vector<Eigen::Isometry3d> X_WL;
+  linkPoses(q, finger_q, -finger_q, X_WL);
+  return X_WL;
+}
+
+void RobotModel::linkPoses(const Eigen::Matrix<double, 7, 1>& q, double finger_left_q, double finger_right_q,
+                           std::vector<Eigen::Isometry3d>& X_WL) const {
+  X_WL.resize(links_.size());
   for (std::size_t i = 0; i < links_.size(); ++i) {
     const Link& link = links_[i];
     Eigen::Isometry3d X = link.parent < 0 ? Eigen::Isometry3d::Identity()
@@ -215,15 +222,14 @@ std::vector<Eigen::Isometry3d> RobotModel::linkPoses(const Eigen::Matrix<double,
     double value = 0.0;
     for (std::size_t j = 0; j < 7; ++j)
       if (arm_.joints[j] == static_cast<int>(i)) value = q[static_cast<Eigen::Index>(j)];
-    if (static_cast<int>(i) == arm_.finger_left) value = finger_q;
-    if (static_cast<int>(i) == arm_.finger_right) value = -finger_q;
+    if (static_cast<int>(i) == arm_.finger_left) value = finger_left_q;
+    if (static_cast<int>(i) == arm_.finger_right) value = finger_right_q;
     if (link.joint_type == JointType::kRevolute)
       X.rotate(Eigen::AngleAxisd(value, link.axis));
     else if (link.joint_type == JointType::kPrismatic)
       X.translate(value * link.axis);
     X_WL[i] = X;
   }
-  return X_WL;
 }
 
 }  // namespace skillseq::world

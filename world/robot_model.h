@@ -86,6 +86,10 @@ class RobotModel {
   /// finger opening `finger_q` (each finger's joint value) [rad, m].
   std::vector<Eigen::Isometry3d> linkPoses(const Eigen::Matrix<double, 7, 1>& q,
                                            double finger_q) const;
+  /// Same with each finger's own joint value (the right one's URDF sign), into
+  /// `X_WL` (resized to links().size(); no allocation once it has that size).
+  void linkPoses(const Eigen::Matrix<double, 7, 1>& q, double finger_left_q, double finger_right_q,
+                 std::vector<Eigen::Isometry3d>& X_WL) const;
 
  private:
   std::string name_;

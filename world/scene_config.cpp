@@ -83,6 +83,7 @@ SceneConfig SceneConfig::read(ConfigMap& top) {
   physics.readChoice("arm", c.physics.arm, {"hybrid", "dynamic", "kinematic"});
   physics.read("contact_dynamic_links", c.physics.contact_dynamic_links, 1, 7);
   physics.read("auto_disable", c.physics.auto_disable);
+  physics.readChoice("free_motion", c.physics.free_motion, {"skip", "step", "dynamic"});
 
   ConfigMap control = top.section("control");
   readPositive(control, "arm_gain", c.control.arm_gain, 1000.0);

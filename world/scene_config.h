@@ -104,6 +104,16 @@ struct PhysicsConfig {
   /// Block and drawer fall asleep at rest (ODE auto-disable, default
   /// thresholds); a contact or an applied force wakes them.
   bool auto_disable{true};
+  /// Steps on which no robot part touches anything and block and drawer
+  /// sleep ("free" steps; physics.arm hybrid or kinematic). "skip": the arm
+  /// and the fingers follow their servo laws kinematically and ODE is not
+  /// stepped; while a bound on the bodies' motion keeps every robot geom's
+  /// bounding box clear of the scene's, collision detection is skipped too and
+  /// the bodies are placed only when something reads them. "step": the same
+  /// motion with collision detection and placement every step (the reference
+  /// "skip" equals bit for bit). "dynamic": the fingers stay dynamic and ODE
+  /// steps every step, the physics before 2026-12-21.
+  std::string free_motion{"skip"};
 };
 
 /// Joint servos: velocity motors toward targets, force-limited by the URDF.

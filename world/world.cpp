@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 #include <ode/ode.h>
 
+#include "world/detail/motion_bound.h"
 #include "world/error.h"
 #include "world/fnv_hash.h"
 
@@ -91,6 +93,18 @@ Eigen::Matrix3d zTo(const Eigen::Vector3d& axis) {
 
 double clampAbs(double v, double limit) { return std::clamp(v, -limit, limit); }
 
+// Separation of two ODE AABBs (minx, maxx, miny, maxy, minz, maxz): the
+// largest gap along an axis; <= 0 when they overlap.
+double aabbGap(const dReal* a, const dReal* b) {
+  double gap = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) gap = std::max({gap, a[2 * k] - b[2 * k + 1], b[2 * k] - a[2 * k + 1]});
+  return gap;
+}
+
+// The free-motion guard needs the bound below each gap by this much [m]:
+// round-off in the placement and in ODE's AABBs.
+constexpr double kGuardMargin = 1e-6;
+
 // Broad-phase classes: ODE tests category/collide bits before the AABB test,
 // so the pairs the near callback would drop anyway (robot-robot, static-static,
 // the fixed robot base against static parts) never reach it. ODE accepts a
@@ -133,6 +147,31 @@ struct World::Impl {
   bool whole_arm_compliance{false};            // setWholeArmCompliance
   enum class ArmMode { kHybrid, kDynamic, kKinematic } arm_mode{ArmMode::kHybrid};  // physics.arm, parsed once
   Vector7d q_now{Vector7d::Zero()};            // hinge angles after the last step (read once per step)
+
+  // Free steps (physics.free_motion skip or step): no robot part touches
+  // anything and block and drawer sleep. The arm and the fingers then follow
+  // their servo laws kinematically and this state, not ODE's bodies, is
+  // authoritative: after a free step q_now is the servo law's value, and
+  // placeBodies() puts the bodies on its FK when something reads them.
+  enum class FreeMotion { kSkip, kStep, kDynamic } free_motion{FreeMotion::kSkip};
+  Vector7d q_prev{Vector7d::Zero()};           // posture before the last free step
+  std::array<double, 2> finger_now{}, finger_prev{};  // slider positions (opening >= 0) [m]
+  bool last_step_free{false};
+  mutable bool stale{false};                   // bodies not yet placed on the kinematic state
+  std::uint64_t free_steps{0}, unchecked_steps{0};
+  std::array<int, 2> finger_body{-1, -1};      // body index of each finger
+  mutable std::vector<Eigen::Isometry3d> X_now, X_prev;  // placement buffers
+  std::vector<double> touching_depth;          // deepest contact per `touching` pair, last collision pass
+  std::vector<std::pair<std::pair<int, int>, double>> pass_depths;  // collision pass scratch
+  // The guard of physics.free_motion skip: while every robot body's motion
+  // bound since guard_q stays below its AABB gap to the scene, no robot geom's
+  // box can meet a scene geom's, so ODE's broad phase would report nothing.
+  detail::MotionBound motion_bound;            // per body (bodies order)
+  std::vector<int> geom_body;                  // per geom: its robot body index, or -1
+  bool guard_valid{false};
+  Vector7d guard_q{Vector7d::Zero()};
+  std::array<double, 2> guard_f{};
+  std::vector<double> guard_gap;               // per body [m]
   std::uint64_t kinematic_steps{0};
   std::vector<int> link_body;                  // body index per link, -1 = static
   std::vector<Eigen::Isometry3d> X_RL;         // link frame in its body's ref link frame
@@ -483,8 +522,12 @@ struct World::Impl {
       depth = std::max(depth, ct.geom.depth);
       dJointAttach(dJointCreateContact(world, contact_group, &ct), ba, bb);
     }
-    touching.emplace_back(pair.first, pair.second);
-    ContactRecord& rec = log[{pair.first, pair.second}];
+    pass_depths.push_back({pair, depth});
+    logContact(pair, depth);
+  }
+
+  void logContact(const std::pair<int, int>& pair, double depth) {
+    ContactRecord& rec = log[pair];
     if (rec.steps == 0 || rec.last_step != step_count) {
       if (rec.steps == 0) rec.first_step = step_count;
       rec.a = pair.first;
@@ -641,11 +684,156 @@ struct World::Impl {
     if (count == arm_bodies.size()) ++kinematic_steps;
   }
 
-  void stepOnce() {
-    touching.clear();
+  // The contact pass: every pair ODE's broad phase reports, sorted, with the
+  // deepest contact of each part pair.
+  void collisionPass() {
+    pass_depths.clear();
     dSpaceCollide(space, this, &nearCallback);
-    std::sort(touching.begin(), touching.end());
-    touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
+    std::sort(pass_depths.begin(), pass_depths.end());
+    touching.clear();
+    touching_depth.clear();
+    for (const auto& [pair, depth] : pass_depths) {
+      if (!touching.empty() && touching.back() == pair) {
+        touching_depth.back() = std::max(touching_depth.back(), depth);
+        continue;
+      }
+      touching.push_back(pair);
+      touching_depth.push_back(depth);
+    }
+  }
+
+  // Whether this step is free (see free_motion), after its contact pass.
+  bool freeEligible() const {
+    if (free_motion == FreeMotion::kDynamic || arm_mode == ArmMode::kDynamic) return false;
+    if (grasp_joint || dBodyIsEnabled(block) || dBodyIsEnabled(drawer)) return false;
+    for (const auto& [a, b] : touching)
+      if (isRobot(a) || isRobot(b)) return false;
+    return true;
+  }
+
+  // The fingers' servo law (applyControls' motors, unloaded): the left one
+  // toward the target, the right one toward the left.
+  std::array<double, 2> fingerStep() const {
+    const ControlConfig& k = config.control;
+    const double h = config.physics.dt;
+    const double ql = finger_now[0], qr = finger_now[1];
+    const double vl = clampAbs(k.finger_gain * (finger_ref - ql), k.finger_max_speed);
+    const double vr = clampAbs(k.mimic_gain * (ql - qr), k.mimic_max_speed);
+    return {std::clamp(ql + h * vl, 0.0, finger_travel), std::clamp(qr + h * vr, 0.0, finger_travel)};
+  }
+
+  void freeStep(bool passed) {
+    if (!last_step_free) {  // after a dynamic step the sliders hold the fingers' state
+      finger_now = {dJointGetSliderPosition(fingers[0]), dJointGetSliderPosition(fingers[1])};
+    }
+    if (!passed) {
+      // The contact log as a pass would have kept it: the scene is asleep, so
+      // the pairs touching (all scene-scene) and their depths are unchanged.
+      for (std::size_t i = 0; i < touching.size(); ++i) logContact(touching[i], touching_depth[i]);
+    }
+    q_prev = q_now;
+    finger_prev = finger_now;
+    q_now = servoStep();
+    finger_now = fingerStep();
+    ++step_count;
+    ++kinematic_steps;
+    ++free_steps;
+    if (!passed) ++unchecked_steps;
+    kinematic_links = arm_bodies.size();
+    updateGraspJoint();
+    stale = true;
+    last_step_free = true;
+    if (free_motion == FreeMotion::kStep) placeBodies();
+  }
+
+  // Puts the robot's bodies on FK of the kinematic state, kinematic, with the
+  // velocities of the last free step. A pure function of (q_prev, q_now,
+  // finger_prev, finger_now): placing once or after every step is the same.
+  void placeBodies() const {
+    if (!stale) return;
+    stale = false;
+    const double h = config.physics.dt;
+    robot->linkPoses(q_now, finger_now[0], -finger_now[1], X_now);
+    robot->linkPoses(q_prev, finger_prev[0], -finger_prev[1], X_prev);
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const Body& body = bodies[b];
+      const Eigen::Isometry3d X = X_now[static_cast<std::size_t>(body.ref_link)] * translation(body.com.x(), body.com.y(), body.com.z());
+      const Eigen::Isometry3d X_old = X_prev[static_cast<std::size_t>(body.ref_link)] * translation(body.com.x(), body.com.y(), body.com.z());
+      if (!dBodyIsKinematic(body.id)) {
+        dBodySetKinematic(body.id);
+        // Arm links as setKinematicLinks leaves them, should a contact step keep them kinematic.
+        const bool finger = static_cast<int>(b) == finger_body[0] || static_cast<int>(b) == finger_body[1];
+        if (!finger) {
+          dBodySetFiniteRotationMode(body.id, 1);
+          dBodySetFiniteRotationAxis(body.id, 0, 0, 0);
+        }
+      }
+      setPose(body.id, X);
+      const Eigen::Vector3d v = (X.translation() - X_old.translation()) / h;
+      const Eigen::AngleAxisd turn(X.linear() * X_old.linear().transpose());
+      const Eigen::Vector3d w = turn.axis() * (turn.angle() / h);
+      dBodySetLinearVel(body.id, v.x(), v.y(), v.z());
+      dBodySetAngularVel(body.id, w.x(), w.y(), w.z());
+    }
+  }
+
+  // Gaps from every robot body's geoms to the scene's, at the placed posture
+  // (AABBs fresh from this step's contact pass).
+  void setGuard() {
+    guard_gap.assign(bodies.size(), std::numeric_limits<double>::infinity());
+    std::vector<std::array<dReal, 6>> scene_boxes;
+    for (const auto& [g, part] : geoms) {
+      if (isRobot(part)) continue;
+      std::array<dReal, 6> box{};
+      dGeomGetAABB(g, box.data());
+      scene_boxes.push_back(box);
+    }
+    for (std::size_t i = 0; i < geoms.size(); ++i) {
+      const int b = geom_body[i];
+      if (b < 0) continue;
+      dReal box[6];
+      dGeomGetAABB(geoms[i].first, box);
+      double& gap = guard_gap[static_cast<std::size_t>(b)];
+      for (const auto& other : scene_boxes) gap = std::min(gap, aabbGap(box, other.data()));
+    }
+    guard_q = q_now;
+    guard_f = finger_now;
+    guard_valid = true;
+  }
+
+  bool guardHolds() const {
+    if (!guard_valid) return false;
+    const Vector7d dq = (q_now - guard_q).cwiseAbs();
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const double ds = static_cast<int>(b) == finger_body[0]   ? std::abs(finger_now[0] - guard_f[0])
+                        : static_cast<int>(b) == finger_body[1] ? std::abs(finger_now[1] - guard_f[1])
+                                                                : 0.0;
+      if (motion_bound.displacement(b, dq, ds) + kGuardMargin >= guard_gap[b]) return false;
+    }
+    return true;
+  }
+
+  void stepOnce() {
+    if (free_motion == FreeMotion::kSkip && guardHolds()) {
+      freeStep(false);
+      return;
+    }
+    placeBodies();
+    collisionPass();
+    if (freeEligible()) {
+      dJointGroupEmpty(contact_group);  // ODE does not step: the scene-scene contacts go unused
+      // After a free step the bodies sit exactly on FK of the kinematic state,
+      // the posture the bound is measured from.
+      if (free_motion == FreeMotion::kSkip && last_step_free) setGuard();
+      freeStep(true);
+      return;
+    }
+    guard_valid = false;
+    last_step_free = false;
+    for (int f : finger_body) {  // placed kinematic by free steps
+      const dBodyID finger = bodies[static_cast<std::size_t>(f)].id;
+      if (dBodyIsKinematic(finger)) dBodySetDynamic(finger);
+    }
     if (arm_mode == ArmMode::kKinematic || (arm_mode == ArmMode::kHybrid && !armNeedsDynamics()))
       setKinematicLinks(arm_bodies.size());
     else if (arm_mode == ArmMode::kHybrid && !whole_arm_compliance)
@@ -690,6 +878,15 @@ struct World::Impl {
     arm_mode = config.physics.arm == "dynamic"     ? ArmMode::kDynamic
                : config.physics.arm == "kinematic" ? ArmMode::kKinematic
                                                    : ArmMode::kHybrid;
+    free_motion = config.physics.free_motion == "step"      ? FreeMotion::kStep
+                  : config.physics.free_motion == "dynamic" ? FreeMotion::kDynamic
+                                                            : FreeMotion::kSkip;
+    last_step_free = false;
+    stale = false;
+    guard_valid = false;
+    free_steps = 0;
+    unchecked_steps = 0;
+    touching_depth.clear();
     touching.clear();
     log.clear();
     dRandSetSeed(static_cast<unsigned long>(seed & 0xFFFFFFFFULL));
@@ -716,10 +913,34 @@ struct World::Impl {
     const double open = finger_travel_or_default() - config.control.finger_inset;
     buildRobot(q0, open);
     buildEnvironment();
+    indexRobotBodies();
     readJoints();
     q_ref = q0;
     qd_ref.setZero();
     finger_ref = open;
+  }
+
+  // Which body each geom and finger rides on, and the motion bound per body
+  // (the robot is the same at every reset: the bound is computed once).
+  void indexRobotBodies() {
+    const ArmChain& arm = robot->arm();
+    finger_body = {link_body[static_cast<std::size_t>(arm.finger_left)],
+                   link_body[static_cast<std::size_t>(arm.finger_right)]};
+    geom_body.assign(geoms.size(), -1);
+    for (std::size_t i = 0; i < geoms.size(); ++i) {
+      const dBodyID body = dGeomGetBody(geoms[i].first);
+      if (!body || !isRobot(geoms[i].second)) continue;
+      for (std::size_t b = 0; b < bodies.size(); ++b)
+        if (bodies[b].id == body) geom_body[i] = static_cast<int>(b);
+    }
+    if (motion_bound.bodies() == bodies.size()) return;
+    std::vector<detail::MotionBound::Body> spec(bodies.size());
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      spec[b].ref_link = bodies[b].ref_link;
+      for (std::size_t i = 0; i < link_body.size(); ++i)
+        if (link_body[i] == static_cast<int>(b)) spec[b].links.push_back(static_cast<int>(i));
+    }
+    motion_bound = detail::MotionBound(*robot, spec);
   }
 
   double finger_travel_or_default() const {
@@ -728,6 +949,7 @@ struct World::Impl {
   }
 
   WorldState snapshot() const {
+    placeBodies();
     WorldState s;
     s.step = step_count;
     s.time = static_cast<double>(step_count) * config.physics.dt;
@@ -750,6 +972,8 @@ struct World::Impl {
     s.solver_messages = messages;
     s.kinematic_steps = kinematic_steps;
     s.kinematic_links = static_cast<int>(kinematic_links);
+    s.free_steps = free_steps;
+    s.unchecked_steps = unchecked_steps;
     return s;
   }
 
@@ -813,6 +1037,7 @@ void World::applyForce(int part, const Eigen::Vector3d& force) {
                  : part == impl_->ids.drawer ? impl_->drawer
                                              : nullptr;
   if (!body) throw Error("applyForce: only the block and the drawer take external forces");
+  impl_->guard_valid = false;  // the scene no longer sleeps
   dBodyEnable(body);  // a sleeping body ignores forces
   dBodyAddForce(body, force.x(), force.y(), force.z());
 }
@@ -838,6 +1063,7 @@ const SceneLayout& World::layout() const { return impl_->layout; }
 std::uint64_t World::seed() const { return impl_->seed; }
 
 std::uint64_t World::stateHash() const {
+  impl_->placeBodies();
   FnvHash h;
   auto addBody = [&](dBodyID b) {
     h.addBytes(dBodyGetPosition(b), 3 * sizeof(dReal));
@@ -876,6 +1102,11 @@ const std::string& World::divergence() const { return impl_->divergence; }
 
 Vector7d World::jointPositions() const { return impl_->q_now; }
 
+std::array<double, 2> World::fingerPositions() const {
+  if (impl_->last_step_free) return impl_->finger_now;
+  return {dJointGetSliderPosition(impl_->fingers[0]), dJointGetSliderPosition(impl_->fingers[1])};
+}
+
 std::vector<ContactRecord> World::contactLog() const {
   std::vector<ContactRecord> out;
   out.reserve(impl_->log.size());
@@ -903,6 +1134,7 @@ std::vector<SceneShape> World::sceneShapes() const {
 }
 
 std::vector<Eigen::Isometry3d> World::linkPoses() const {
+  impl_->placeBodies();
   std::vector<Eigen::Isometry3d> out;
   for (std::size_t i = 0; i < impl_->robot->links().size(); ++i)
     out.push_back(impl_->linkPose(static_cast<int>(i)));

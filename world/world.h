@@ -2,6 +2,7 @@
 // its sliding drawer and a block, stepped by ODE (hidden behind this interface).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -90,6 +91,9 @@ class World {
   const std::string& divergence() const;  ///< Why it diverged (empty if it did not).
   /// Arm joint positions now (cheaper than state()).
   Vector7d jointPositions() const;
+  /// Left and right finger joints (opening per finger, >= 0) [m], as
+  /// state().finger_left / finger_right but cheaper.
+  std::array<double, 2> fingerPositions() const;
 
   /// Contacts accumulated since the last clearContactLog(), sorted by pair.
   std::vector<ContactRecord> contactLog() const;

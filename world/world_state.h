@@ -52,6 +52,11 @@ struct WorldState {
   /// Arm links that were kinematic on the last step, counted from the base
   /// (7: the whole arm; 7 - physics.contact_dynamic_links on a contact step).
   int kinematic_links{0};
+  /// Free steps since reset (physics.free_motion skip or step): the arm and the
+  /// fingers on their servo laws, ODE not stepped.
+  std::uint64_t free_steps{0};
+  /// Of those, steps advanced without a contact pass (physics.free_motion skip).
+  std::uint64_t unchecked_steps{0};
 };
 
 /// Gripper opening: distance the fingers' pads are apart beyond the closed gap [m].

@@ -64,6 +64,7 @@ physics:
   arm: hybrid            # hybrid: kinematic arm on contact-free steps | dynamic | kinematic (breaks guarded moves)
   contact_dynamic_links: 3  # hybrid, contact steps outside guarded moves: dynamic arm links from the hand (3: the wrist; 7: all)
   auto_disable: true     # block and drawer sleep at rest
+  free_motion: skip      # contact-free steps: kinematic arm and fingers, ODE not stepped, collision checks skipped while provably clear | step | dynamic
 
 control:
   arm_gain: 20.0
