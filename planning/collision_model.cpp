@@ -8,7 +8,6 @@
 #include <sstream>
 #include <tuple>
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -117,8 +116,23 @@ const std::vector<std::pair<std::string, std::string>> kDefaultAllowed = {
     {"pedestal", "right_lower_shoulder"},
 };
 
-bool aabbOverlap(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
-  return a.getAABB().overlap(b.getAABB());
+// An AABB as six numbers: FCL's overlap test inlined, since it runs for every
+// primitive pair on every check (through FCL's objects it was a tenth of a
+// training run's time).
+struct Box {
+  double lo[3], hi[3];
+};
+
+Box boxOf(const fcl::CollisionObjectd& o) {
+  const fcl::AABBd& a = o.getAABB();
+  return Box{{a.min_[0], a.min_[1], a.min_[2]}, {a.max_[0], a.max_[1], a.max_[2]}};
+}
+
+// fcl::AABB::overlap: touching boxes overlap.
+inline bool overlap(const Box& a, const Box& b) {
+  for (int k = 0; k < 3; ++k)
+    if (a.lo[k] > b.hi[k] || a.hi[k] < b.lo[k]) return false;
+  return true;
 }
 
 // Collision of two objects; depth (if wanted) is the deepest contact.
@@ -206,10 +220,16 @@ struct CollisionModel::Impl {
   std::vector<PrimPair> robot_pairs;  // static-vs-moving first, then moving-vs-moving
   std::set<std::pair<int, int>> checked_link_pairs;
 
-  // Scene.
+  // Scene: the primitives checked (all but the attached part's), with their boxes.
   std::vector<ScenePrim> scene;
   std::vector<std::string> part_names;
-  std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> manager;
+  std::vector<const ScenePrim*> scene_active;
+  std::vector<Box> scene_box;
+
+  // Boxes of the moving (padded env objects) and attached primitives at the
+  // last placement, and of the static ones.
+  mutable std::vector<Box> moving_box, attached_box;
+  std::vector<Box> static_box;
 
   // Attached object.
   int attached_part{-1};
@@ -265,6 +285,7 @@ struct CollisionModel::Impl {
           p.obj = makeObject(s, 0.0);
           p.obj->setTransform(X0[ri] * s.X_LS);
           p.obj->computeAABB();
+          static_box.push_back(boxOf(*p.obj));
           statics.push_back(std::move(p));
         } else {
           moving.push_back(makeMoving(static_cast<int>(ri), s, s.X_LS));
@@ -344,13 +365,14 @@ struct CollisionModel::Impl {
 
   // ---- scene ----
 
-  void rebuildManager() {
-    manager = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
-    std::vector<fcl::CollisionObjectd*> objs;
-    for (ScenePrim& s : scene)
-      if (s.part != attached_part) objs.push_back(s.obj.get());
-    manager->registerObjects(objs);
-    manager->setup();
+  void rebuildSceneIndex() {
+    scene_active.clear();
+    scene_box.clear();
+    for (const ScenePrim& s : scene)
+      if (s.part != attached_part) {
+        scene_active.push_back(&s);
+        scene_box.push_back(boxOf(*s.obj));
+      }
   }
 
   std::string partName(int part) const {
@@ -367,10 +389,18 @@ struct CollisionModel::Impl {
 
   void place(const Vector7d& q, double finger_q) const {
     kinematics.linkPoses(q, std::clamp(finger_q, finger_lower, finger_upper), X_WL);
-    for (const MovingPrim& p : moving) placePrim(p, X_WL[static_cast<std::size_t>(p.link)]);
+    moving_box.resize(moving.size());
+    for (std::size_t i = 0; i < moving.size(); ++i) {
+      placePrim(moving[i], X_WL[static_cast<std::size_t>(moving[i].link)]);
+      moving_box[i] = boxOf(*moving[i].env);
+    }
+    attached_box.resize(attached.size());
     if (!attached.empty()) {
       const Eigen::Isometry3d& X_WT = X_WL[static_cast<std::size_t>(robot->arm().tcp)];
-      for (const MovingPrim& p : attached) placePrim(p, X_WT);
+      for (std::size_t i = 0; i < attached.size(); ++i) {
+        placePrim(attached[i], X_WT);
+        attached_box[i] = boxOf(*attached[i].env);
+      }
     }
   }
 
@@ -385,29 +415,6 @@ struct CollisionModel::Impl {
 
   // ---- queries ----
 
-  struct SceneQuery {
-    const Impl* impl{nullptr};
-    const fcl::CollisionObjectd* query{nullptr};
-    int slot{-1};  // link index or attachedSlot()
-    int link{-1};  // link index or -1 (attached)
-    bool hit{false};
-    std::map<std::tuple<int, int>, double>* report{nullptr};  // (link, part) -> depth
-  };
-
-  static bool sceneCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
-    auto& d = *static_cast<SceneQuery*>(data);
-    const fcl::CollisionObjectd* other = o1 == d.query ? o2 : o1;
-    const auto& sp = *static_cast<const ScenePrim*>(other->getUserData());
-    if (d.impl->isAllowed(d.slot, sp.part)) return false;
-    double depth = 0.0;
-    if (!collidePair(d.query, other, d.report ? &depth : nullptr)) return false;
-    d.hit = true;
-    if (!d.report) return true;  // early exit
-    double& best = (*d.report)[{d.link, sp.part}];
-    best = std::max(best, depth);
-    return false;
-  }
-
   const fcl::CollisionObjectd* pairA(const PrimPair& p) const {
     const MovingPrim& a = p.a_attached ? attached[static_cast<std::size_t>(p.a)]
                                        : moving[static_cast<std::size_t>(p.a)];
@@ -417,13 +424,13 @@ struct CollisionModel::Impl {
     return p.b_static ? statics[static_cast<std::size_t>(p.b)].obj.get()
                       : moving[static_cast<std::size_t>(p.b)].self;
   }
-  const fcl::CollisionObjectd& pairAabbA(const PrimPair& p) const {
-    return p.a_attached ? *attached[static_cast<std::size_t>(p.a)].env
-                        : *moving[static_cast<std::size_t>(p.a)].env;
+  // The padded env box serves as the pretest for self pairs too (it contains
+  // the unpadded self object).
+  const Box& pairBoxA(const PrimPair& p) const {
+    return p.a_attached ? attached_box[static_cast<std::size_t>(p.a)] : moving_box[static_cast<std::size_t>(p.a)];
   }
-  const fcl::CollisionObjectd& pairAabbB(const PrimPair& p) const {
-    return p.b_static ? *statics[static_cast<std::size_t>(p.b)].obj
-                      : *moving[static_cast<std::size_t>(p.b)].env;
+  const Box& pairBoxB(const PrimPair& p) const {
+    return p.b_static ? static_box[static_cast<std::size_t>(p.b)] : moving_box[static_cast<std::size_t>(p.b)];
   }
   int pairLinkA(const PrimPair& p) const {
     return p.a_attached ? -1 : moving[static_cast<std::size_t>(p.a)].link;
@@ -434,36 +441,31 @@ struct CollisionModel::Impl {
   }
 
   // Runs every check; stops at the first collision unless `report` is set.
+  // The verdict is an OR over primitive pairs, so their order (distal links
+  // first, the likeliest to touch) only decides how soon it stops.
   bool anyCollision(std::map<std::tuple<int, int>, double>* scene_hits,
                     std::map<std::tuple<int, int>, double>* robot_hits) const {
     bool hit = false;
-    if (manager && !scene.empty()) {
-      auto query = [&](const MovingPrim& p, int slot) {
-        SceneQuery d;
-        d.impl = this;
-        d.query = p.env;
-        d.slot = slot;
-        d.link = p.link;
-        d.report = scene_hits;
-        manager->collide(p.env, &d, &Impl::sceneCallback);
-        return d.hit;
-      };
-      for (const MovingPrim& p : moving) {
-        if (query(p, p.link)) {
-          hit = true;
-          if (!scene_hits) return true;
-        }
+    const auto against_scene = [&](const MovingPrim& p, const Box& box, int slot) {
+      for (std::size_t s = 0; s < scene_active.size(); ++s) {
+        const ScenePrim& sp = *scene_active[s];
+        if (isAllowed(slot, sp.part) || !overlap(box, scene_box[s])) continue;
+        double depth = 0.0;
+        if (!collidePair(p.env, sp.obj.get(), scene_hits ? &depth : nullptr)) continue;
+        hit = true;
+        if (!scene_hits) return true;
+        double& best = (*scene_hits)[{p.link, sp.part}];
+        best = std::max(best, depth);
       }
-      for (const MovingPrim& p : attached) {
-        if (query(p, attachedSlot())) {
-          hit = true;
-          if (!scene_hits) return true;
-        }
-      }
-    }
+      return false;
+    };
+    for (std::size_t i = 0; i < moving.size(); ++i)
+      if (against_scene(moving[i], moving_box[i], moving[i].link)) return true;
+    for (std::size_t i = 0; i < attached.size(); ++i)
+      if (against_scene(attached[i], attached_box[i], attachedSlot())) return true;
     for (const auto* pairs : {&robot_pairs, &attached_pairs}) {
       for (const PrimPair& p : *pairs) {
-        if (!aabbOverlap(pairAabbA(p), pairAabbB(p))) continue;
+        if (!overlap(pairBoxA(p), pairBoxB(p))) continue;
         double depth = 0.0;
         if (!collidePair(pairA(p), pairB(p), robot_hits ? &depth : nullptr)) continue;
         hit = true;
@@ -499,7 +501,7 @@ void CollisionModel::syncScene(const world::World& world) {
     m.scene.push_back(std::move(p));
   }
   for (ScenePrim& p : m.scene) p.obj->setUserData(&p);  // addresses are final now
-  m.rebuildManager();
+  m.rebuildSceneIndex();
   m.rebuildAllowed();
 }
 
@@ -530,7 +532,7 @@ void CollisionModel::attachObject(int part, const Eigen::Isometry3d& X_TO) {
       m.attached_pairs.push_back({static_cast<int>(a), static_cast<int>(b), true, false});
     }
   }
-  m.rebuildManager();
+  m.rebuildSceneIndex();
 }
 
 void CollisionModel::detachObject() {
@@ -538,7 +540,7 @@ void CollisionModel::detachObject() {
   m.attached.clear();
   m.attached_pairs.clear();
   m.attached_part = -1;
-  if (m.manager) m.rebuildManager();
+  m.rebuildSceneIndex();
 }
 
 bool CollisionModel::hasAttachedObject() const { return impl_->attached_part >= 0; }

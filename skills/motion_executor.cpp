@@ -1,6 +1,7 @@
 #include "skills/motion_executor.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -117,7 +118,7 @@ void MotionExecutor::begin(Rng rng) {
   outcome_.sync_ms += msSince(t0);
   outcome_.plan_ms += msSince(t0);
   hold_q_ = world_.jointPositions();
-  finger_q_ = world_.state().finger_left;
+  finger_q_ = world_.fingerPositions()[0];
   world_.clearContactLog();
 }
 
@@ -310,7 +311,7 @@ bool MotionExecutor::lineFeasible(const Vector7d& q, const Eigen::Isometry3d& X_
 
 bool MotionExecutor::moveTo(const Vector7d& goal, const std::string& phase) {
   if (failed_) return false;
-  finger_q_ = world_.state().finger_left;
+  finger_q_ = world_.fingerPositions()[0];
   Vector7d start = world_.jointPositions();
   auto t0 = Clock::now();
   std::vector<Vector7d> path;
@@ -350,7 +351,7 @@ bool MotionExecutor::moveTo(const Vector7d& goal, const std::string& phase) {
 bool MotionExecutor::moveLine(const Eigen::Isometry3d& X_WT, double speed, LineMode mode,
                               const std::string& phase) {
   if (failed_) return false;
-  finger_q_ = world_.state().finger_left;
+  finger_q_ = world_.fingerPositions()[0];
   const Vector7d start = world_.jointPositions();
   auto t0 = Clock::now();
   const planning::CartesianPath line = planning::planCartesianLine(
@@ -409,17 +410,17 @@ bool MotionExecutor::gripper(bool close, const std::string& phase) {
   const int n_max = static_cast<int>(std::lround((close ? m.gripper_close_time : m.gripper_open_time) / dt));
   const int window = static_cast<int>(std::lround(m.gripper_settle / dt));
   world_.setArmTarget(hold_q_);
-  world::WorldState s = world_.state();
+  std::array<double, 2> f = world_.fingerPositions();
   int still = 0;
   for (int i = 0; i < n_max && !(window > 0 && still >= window); ++i) {
-    const double left = s.finger_left, right = s.finger_right;
+    const std::array<double, 2> before = f;
     stepWorld(1);
     checkContacts();
-    s = world_.state();
+    f = world_.fingerPositions();
     const double step = m.gripper_still_speed * dt;
-    still = std::abs(s.finger_left - left) < step && std::abs(s.finger_right - right) < step ? still + 1 : 0;
+    still = std::abs(f[0] - before[0]) < step && std::abs(f[1] - before[1]) < step ? still + 1 : 0;
   }
-  finger_q_ = world_.state().finger_left;
+  finger_q_ = world_.fingerPositions()[0];
   syncScene();  // what the fingers hold (or dropped) has changed
   if (world_.diverged()) return fail(SkillStatus::kPhysicsDiverged, phase + ": physics diverged (" + world_.divergence() + ")");
   return true;
