@@ -55,6 +55,7 @@ pull:
   stroke: 0.19
   back_off: 0.04
   lift: 0.10
+  stroke_step_multiple: 2   # the stroke steps the physics at 2 x physics.dt (tolerance within 0.03; 1: every dt)
 
 grasp:
   mode: friction         # friction | attach
@@ -67,6 +68,7 @@ push:
   approach: 0.06
   stroke: 0.22
   back_off: 0.08
+  stroke_step_multiple: 4   # the guarded stroke at 4 x physics.dt (tolerance curves unchanged; 1: every dt)
 
 put:
   carry_height: 0.2875

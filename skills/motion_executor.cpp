@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include "planning/cartesian_path.h"
 #include "planning/ik.h"
@@ -209,15 +210,16 @@ void MotionExecutor::checkContactsImpl() {
 }
 
 bool MotionExecutor::track(const std::vector<double>& t, const std::vector<Vector7d>& q,
-                           const std::vector<Vector7d>& qd, LineMode mode, const std::string& phase) {
+                           const std::vector<Vector7d>& qd, LineMode mode, const std::string& phase,
+                           int step_multiple) {
   // A guard ends the line when the arm stalls: that takes every joint's force limit.
   world_.setWholeArmCompliance(mode == LineMode::kGuarded);
-  const bool ok = trackImpl(t, q, qd, mode, phase);
+  const bool ok = trackImpl(t, q, qd, mode, phase, step_multiple);
   world_.setWholeArmCompliance(false);
   if (trace_) {
     const world::WorldState s = world_.state();
     std::fprintf(stderr, "  [%s] %s  %.2f s, err %.4f rad, drawer %.4f, block (%.3f %.3f %.3f), fingers %.4f%s\n",
-                 phase.c_str(), ok ? "ok" : outcome_.reason.c_str(), (t.size() - 1) * config_.scene.physics.dt,
+                 phase.c_str(), ok ? "ok" : outcome_.reason.c_str(), t.back() - t.front(),
                  (q.back() - s.q).cwiseAbs().maxCoeff(), s.drawer_opening, s.X_WBlock.translation().x(),
                  s.X_WBlock.translation().y(), s.X_WBlock.translation().z(), s.finger_left,
                  outcome_.collision ? (" collision " + outcome_.collision_pair).c_str() : "");
@@ -226,9 +228,18 @@ bool MotionExecutor::track(const std::vector<double>& t, const std::vector<Vecto
 }
 
 bool MotionExecutor::trackImpl(const std::vector<double>& t, const std::vector<Vector7d>& q,
-                               const std::vector<Vector7d>& qd, LineMode mode, const std::string& phase) {
+                               const std::vector<Vector7d>& qd, LineMode mode, const std::string& phase,
+                               int step_multiple) {
   const double limit = mode == LineMode::kGuarded ? config_.motion.guard_limit : config_.motion.tracking_limit;
   const auto t0 = Clock::now();
+  // The samples are step_multiple x physics.dt apart; the world steps as long.
+  struct Rate {
+    world::World& w;
+    Rate(world::World& world, int m) : w(world) { w.setStepMultiple(m); }
+    ~Rate() { w.setStepMultiple(1); }
+  };
+  std::optional<Rate> rate;
+  if (step_multiple != 1) rate.emplace(world_, step_multiple);
   for (std::size_t i = 1; i < t.size(); ++i) {
     world_.setArmTarget(q[i], qd[i]);
     hold_q_ = q[i];
@@ -256,6 +267,7 @@ bool MotionExecutor::trackImpl(const std::vector<double>& t, const std::vector<V
     }
   }
   outcome_.physics_ms += msSince(t0);
+  rate.reset();
   hold(config_.motion.settle_time);
   return true;
 }
@@ -349,7 +361,7 @@ bool MotionExecutor::moveTo(const Vector7d& goal, const std::string& phase) {
 }
 
 bool MotionExecutor::moveLine(const Eigen::Isometry3d& X_WT, double speed, LineMode mode,
-                              const std::string& phase) {
+                              const std::string& phase, int step_multiple) {
   if (failed_) return false;
   finger_q_ = world_.fingerPositions()[0];
   const Vector7d start = world_.jointPositions();
@@ -383,7 +395,7 @@ bool MotionExecutor::moveLine(const Eigen::Isometry3d& X_WT, double speed, LineM
   double v = speed;
   if (max_rate * v > 1.0) v = 1.0 / max_rate;  // keep every joint within its speed limit
   const SpeedProfile profile(s.back(), v, config_.motion.line_acceleration);
-  const double dt = config_.scene.physics.dt;
+  const double dt = config_.scene.physics.dt * step_multiple;
   const int n = static_cast<int>(std::ceil(profile.t_total / dt));
   std::vector<double> ts(static_cast<std::size_t>(n) + 1);
   std::vector<Vector7d> qs(ts.size()), qds(ts.size());
@@ -399,7 +411,7 @@ bool MotionExecutor::moveLine(const Eigen::Isometry3d& X_WT, double speed, LineM
     qds[static_cast<std::size_t>(k)] = span > 0 ? Vector7d((w[seg] - w[seg - 1]) * (sdk / span)) : Vector7d::Zero();
   }
   if (n == 0) return true;
-  return track(ts, qs, qds, mode, phase);
+  return track(ts, qs, qds, mode, phase, step_multiple);
 }
 
 bool MotionExecutor::gripper(bool close, const std::string& phase) {

@@ -68,8 +68,11 @@ class MotionExecutor {
   /// the posture at its end.
   bool lineFeasible(const Vector7d& q, const Eigen::Isometry3d& X_WT,
                     const std::vector<ContactAllowance>& allowed, Vector7d* q_end = nullptr);
-  /// Straight tool line from the current pose to X_WT at `speed` [m/s].
-  bool moveLine(const Eigen::Isometry3d& X_WT, double speed, LineMode mode, const std::string& phase);
+  /// Straight tool line from the current pose to X_WT at `speed` [m/s]. With
+  /// `step_multiple` > 1 the line is tracked at that multiple of physics.dt
+  /// (World::setStepMultiple; the settle hold after it at the base rate).
+  bool moveLine(const Eigen::Isometry3d& X_WT, double speed, LineMode mode, const std::string& phase,
+                int step_multiple = 1);
   /// Opens or closes the fingers and waits (arm holding still).
   bool gripper(bool close, const std::string& phase);
   /// Holds the arm still for `seconds`.
@@ -97,9 +100,9 @@ class MotionExecutor {
  private:
   bool fail(SkillStatus status, const std::string& reason);
   bool track(const std::vector<double>& t, const std::vector<Vector7d>& q,
-             const std::vector<Vector7d>& qd, LineMode mode, const std::string& phase);
+             const std::vector<Vector7d>& qd, LineMode mode, const std::string& phase, int step_multiple = 1);
   bool trackImpl(const std::vector<double>& t, const std::vector<Vector7d>& q,
-                 const std::vector<Vector7d>& qd, LineMode mode, const std::string& phase);
+                 const std::vector<Vector7d>& qd, LineMode mode, const std::string& phase, int step_multiple);
   void stepWorld(int n);
   void checkContacts();
   void checkContactsImpl();

@@ -23,7 +23,7 @@ void runPull(MotionExecutor& ex, double x, double y) {
   ex.plannerAllow(grip);
   ex.moveLine(pose(x), c.motion.line_speed, LineMode::kContact, "approach");
   ex.gripper(true, "grip");
-  ex.moveLine(pose(x - k.stroke), c.motion.contact_speed, LineMode::kContact, "pull");
+  ex.moveLine(pose(x - k.stroke), c.motion.contact_speed, LineMode::kContact, "pull", k.stroke_step_multiple);
   ex.gripper(false, "release");  // also re-reads the scene: the drawer has moved
   ex.moveLine(pose(x - k.stroke - k.back_off), c.motion.line_speed, LineMode::kContact, "back off");
   ex.plannerAllow({});

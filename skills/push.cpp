@@ -28,7 +28,7 @@ void runPush(MotionExecutor& ex, double x, double y) {
                 [&](const Vector7d& q) { return ex.lineFeasible(q, pose(x + k.stroke), stale); });
   ex.plannerAllow(stale);
   // Guarded: when the drawer reaches its closed stop the arm stalls and the stroke ends.
-  ex.moveLine(pose(x + k.stroke), c.motion.contact_speed, LineMode::kGuarded, "push");
+  ex.moveLine(pose(x + k.stroke), c.motion.contact_speed, LineMode::kGuarded, "push", k.stroke_step_multiple);
   ex.syncScene();
   ex.plannerAllow(touch);
   Eigen::Isometry3d back = ex.toolPose();

@@ -112,6 +112,7 @@ TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
   readPositive(pull, "stroke", c.pull.stroke, 0.5);
   pull.read("back_off", c.pull.back_off, 0.0, 0.5);
   pull.read("lift", c.pull.lift, 0.0, 0.5);
+  pull.read("stroke_step_multiple", c.pull.stroke_step_multiple, 1, 8);
   if (c.pull.stroke > c.scene.drawer.travel)
     pull.fail("stroke", "must not exceed the drawer's travel (drawer.travel in the scene)");
 
@@ -128,6 +129,7 @@ TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
   readPositive(push, "approach", c.push.approach, 0.5);
   readPositive(push, "stroke", c.push.stroke, 0.5);
   push.read("back_off", c.push.back_off, 0.0, 0.5);
+  push.read("stroke_step_multiple", c.push.stroke_step_multiple, 1, 8);
 
   ConfigMap put = top.section("put");
   readPositive(put, "carry_height", c.put.carry_height, 1.0);

@@ -49,6 +49,10 @@ struct PullConfig {
   double stroke{0.19};    ///< Pull length along -x [m] (below the drawer travel).
   double back_off{0.04};  ///< Retreat along -x after opening, enough to clear the bar [m].
   double lift{0.10};      ///< Rise after the back-off, before going home [m].
+  /// The stroke steps the physics at this multiple of physics.dt, a coarser
+  /// control rate the pull tolerates (tolerance curves within 0.03 of the base
+  /// rate's at 2, 0.10 at 3; docs/performance.md); 1: every physics.dt. In [1, 8].
+  int stroke_step_multiple{2};
 };
 
 struct GraspConfig {
@@ -66,6 +70,9 @@ struct PushConfig {
   double approach{0.06};  ///< Start this far in front of (x, y) along -x [m].
   double stroke{0.22};    ///< Push length along +x [m]; a guard stops it at the stop.
   double back_off{0.08};  ///< Retreat along -x [m].
+  /// As pull.stroke_step_multiple, for the guarded stroke (curves equal to the
+  /// base rate's at 2, 3 and 4). In [1, 8].
+  int stroke_step_multiple{4};
 };
 
 struct PutConfig {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "world/detail/motion_bound.h"
+#include "world/error.h"
 #include "world/rng.h"
 #include "world/robot_model.h"
 #include "world/scene_config.h"
@@ -172,6 +173,35 @@ BOOST_AUTO_TEST_CASE(dynamic_takes_no_free_steps_and_stays_close) {
   BOOST_TEST(b.last.unchecked_steps == 0u);
   BOOST_TEST(a.hashes.back() != b.hashes.back());
   BOOST_TEST((a.last.q - b.last.q).cwiseAbs().maxCoeff() < 1e-3);
+}
+
+BOOST_AUTO_TEST_CASE(a_step_multiple_advances_that_many_dt_on_the_servo_law) {
+  // World::setStepMultiple(m): each step is m physics.dt long, for the clock
+  // and for the servo law (free steps land on q + m dt v); reset restores 1.
+  sw::World w(robot, config);
+  w.reset(3);
+  for (int i = 0; i < 40; ++i) w.step();  // the scene falls asleep
+  BOOST_CHECK_THROW(w.setStepMultiple(0), skillseq::Error);
+  w.setStepMultiple(3);
+  BOOST_TEST(w.stepMultiple() == 3);
+  Vector7d target = w.jointPositions();
+  target[0] += 0.2;
+  w.setArmTarget(target);
+  const double h = 3 * config.physics.dt, t0 = w.state().time;
+  double worst = 0.0;
+  for (int i = 0; i < 20; ++i) {
+    const Vector7d q = w.jointPositions();
+    w.step();
+    for (int j = 0; j < 7; ++j) {
+      const sw::Link& l = robot->link(robot->arm().joints[static_cast<std::size_t>(j)]);
+      const double v = std::clamp(config.control.arm_gain * (target[j] - q[j]), -l.velocity, l.velocity);
+      worst = std::max(worst, std::abs(w.jointPositions()[j] - std::clamp(q[j] + h * v, l.lower, l.upper)));
+    }
+  }
+  BOOST_TEST(worst == 0.0);
+  BOOST_TEST(w.state().time - t0 == 20 * h, boost::test_tools::tolerance(1e-12));
+  w.reset(3);
+  BOOST_TEST(w.stepMultiple() == 1);
 }
 
 BOOST_AUTO_TEST_CASE(motion_bound_contains_every_point_move) {

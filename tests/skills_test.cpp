@@ -113,6 +113,44 @@ BOOST_AUTO_TEST_CASE(guarded_moves_get_the_whole_arm_and_other_contact_only_the_
   BOOST_TEST(contact_steps[SkillId::kPush][0] > 50);
 }
 
+BOOST_AUTO_TEST_CASE(contact_strokes_step_at_their_multiple_of_dt) {
+  // pull.stroke_step_multiple 2 and push.stroke_step_multiple 4: those strokes
+  // (and nothing else) step the physics at 2 and 4 physics.dt, fewer steps for
+  // the same simulated time; the rate is back to 1 after each skill. With both
+  // at 1 no step is coarser.
+  BOOST_REQUIRE(config.pull.stroke_step_multiple == 2);
+  BOOST_REQUIRE(config.push.stroke_step_multiple == 4);
+  const auto episode = [](const sk::TaskConfig& c) {
+    sk::TaskEnv e(c);
+    std::map<SkillId, std::map<int, int>> steps;  // skill -> step multiple -> steps
+    SkillId running = SkillId::kPull;
+    e.world().setStepObserver([&](const skillseq::world::World& w) { ++steps[running][w.stepMultiple()]; });
+    e.reset(2);
+    std::uint64_t sim_steps = 0;
+    while (!e.done()) {
+      const sk::Action a = sk::oracleAction(e);
+      running = a.skill;
+      sim_steps += e.step(a.skill, a.x, a.y).outcome.sim_steps;
+      BOOST_TEST(e.world().stepMultiple() == 1);
+    }
+    BOOST_TEST(e.stage() == 4);
+    return std::make_pair(steps, sim_steps);
+  };
+  const auto [coarse, coarse_steps] = episode(config);
+  BOOST_TEST(coarse.at(SkillId::kPull).at(2) > 30);
+  BOOST_TEST(coarse.at(SkillId::kPush).at(4) > 15);
+  BOOST_TEST(coarse.at(SkillId::kPull).size() == 2u);  // 1 and 2
+  BOOST_TEST(coarse.at(SkillId::kPush).size() == 2u);  // 1 and 4
+  BOOST_TEST(coarse.at(SkillId::kGrasp).size() == 1u);
+  BOOST_TEST(coarse.at(SkillId::kPut).size() == 1u);
+  sk::TaskConfig fine = config;
+  fine.pull.stroke_step_multiple = 1;
+  fine.push.stroke_step_multiple = 1;
+  const auto [base, base_steps] = episode(fine);
+  for (const auto& [skill, by_multiple] : base) BOOST_TEST(by_multiple.size() == 1u);
+  BOOST_TEST(coarse_steps < base_steps);
+}
+
 BOOST_AUTO_TEST_CASE(pull_and_grasp_fail_with_far_off_parameters) {
   env.reset(2);
   const sk::StepResult pull = oracleStep(SkillId::kPull, -0.10, 0.0);  // 10 cm short of the bar
@@ -265,6 +303,12 @@ BOOST_AUTO_TEST_CASE(task_config_rejects_bad_values_with_file_and_key) {
   std::ofstream(path) << "scene: " << skillseq::world::defaultScenePath() << "\nbounds:\n  pul: {x: [0, 1]}\n";
   BOOST_CHECK_EXCEPTION(sk::TaskConfig::load(path), skillseq::ConfigError, [&](const skillseq::ConfigError& e) {
     return std::string(e.what()).find("unknown key 'bounds.pul'") != std::string::npos;
+  });
+  std::ofstream(path) << "scene: " << skillseq::world::defaultScenePath() << "\npush:\n  stroke_step_multiple: 9\n";
+  BOOST_CHECK_EXCEPTION(sk::TaskConfig::load(path), skillseq::ConfigError, [&](const skillseq::ConfigError& e) {
+    const std::string w = e.what();
+    return w.find(path + ":3:") == 0 && w.find("push.stroke_step_multiple") != std::string::npos &&
+           w.find("[1, 8]") != std::string::npos;
   });
   BOOST_CHECK_THROW(sk::skillFromString("shove"), skillseq::ConfigError);
   for (SkillId s : sk::kAllSkills) BOOST_TEST((sk::skillFromString(sk::toString(s)) == s));

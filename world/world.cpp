@@ -184,6 +184,19 @@ struct World::Impl {
   std::vector<dContact> contact_buffer;
 
   double soft_erp{0.2}, soft_cfm{1e-5};
+  int step_multiple{1};      // setStepMultiple: each step advances this many physics.dt
+  std::uint64_t dt_units{0};  // physics.dt elapsed since reset (the clock, exact in dt)
+  double last_free_h{0.0};   // length of the last free step (its bodies' velocities)
+
+  double stepLength() const { return step_multiple * config.physics.dt; }
+
+  // Contacts are springs of the configured stiffness and damping whatever the
+  // step length: ODE's soft ERP and CFM for step h (the ERP/CFM-to-spring map).
+  void setContactSoftness() {
+    const double h = stepLength(), kp = config.contact.stiffness, kd = config.contact.damping;
+    soft_erp = h * kp / (h * kp + kd);
+    soft_cfm = 1.0 / (h * kp + kd);
+  }
   Vector7d q_ref{Vector7d::Zero()}, qd_ref{Vector7d::Zero()};
   double finger_ref{0.0};
   double finger_travel{0.0};
@@ -637,7 +650,7 @@ struct World::Impl {
   // tracking the targets would reach without load.
   Vector7d servoStep() const {
     const auto& links = robot->links();
-    const double h = config.physics.dt;
+    const double h = stepLength();
     Vector7d q_next;
     for (std::size_t j = 0; j < 7; ++j) {
       const Link& link = links[static_cast<std::size_t>(robot->arm().joints[j])];
@@ -654,7 +667,7 @@ struct World::Impl {
   // the rotation lands exactly), the others dynamic. Velocities, not poses:
   // contacts read body velocities.
   void setKinematicLinks(std::size_t count) {
-    const double h = config.physics.dt;
+    const double h = stepLength();
     const std::vector<Eigen::Isometry3d> X_WL =
         count > 0 ? robot->linkPoses(servoStep(), 0.0) : std::vector<Eigen::Isometry3d>{};
     for (std::size_t i = 0; i < arm_bodies.size(); ++i) {
@@ -715,7 +728,7 @@ struct World::Impl {
   // toward the target, the right one toward the left.
   std::array<double, 2> fingerStep() const {
     const ControlConfig& k = config.control;
-    const double h = config.physics.dt;
+    const double h = stepLength();
     const double ql = finger_now[0], qr = finger_now[1];
     const double vl = clampAbs(k.finger_gain * (finger_ref - ql), k.finger_max_speed);
     const double vr = clampAbs(k.mimic_gain * (ql - qr), k.mimic_max_speed);
@@ -735,6 +748,8 @@ struct World::Impl {
     finger_prev = finger_now;
     q_now = servoStep();
     finger_now = fingerStep();
+    last_free_h = stepLength();
+    dt_units += static_cast<std::uint64_t>(step_multiple);
     ++step_count;
     ++kinematic_steps;
     ++free_steps;
@@ -752,7 +767,7 @@ struct World::Impl {
   void placeBodies() const {
     if (!stale) return;
     stale = false;
-    const double h = config.physics.dt;
+    const double h = last_free_h;
     robot->linkPoses(q_now, finger_now[0], -finger_now[1], X_now);
     robot->linkPoses(q_prev, finger_prev[0], -finger_prev[1], X_prev);
     for (std::size_t b = 0; b < bodies.size(); ++b) {
@@ -843,12 +858,13 @@ struct World::Impl {
     applyControls();
     const int before = g_ode_messages;
     if (config.physics.stepper == "quickstep")
-      dWorldQuickStep(world, config.physics.dt);
+      dWorldQuickStep(world, stepLength());
     else
-      dWorldStep(world, config.physics.dt);
+      dWorldStep(world, stepLength());
     dJointGroupEmpty(contact_group);
     readJoints();
     messages += g_ode_messages - before;
+    dt_units += static_cast<std::uint64_t>(step_multiple);
     ++step_count;
     updateGraspJoint();
     if (g_ode_messages != before && messages >= config.physics.max_solver_messages) {
@@ -906,9 +922,9 @@ struct World::Impl {
     dSpaceSetCleanup(space, 1);
     contact_group = dJointGroupCreate(0);
     contact_buffer.assign(static_cast<std::size_t>(config.contact.max_contacts), dContact{});
-    const double h = ph.dt, kp = config.contact.stiffness, kd = config.contact.damping;
-    soft_erp = h * kp / (h * kp + kd);
-    soft_cfm = 1.0 / (h * kp + kd);
+    step_multiple = 1;
+    dt_units = 0;
+    setContactSoftness();
 
     const double open = finger_travel_or_default() - config.control.finger_inset;
     buildRobot(q0, open);
@@ -952,7 +968,7 @@ struct World::Impl {
     placeBodies();
     WorldState s;
     s.step = step_count;
-    s.time = static_cast<double>(step_count) * config.physics.dt;
+    s.time = static_cast<double>(dt_units) * config.physics.dt;
     for (std::size_t j = 0; j < 7; ++j) {
       s.q[static_cast<Eigen::Index>(j)] = dJointGetHingeAngle(hinges[j]);
       s.qd[static_cast<Eigen::Index>(j)] = dJointGetHingeAngleRate(hinges[j]);
@@ -1029,6 +1045,14 @@ void World::openGripper() { setGripperTarget(impl_->finger_travel); }
 void World::closeGripper() { setGripperTarget(0.0); }
 void World::setGraspAttach(bool enabled) { impl_->grasp_attach = enabled; }
 void World::setWholeArmCompliance(bool enabled) { impl_->whole_arm_compliance = enabled; }
+
+void World::setStepMultiple(int multiple) {
+  if (multiple < 1) throw Error("World::setStepMultiple: the multiple must be >= 1 (got " + std::to_string(multiple) + ")");
+  impl_->step_multiple = multiple;
+  impl_->setContactSoftness();
+}
+
+int World::stepMultiple() const { return impl_->step_multiple; }
 bool World::graspAttached() const { return impl_->grasp_joint != nullptr; }
 double World::fingerTravel() const { return impl_->finger_travel; }
 

@@ -59,6 +59,13 @@ class World {
   /// whatever physics.contact_dynamic_links says. Cleared by reset().
   void setWholeArmCompliance(bool enabled);
 
+  /// Each following step advances `multiple` x physics.dt (a coarser control
+  /// rate for contact strokes that tolerate it); the servo law, the contact
+  /// springs (ODE's soft ERP/CFM) and the integration all use that length.
+  /// Reset to 1 by reset(). @throws skillseq::Error if multiple < 1.
+  void setStepMultiple(int multiple);
+  int stepMultiple() const;
+
   /// Adds a force [N] at the centre of mass of the block or drawer part for
   /// the next step only: a perturbation hook for tests and disturbance studies.
   /// @throws skillseq::Error for other parts.
