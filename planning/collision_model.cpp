@@ -52,9 +52,14 @@ std::unique_ptr<fcl::CollisionObjectd> makeObject(const Shape& s, double pad) {
 struct MovingPrim {
   int link{-1};  // robot link index, or -1 for the attached object
   Eigen::Isometry3d X_LS{Eigen::Isometry3d::Identity()};  // in the link (or tool) frame
+  Shape shape;   // unpadded
   std::unique_ptr<fcl::CollisionObjectd> env_owned, self_owned;
   fcl::CollisionObjectd* env{nullptr};
   fcl::CollisionObjectd* self{nullptr};
+  // Pose of the last placement; FCL's objects get it only when a pair needs
+  // the narrow phase (placement generation fcl_gen).
+  mutable Eigen::Isometry3d X_WS{Eigen::Isometry3d::Identity()};
+  mutable std::uint64_t fcl_gen{~std::uint64_t{0}};
 };
 
 struct StaticPrim {
@@ -123,16 +128,48 @@ struct Box {
   double lo[3], hi[3];
 };
 
-Box boxOf(const fcl::CollisionObjectd& o) {
-  const fcl::AABBd& a = o.getAABB();
-  return Box{{a.min_[0], a.min_[1], a.min_[2]}, {a.max_[0], a.max_[1], a.max_[2]}};
-}
-
 // fcl::AABB::overlap: touching boxes overlap.
 inline bool overlap(const Box& a, const Box& b) {
   for (int k = 0; k < 3; ++k)
     if (a.lo[k] > b.hi[k] || a.hi[k] < b.lo[k]) return false;
   return true;
+}
+
+// Growth of every tight box [m]: far above FCL's GJK tolerance (1e-6), so a
+// pair whose boxes are apart is apart for FCL's narrow phase too.
+constexpr double kBoxMargin = 1e-5;
+
+// The tight AABB of `s` padded by `pad` as makeGeometry() pads it, at pose X,
+// grown by kBoxMargin. FCL's CollisionObject::computeAABB takes the cube
+// around a rotated shape's bounding sphere, several times a limb cylinder's
+// box, and let most pairs through to the narrow phase for nothing.
+Box tightBox(const Shape& s, double pad, const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d& R = X.linear();
+  Eigen::Vector3d e;
+  switch (s.type) {
+    case Shape::Type::kBox:
+      e = R.cwiseAbs() * (0.5 * s.size + Eigen::Vector3d::Constant(pad));
+      break;
+    case Shape::Type::kCylinder: {  // axis along local z
+      const double r = s.size.x() + pad, half = 0.5 * s.size.y() + pad;
+      for (int k = 0; k < 3; ++k) {
+        const double a = R(k, 2);
+        e[k] = r * std::sqrt(std::max(0.0, 1.0 - a * a)) + half * std::abs(a);
+      }
+      break;
+    }
+    case Shape::Type::kCapsule: {
+      const double r = s.size.x() + pad, half = 0.5 * s.size.y();
+      for (int k = 0; k < 3; ++k) e[k] = r + half * std::abs(R(k, 2));
+      break;
+    }
+    case Shape::Type::kSphere:
+      e.setConstant(s.size.x() + pad);
+      break;
+  }
+  e.array() += kBoxMargin;
+  const Eigen::Vector3d c = X.translation();
+  return Box{{c.x() - e.x(), c.y() - e.y(), c.z() - e.z()}, {c.x() + e.x(), c.y() + e.y(), c.z() + e.z()}};
 }
 
 // Collision of two objects; depth (if wanted) is the deepest contact.
@@ -242,6 +279,7 @@ struct CollisionModel::Impl {
   int allowed_stride{0};
 
   mutable std::uint64_t checks{0};
+  mutable std::uint64_t place_gen{0};
 
   int attachedSlot() const { return static_cast<int>(robot->links().size()); }
 
@@ -285,7 +323,7 @@ struct CollisionModel::Impl {
           p.obj = makeObject(s, 0.0);
           p.obj->setTransform(X0[ri] * s.X_LS);
           p.obj->computeAABB();
-          static_box.push_back(boxOf(*p.obj));
+          static_box.push_back(tightBox(s, 0.0, X0[ri] * s.X_LS));
           statics.push_back(std::move(p));
         } else {
           moving.push_back(makeMoving(static_cast<int>(ri), s, s.X_LS));
@@ -332,6 +370,7 @@ struct CollisionModel::Impl {
     MovingPrim p;
     p.link = link;
     p.X_LS = X_LS;
+    p.shape = s;
     p.env_owned = makeObject(s, config.padding);
     p.env = p.env_owned.get();
     if (config.padding > 0.0) {
@@ -371,7 +410,7 @@ struct CollisionModel::Impl {
     for (const ScenePrim& s : scene)
       if (s.part != attached_part) {
         scene_active.push_back(&s);
-        scene_box.push_back(boxOf(*s.obj));
+        scene_box.push_back(tightBox(s.shape, 0.0, s.X_WS));
       }
   }
 
@@ -387,42 +426,48 @@ struct CollisionModel::Impl {
 
   // ---- kinematics and placement ----
 
+  // Poses and tight (padded) boxes of every moving primitive; FCL's objects
+  // are moved lazily by placed(), only for the pairs the boxes let through.
   void place(const Vector7d& q, double finger_q) const {
     kinematics.linkPoses(q, std::clamp(finger_q, finger_lower, finger_upper), X_WL);
+    ++place_gen;
     moving_box.resize(moving.size());
     for (std::size_t i = 0; i < moving.size(); ++i) {
-      placePrim(moving[i], X_WL[static_cast<std::size_t>(moving[i].link)]);
-      moving_box[i] = boxOf(*moving[i].env);
+      const MovingPrim& p = moving[i];
+      p.X_WS = X_WL[static_cast<std::size_t>(p.link)] * p.X_LS;
+      moving_box[i] = tightBox(p.shape, config.padding, p.X_WS);
     }
     attached_box.resize(attached.size());
     if (!attached.empty()) {
       const Eigen::Isometry3d& X_WT = X_WL[static_cast<std::size_t>(robot->arm().tcp)];
       for (std::size_t i = 0; i < attached.size(); ++i) {
-        placePrim(attached[i], X_WT);
-        attached_box[i] = boxOf(*attached[i].env);
+        const MovingPrim& p = attached[i];
+        p.X_WS = X_WT * p.X_LS;
+        attached_box[i] = tightBox(p.shape, config.padding, p.X_WS);
       }
     }
   }
 
-  // The self object's AABB is never computed: the padded env AABB contains it
-  // and serves as the pretest for self pairs too.
-  static void placePrim(const MovingPrim& p, const Eigen::Isometry3d& X_WL) {
-    const Eigen::Isometry3d X = X_WL * p.X_LS;
-    p.env->setTransform(X);
-    p.env->computeAABB();
-    if (p.self != p.env) p.self->setTransform(X);
+  // The primitive's FCL objects at the last placement.
+  const MovingPrim& placed(const MovingPrim& p) const {
+    if (p.fcl_gen != place_gen) {
+      p.env->setTransform(p.X_WS);
+      if (p.self != p.env) p.self->setTransform(p.X_WS);
+      p.fcl_gen = place_gen;
+    }
+    return p;
   }
 
   // ---- queries ----
 
   const fcl::CollisionObjectd* pairA(const PrimPair& p) const {
-    const MovingPrim& a = p.a_attached ? attached[static_cast<std::size_t>(p.a)]
-                                       : moving[static_cast<std::size_t>(p.a)];
+    const MovingPrim& a = placed(p.a_attached ? attached[static_cast<std::size_t>(p.a)]
+                                              : moving[static_cast<std::size_t>(p.a)]);
     return p.b_static ? a.env : a.self;
   }
   const fcl::CollisionObjectd* pairB(const PrimPair& p) const {
     return p.b_static ? statics[static_cast<std::size_t>(p.b)].obj.get()
-                      : moving[static_cast<std::size_t>(p.b)].self;
+                      : placed(moving[static_cast<std::size_t>(p.b)]).self;
   }
   // The padded env box serves as the pretest for self pairs too (it contains
   // the unpadded self object).
@@ -451,7 +496,7 @@ struct CollisionModel::Impl {
         const ScenePrim& sp = *scene_active[s];
         if (isAllowed(slot, sp.part) || !overlap(box, scene_box[s])) continue;
         double depth = 0.0;
-        if (!collidePair(p.env, sp.obj.get(), scene_hits ? &depth : nullptr)) continue;
+        if (!collidePair(placed(p).env, sp.obj.get(), scene_hits ? &depth : nullptr)) continue;
         hit = true;
         if (!scene_hits) return true;
         double& best = (*scene_hits)[{p.link, sp.part}];
@@ -598,8 +643,8 @@ double CollisionModel::clearance(const Vector7d& q, double finger_q, int part) c
       best = std::min(best, signedDistance(p.env, s.obj.get()));
     }
   };
-  for (const MovingPrim& p : m.moving) against(p, p.link);
-  for (const MovingPrim& p : m.attached) against(p, m.attachedSlot());
+  for (const MovingPrim& p : m.moving) against(m.placed(p), p.link);
+  for (const MovingPrim& p : m.attached) against(m.placed(p), m.attachedSlot());
   if (part < 0) {
     for (const auto* pairs : {&m.robot_pairs, &m.attached_pairs})
       for (const PrimPair& p : *pairs)
