@@ -135,6 +135,13 @@ inline bool overlap(const Box& a, const Box& b) {
   return true;
 }
 
+inline void grow(Box& a, const Box& b) {
+  for (int k = 0; k < 3; ++k) {
+    a.lo[k] = std::min(a.lo[k], b.lo[k]);
+    a.hi[k] = std::max(a.hi[k], b.hi[k]);
+  }
+}
+
 // Growth of every tight box [m]: far above FCL's GJK tolerance (1e-6), so a
 // pair whose boxes are apart is apart for FCL's narrow phase too.
 constexpr double kBoxMargin = 1e-5;
@@ -255,6 +262,17 @@ struct CollisionModel::Impl {
   std::vector<MovingPrim> moving;  // robot primitives, in the order they are queried
   std::vector<StaticPrim> statics;
   std::vector<PrimPair> robot_pairs;  // static-vs-moving first, then moving-vs-moving
+  // robot_pairs by link pair (a moving link's primitives against a moving
+  // link's or one static primitive), each pretested on the links' union boxes.
+  struct PairGroup {
+    int a{-1}, b{-1};  // link groups (b: static primitive index if b_static)
+    bool b_static{false};
+    std::vector<PrimPair> pairs;
+  };
+  std::vector<PairGroup> pair_groups;
+  std::vector<int> group_of;           // per moving primitive: its link group
+  std::size_t link_groups{0};
+  mutable std::vector<Box> group_box;  // per link group, at the last placement
   std::set<std::pair<int, int>> checked_link_pairs;
 
   // Scene: the primitives checked (all but the attached part's), with their boxes.
@@ -262,6 +280,7 @@ struct CollisionModel::Impl {
   std::vector<std::string> part_names;
   std::vector<const ScenePrim*> scene_active;
   std::vector<Box> scene_box;
+  Box scene_union{};  // of scene_box (valid when scene_active is not empty)
 
   // Boxes of the moving (padded env objects) and attached primitives at the
   // last placement, and of the static ones.
@@ -355,7 +374,25 @@ struct CollisionModel::Impl {
           robot_pairs.push_back({static_cast<int>(a), static_cast<int>(b), false, false});
           checked_link_pairs.insert(std::minmax(moving[a].link, moving[b].link));
         }
+    groupPairs();
     rebuildAllowed();
+  }
+
+  void groupPairs() {
+    std::map<int, int> group_of_link;
+    for (const MovingPrim& p : moving) {
+      const auto [it, fresh] = group_of_link.emplace(p.link, static_cast<int>(group_of_link.size()));
+      group_of.push_back(it->second);
+    }
+    link_groups = group_of_link.size();
+    std::map<std::pair<int, int>, std::size_t> index;  // (a, b or -1 - static) -> group, first-seen order
+    for (const PrimPair& p : robot_pairs) {
+      const int a = group_of[static_cast<std::size_t>(p.a)];
+      const int b = p.b_static ? p.b : group_of[static_cast<std::size_t>(p.b)];
+      const auto [it, fresh] = index.emplace(std::make_pair(a, p.b_static ? -1 - b : b), pair_groups.size());
+      if (fresh) pair_groups.push_back(PairGroup{a, b, p.b_static, {}});
+      pair_groups[it->second].pairs.push_back(p);
+    }
   }
 
   int linkOrThrow(const std::string& name) const {
@@ -411,6 +448,8 @@ struct CollisionModel::Impl {
       if (s.part != attached_part) {
         scene_active.push_back(&s);
         scene_box.push_back(tightBox(s.shape, 0.0, s.X_WS));
+        if (scene_box.size() == 1) scene_union = scene_box.back();
+        grow(scene_union, scene_box.back());
       }
   }
 
@@ -432,10 +471,14 @@ struct CollisionModel::Impl {
     kinematics.linkPoses(q, std::clamp(finger_q, finger_lower, finger_upper), X_WL);
     ++place_gen;
     moving_box.resize(moving.size());
+    group_box.resize(link_groups);
     for (std::size_t i = 0; i < moving.size(); ++i) {
       const MovingPrim& p = moving[i];
       p.X_WS = X_WL[static_cast<std::size_t>(p.link)] * p.X_LS;
       moving_box[i] = tightBox(p.shape, config.padding, p.X_WS);
+      Box& g = group_box[static_cast<std::size_t>(group_of[i])];
+      if (i == 0 || group_of[i] != group_of[i - 1]) g = moving_box[i];  // a link's primitives are adjacent
+      grow(g, moving_box[i]);
     }
     attached_box.resize(attached.size());
     if (!attached.empty()) {
@@ -504,21 +547,32 @@ struct CollisionModel::Impl {
       }
       return false;
     };
-    for (std::size_t i = 0; i < moving.size(); ++i)
-      if (against_scene(moving[i], moving_box[i], moving[i].link)) return true;
-    for (std::size_t i = 0; i < attached.size(); ++i)
-      if (against_scene(attached[i], attached_box[i], attachedSlot())) return true;
-    for (const auto* pairs : {&robot_pairs, &attached_pairs}) {
-      for (const PrimPair& p : *pairs) {
-        if (!overlap(pairBoxA(p), pairBoxB(p))) continue;
-        double depth = 0.0;
-        if (!collidePair(pairA(p), pairB(p), robot_hits ? &depth : nullptr)) continue;
-        hit = true;
-        if (!robot_hits) return true;
-        double& best = (*robot_hits)[{pairLinkA(p), pairLinkB(p)}];
-        best = std::max(best, depth);
-      }
+    if (!scene_active.empty()) {
+      for (std::size_t i = 0; i < moving.size(); ++i)
+        if (overlap(moving_box[i], scene_union) && against_scene(moving[i], moving_box[i], moving[i].link))
+          return true;
+      for (std::size_t i = 0; i < attached.size(); ++i)
+        if (overlap(attached_box[i], scene_union) && against_scene(attached[i], attached_box[i], attachedSlot()))
+          return true;
     }
+    const auto against_robot = [&](const PrimPair& p) {
+      if (!overlap(pairBoxA(p), pairBoxB(p))) return false;
+      double depth = 0.0;
+      if (!collidePair(pairA(p), pairB(p), robot_hits ? &depth : nullptr)) return false;
+      hit = true;
+      if (!robot_hits) return true;
+      double& best = (*robot_hits)[{pairLinkA(p), pairLinkB(p)}];
+      best = std::max(best, depth);
+      return false;
+    };
+    for (const PairGroup& g : pair_groups) {
+      const Box& b = g.b_static ? static_box[static_cast<std::size_t>(g.b)] : group_box[static_cast<std::size_t>(g.b)];
+      if (!overlap(group_box[static_cast<std::size_t>(g.a)], b)) continue;
+      for (const PrimPair& p : g.pairs)
+        if (against_robot(p)) return true;
+    }
+    for (const PrimPair& p : attached_pairs)
+      if (against_robot(p)) return true;
     return hit;
   }
 };
