@@ -224,6 +224,10 @@ JointTrajectory timeParameterize(const std::vector<Vector7d>& path, const Vector
   std::vector<double> scale(knots.size(), 1.0), speed(knots.size()), h(segments);
   std::vector<Vector7d> m(knots.size());
   constexpr int kMaxRounds = 200;  // then stop at every knot: always feasible
+  // A segment's duration depends only on its knots and end velocities: rounds
+  // that leave both ends as they were reuse it (two thirds of the calls).
+  std::vector<Vector7d> m_done(knots.size());
+  std::vector<char> h_done(segments, 0);
   for (int round = 0;; ++round) {
     SKILLSEQ_DEMAND(round <= kMaxRounds);
     if (round == kMaxRounds) std::fill(scale.begin(), scale.end(), 0.0);
@@ -235,7 +239,9 @@ JointTrajectory timeParameterize(const std::vector<Vector7d>& path, const Vector
     for (std::size_t k = 0; k < knots.size(); ++k) m[k] = speed[k] * shape[k];
     bool ok = true;
     for (std::size_t k = 0; k < segments; ++k) {
-      h[k] = segmentDuration(knots[k], knots[k + 1], m[k], m[k + 1], vmax, amax);
+      if (!h_done[k] || m[k] != m_done[k] || m[k + 1] != m_done[k + 1])
+        h[k] = segmentDuration(knots[k], knots[k + 1], m[k], m[k + 1], vmax, amax);
+      h_done[k] = 1;
       if (std::isfinite(h[k])) continue;
       ok = false;
       // The speed pass makes a segment whose end velocities both point along
@@ -254,6 +260,7 @@ JointTrajectory timeParameterize(const std::vector<Vector7d>& path, const Vector
       }
     }
     if (ok) break;
+    m_done = m;
   }
 
   traj.knot_t.resize(knots.size());
