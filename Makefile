@@ -4,12 +4,25 @@ ASAN_DIR   ?= build-asan
 JOBS       ?= 2
 CONFIG     ?= data/experiments/quick.yaml
 
-# Debian 12 packages the project builds, tests and plots with.
+# Debian 12 packages the project builds, tests and plots with. The second
+# half serves the tests of real clients: the venv below (python3-venv; torch,
+# pandas, matplotlib, cloudpickle, typing-extensions, packaging and pathspec are
+# what stable-baselines3, gymnasium and scikit-build-core need besides their
+# PyPI pins) and a single-node Slurm (tests/slurm_array_test.sh).
 DEB_PACKAGES := cmake g++ make pkg-config \
 	libode-dev libompl-dev libfcl-dev libccd-dev libeigen3-dev \
 	libboost-test-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev \
 	gnuplot-nox ompl-demos parallel \
-	pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml
+	pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml \
+	python3-venv python3-torch python3-pandas python3-matplotlib python3-cloudpickle \
+	python3-typing-extensions python3-packaging python3-pathspec slurm-wlm munge
+
+# The Python test environment: Debian's /usr/bin/python3 (the interpreter the
+# extension is built for) with its packages visible, plus the exact PyPI pins
+# of python/requirements-test.txt (gymnasium, stable-baselines3,
+# scikit-build-core). Rebuilt when the pins change; `make clean` keeps it.
+VENV       ?= .venv
+VENV_PINS  := python/requirements-test.txt
 
 # The replay viewer's tools, as COMMAND:DEBIAN_PACKAGE: installed only when the
 # command is missing (node and npm may come from outside Debian's packages),
@@ -18,7 +31,7 @@ DEB_PACKAGES := cmake g++ make pkg-config \
 VIEWER_COMMANDS := node:nodejs npm:npm chromium:chromium python3:python3
 VIEWER_DIR := bench/viewer
 
-.PHONY: deps build test run asan clean
+.PHONY: deps build test run asan clean venv
 
 # Idempotent: dpkg says what is missing; apt-get runs only when something is.
 deps:
@@ -37,9 +50,20 @@ deps:
 	  echo "npm ci in $(VIEWER_DIR)"; \
 	  (cd $(VIEWER_DIR) && npm ci --no-audit --no-fund --ignore-scripts) && touch $(VIEWER_DIR)/node_modules; \
 	fi
+	@$(MAKE) --no-print-directory venv
+
+# --no-deps: Debian's torch says it is 1.13.0a0, which pip would not take for
+# SB3's torch>=1.13 and would replace with a CUDA wheel of several GB; the check
+# script verifies every requirement of the pinned packages instead.
+venv: $(VENV)/.pins-installed
+$(VENV)/.pins-installed: $(VENV_PINS) tests/python_deps_check.py
+	@test -x $(VENV)/bin/python || { echo "creating $(VENV)"; /usr/bin/python3 -m venv --system-site-packages $(VENV); }
+	$(VENV)/bin/python -m pip install -q --disable-pip-version-check --no-deps -r $(VENV_PINS)
+	$(VENV)/bin/python tests/python_deps_check.py $(VENV_PINS)
+	@touch $@
 
 build: deps
-	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DSKILLSEQ_TEST_PYTHON=$(CURDIR)/$(VENV)/bin/python
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 test: build

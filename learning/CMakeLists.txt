@@ -29,6 +29,8 @@ add_library(skillseq_learning
   trainer.cpp
   revision.cpp
   provenance.cpp
+  run_lock.cpp
+  run_request.cpp
 )
 add_library(skillseq::learning ALIAS skillseq_learning)
 add_dependencies(skillseq_learning skillseq_learning_revision)

@@ -111,7 +111,8 @@ std::string configYaml(const LearnerConfig& config, const TrainOptions& o) {
   // Provenance: the binary's revision and the hashes of the input files (learning/provenance.h).
   const Provenance provenance = currentProvenance(config);
   std::ostringstream y;
-  y << "# skillseq train: the resolved configuration of this run (readable as a learner config).\n";
+  y << "# skillseq train: the resolved configuration of this run; `train --config` takes it as a learner config\n"
+       "# (the run: section, this run's record, is ignored there: give --seed and --steps).\n";
   y << "run:\n";
   y << "  seed: " << o.seed << "\n";
   y << "  steps: " << o.steps << "\n";
@@ -351,6 +352,10 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
 RunInfo readRunInfo(const std::string& dir, const std::vector<std::string>& methods) {
   const std::string path = (fs::path(dir) / "config.yaml").string();
   if (!fs::exists(path)) throw ConfigError(path + ": no such file (not a training run directory?)");
+  return readRunConfig(path, methods);
+}
+
+RunInfo readRunConfig(const std::string& path, const std::vector<std::string>& methods) {
   ConfigMap map = ConfigMap::loadFile(path);
   RunInfo info;
   ConfigMap run = map.section("run");

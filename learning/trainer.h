@@ -67,6 +67,8 @@ struct RunInfo {
 };
 /// @throws ConfigError for a missing or bad config.yaml.
 RunInfo readRunInfo(const std::string& dir, const std::vector<std::string>& methods = {});
+/// A run's config.yaml by its path (wherever it was copied). @throws ConfigError.
+RunInfo readRunConfig(const std::string& path, const std::vector<std::string>& methods = {});
 
 /// An agent restored from a run's latest checkpoint.
 struct LoadedRun {

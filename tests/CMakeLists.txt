@@ -118,6 +118,26 @@ if(TARGET skillseq)
   set_tests_properties(chaos_compare_test PROPERTIES TIMEOUT 900 LABELS heavy)
 endif()
 
+# One run, one process: two compares on one directory, one job list twice by
+# GNU parallel, a live and a killed lock holder, and a run's config.yaml as
+# `train --config` (learning/run_lock.h; a minute, so the sanitizer build runs it too)
+if(TARGET skillseq)
+  add_test(NAME run_lock_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_lock_test.sh $<TARGET_FILE:skillseq> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/run_lock)
+  set_tests_properties(run_lock_test PROPERTIES TIMEOUT 900)
+endif()
+
+# A real single-node Slurm runs docs/experiments.md's array script over a
+# sweep, with one task scancel'led and resubmitted; skipped (77) without
+# slurm-wlm, munge or root (heavy: about two minutes)
+if(TARGET skillseq)
+  add_test(NAME slurm_array_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array_test.sh $<TARGET_FILE:skillseq> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/slurm_array)
+  set_tests_properties(slurm_array_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS heavy)
+endif()
+
 # The layout the docs promise: bench/ by role with an opening comment per file,
 # OMPL only inside planning/ (grep over the sources; no build needed)
 add_test(NAME layout_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.sh ${PROJECT_SOURCE_DIR})

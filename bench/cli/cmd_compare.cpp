@@ -1,6 +1,9 @@
 // `skillseq compare`, `sweep` and `aggregate`: the experiment commands' options.
 #include <cstdio>
+#include <filesystem>
+#include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -11,6 +14,7 @@
 #include "bench/experiment/run_spec.h"
 #include "bench/report/aggregate.h"
 #include "bench/report/verdict.h"
+#include "learning/run_lock.h"
 
 namespace skillseq::bench {
 
@@ -29,6 +33,8 @@ void addCompareCommands(CLI::App& app) {
   cmp->add_flag("--no-plots", c->no_plots, "Write figure data and .gp scripts but do not run gnuplot");
   cmp->add_flag("--rerun-stale", c->o.rerun_stale,
                 "Redo runs (and plan_bench.csv) made with another git revision or other input files");
+  cmp->add_flag("--wait", c->o.wait,
+                "Wait for runs another process holds (their run.lock) instead of skipping them");
   cmp->callback([c] {
     CompareOptions o = c->o;
     o.aggregate = !c->no_aggregate;
@@ -59,6 +65,8 @@ void addCompareCommands(CLI::App& app) {
     o.plots = !a->no_plots;
     o.allow_mixed = a->allow_mixed;
     ResultsRuns aggregated;
+    std::optional<learning::DirLock> lock;  // one aggregation of DIR at a time (a missing DIR: aggregate says so)
+    if (std::filesystem::is_directory(a->dir)) lock.emplace(a->dir, "aggregate.lock", true, &std::cerr);
     const int n = aggregate(a->dir, o, &aggregated);
     std::printf("aggregate: %d runs -> %s/summary.md, %s/summary.csv, %s/figures/\n", n, a->dir.c_str(),
                 a->dir.c_str(), a->dir.c_str());

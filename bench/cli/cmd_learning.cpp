@@ -14,6 +14,8 @@
 #include "bench/record/json_writer.h"
 #include "learning/agent.h"
 #include "learning/evaluation.h"
+#include "learning/run_lock.h"
+#include "learning/run_request.h"
 #include "learning/trainer.h"
 #include "planning/motion_planner.h"
 #include "world/error.h"
@@ -39,6 +41,7 @@ struct TrainCli {
   bool overwrite = false;
   bool rerun_stale = false;
   bool quiet = false;
+  bool wait = false;
   std::uint64_t stop_after = 0;
   CLI::Option* config_opt = nullptr;
   CLI::Option* method_opt = nullptr;
@@ -49,44 +52,31 @@ struct TrainCli {
 void runTrain(const TrainCli& c) {
   planning::silenceOmplLogs();
   const AgentRegistry registry = makeRegistry();
-  learning::LearnerConfig config;
-  learning::TrainOptions o;
-  o.out_dir = c.out;
-  o.resume = c.resume;
-  o.overwrite = c.overwrite;
+  // One run, one process: the directory is read only once its lock is held
+  // (a RunTakenError reaches main(), which prints it and exits 75).
+  const learning::DirLock lock(c.out, learning::kRunLockName, c.wait, &std::cerr);
+  learning::RunRequest q;
+  q.out = c.out;
+  q.config = c.config;
+  q.config_given = c.config_opt->count() > 0;
+  q.method = c.method;
+  q.seed = c.seed;
+  q.seed_given = c.seed_opt->count() > 0;
+  q.steps = c.steps;
+  q.steps_given = c.steps_opt->count() > 0;
+  q.resume = c.resume;
+  q.overwrite = c.overwrite;
+  q.rerun_stale = c.rerun_stale;
+  learning::ResolvedRun resolved = learning::resolveRun(q, registry, &std::cerr);
+  const learning::LearnerConfig& config = resolved.config;
+  learning::TrainOptions& o = resolved.options;
   o.progress = c.quiet ? nullptr : &std::cerr;
   o.stop_after_episodes = c.stop_after;
-  if (c.resume) {
-    // The run's own config.yaml decides everything; flags may only repeat it.
-    const learning::RunInfo info = learning::readRunInfo(c.out, registry.names());
-    config = info.config;
-    o.seed = info.seed;
-    o.steps = info.steps;
-    if (c.method_opt->count() && c.method != config.method)
-      throw Error("--resume: the run in " + c.out + " is of method " + config.method + ", not " + c.method);
-    if (c.seed_opt->count() && c.seed != o.seed)
-      throw Error("--resume: the run in " + c.out + " has seed " + std::to_string(o.seed));
-    if (c.steps_opt->count() && c.steps != o.steps)
-      throw Error("--resume: the run in " + c.out + " has a budget of " + std::to_string(o.steps) + " steps");
-    if (c.config_opt->count()) throw Error("--resume reads the run's config.yaml; drop --config");
-    // A run continues only with the revision and inputs it started with.
-    const std::string stale = learning::provenanceDifference(info.provenance, learning::currentProvenance(config));
-    if (!stale.empty()) {
-      if (!c.rerun_stale)
-        throw Error("--resume: the run in " + c.out + " is stale: " + stale +
-                    "; rerun it from the start with --rerun-stale (or --overwrite with its config)");
-      std::fprintf(stderr, "train: %s is stale (%s); starting it over\n", c.out.c_str(), stale.c_str());
-      o.resume = false;
-      o.overwrite = true;
-    }
-  } else {
-    config = learning::LearnerConfig::load(c.config, registry.names());
-    if (!c.method.empty()) {
-      registry.require(c.method);
-      config.method = c.method;
-    }
-    o.seed = c.seed;
-    o.steps = c.steps;
+  if (resolved.already_finished) {
+    // Another process (or an earlier call) finished it: nothing to train.
+    std::printf("train %s: seed %llu, already finished (%llu steps) -> %s\n", config.method.c_str(),
+                static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.steps), c.out.c_str());
+    return;
   }
   std::unique_ptr<learning::Environment> env = learning::makeEnvironment(config);
   const learning::TrainResult r = learning::train(config, o, *env, registry);
@@ -215,11 +205,15 @@ void addLearningCommands(CLI::App& app) {
   t->steps_opt = train->add_option("--steps", t->steps, "Budget of environment steps (skill executions)")
                      ->check(CLI::PositiveNumber);
   train->add_option("--out", t->out, "Run directory")->required();
-  train->add_flag("--resume", t->resume, "Continue the run in --out from its latest checkpoint");
+  train->add_flag("--resume", t->resume,
+                  "Continue the run in --out from its latest checkpoint (with --config/--method/--seed/--steps: "
+                  "start it if --out holds no run yet)");
   train->add_flag("--overwrite", t->overwrite, "Start over even if --out holds a run");
   train->add_flag("--rerun-stale", t->rerun_stale,
                   "With --resume: start the run over if its revision or input files differ from now");
   train->add_flag("-q,--quiet", t->quiet, "No progress lines on stderr");
+  train->add_flag("--wait", t->wait,
+                  "If another process holds --out's run.lock, wait for it (default: skip the run, exit code 75)");
   train->add_option("--stop-after-episodes", t->stop_after, "Stop as if killed after N episodes (for tests)")
       ->check(CLI::NonNegativeNumber)
       ->group("");  // hidden

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/cli/commands.h"
+#include "learning/run_lock.h"
 #include "world/error.h"
 
 int main(int argc, char** argv) {
@@ -23,6 +24,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const skillseq::learning::RunTakenError& e) {
+    // Not a failure: the run is in other hands (compare and sweep job lines skip it).
+    std::fprintf(stderr, "skillseq: skipped: %s (--wait to wait for it)\n", e.what());
+    return skillseq::learning::kRunTakenExitCode;
   } catch (const skillseq::Error& e) {
     std::fprintf(stderr, "skillseq: error: %s\n", e.what());
     return 2;

@@ -11,6 +11,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "bench/report/aggregate.h"
 #include "bench/report/verdict.h"
 #include "learning/agent.h"
+#include "learning/run_lock.h"
 #include "learning/trainer.h"
 #include "world/error.h"
 
@@ -52,6 +54,7 @@ void runCompare(const CompareOptions& c) {
   };
   std::map<pid_t, Child> running;
   std::vector<std::string> failed;
+  std::size_t skipped = 0;  // runs another process held (their train exited kRunTakenExitCode)
   const auto t0 = std::chrono::steady_clock::now();
   const std::uint64_t total_steps = x.steps * runs.size();
   std::uint64_t base_steps = 0;  // steps already in the files at start
@@ -79,7 +82,7 @@ void runCompare(const CompareOptions& c) {
   while (next < queue.size() || !running.empty()) {
     while (static_cast<int>(running.size()) < jobs && next < queue.size()) {
       const RunSpec* r = queue[next++];
-      const std::vector<std::string> args = trainArgs(exe, *r, x.steps, startedRun(*r));
+      const std::vector<std::string> args = trainArgs(exe, *r, x.steps, c.wait);
       fs::create_directories(fs::path(r->dir).parent_path());
       std::fflush(nullptr);
       const pid_t pid = fork();
@@ -109,14 +112,22 @@ void runCompare(const CompareOptions& c) {
       running.erase(it);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - ch.t0).count();
       if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-        // The marker is written last: a run is done only once it exists.
-        const std::string tmp = ch.run->marker + ".tmp";
+        // The marker is written last: a run is done only once it exists. Its
+        // temporary name is this process's own, and a marker another process
+        // wrote first (it trained the run; ours found it finished) is kept.
+        const std::string tmp = ch.run->marker + ".tmp." + std::to_string(::getpid());
         {
           std::ofstream m(tmp, std::ios::trunc);
           m << "wall_seconds " << wall << "\nsteps " << x.steps << "\n";
         }
-        fs::rename(tmp, ch.run->marker);
+        if (fs::exists(ch.run->marker)) fs::remove(tmp);
+        else fs::rename(tmp, ch.run->marker);
         ++done;
+      } else if (WIFEXITED(status) && WEXITSTATUS(status) == learning::kRunTakenExitCode) {
+        ++skipped;
+        std::fprintf(stderr, "%scompare: run %s seed %llu skipped: another process holds it (see %s)\n",
+                     tty ? "\r\033[K" : "", ch.run->variant.c_str(), static_cast<unsigned long long>(ch.run->seed),
+                     ch.run->log.c_str());
       } else {
         failed.push_back(ch.run->variant + " seed " + std::to_string(ch.run->seed) + " (see " + ch.run->log + ")");
         std::fprintf(stderr, "%scompare: run %s seed %llu failed (%s %d); log %s\n", tty ? "\r\033[K" : "",
@@ -130,7 +141,13 @@ void runCompare(const CompareOptions& c) {
     usleep(200 * 1000);
   }
   progress(true);
+  if (skipped > 0)
+    std::fprintf(stderr, "compare: %zu run(s) were held by another process and are left to it; the summary has "
+                 "the runs finished by now (`skillseq aggregate %s` once they end, or compare --wait)\n", skipped,
+                 out.c_str());
   if (c.aggregate && done > 0) {
+    // One aggregation of OUT at a time (another compare may end now too).
+    const learning::DirLock lock(out, "aggregate.lock", true, &std::cerr);
     AggregateOptions o;
     o.plots = c.plots;
     ResultsRuns aggregated;

@@ -13,6 +13,7 @@ struct CompareOptions {
   bool aggregate = true;
   bool plots = true;
   bool rerun_stale = false;
+  bool wait = false;     ///< Wait for runs another process holds (default: skip them).
 };
 
 /// Runs what is not done (resuming started runs), then aggregates.

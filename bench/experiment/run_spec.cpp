@@ -4,14 +4,18 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
+
+#include <unistd.h>
 
 #include <yaml-cpp/yaml.h>
 
 #include "bench/experiment/planner_ablation.h"
 #include "learning/learner_config.h"
 #include "learning/provenance.h"
+#include "learning/run_lock.h"
 #include "learning/trainer.h"
 #include "skills/task_config.h"
 #include "world/error.h"
@@ -30,9 +34,15 @@ void writeText(const std::string& path, const std::string& text) {
       if (ss.str() == text) return;
     }
   }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out.flush()) throw Error(path + ": write failed");
+  // Whole or not at all, under a name of this process's own: another compare
+  // or sweep on the same OUT may be reading or writing the same file.
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) throw Error(tmp + ": write failed");
+  }
+  fs::rename(tmp, path);
 }
 
 std::string selfExe() {
@@ -176,10 +186,13 @@ std::vector<RunSpec> prepareRuns(const Experiment& x, const std::string& out, co
   return runs;
 }
 
-std::vector<std::string> trainArgs(const std::string& exe, const RunSpec& r, std::uint64_t steps, bool resume) {
-  if (resume) return {exe, "train", "--resume", "--out", r.dir, "--quiet"};
-  return {exe, "train", "--config", r.config, "--method", r.method, "--seed", std::to_string(r.seed), "--steps",
-          std::to_string(steps), "--out", r.dir, "--quiet"};
+std::vector<std::string> trainArgs(const std::string& exe, const RunSpec& r, std::uint64_t steps, bool wait) {
+  std::vector<std::string> args = {exe,          "train",   "--resume", "--config",
+                                   r.config,     "--method", r.method,  "--seed",
+                                   std::to_string(r.seed), "--steps", std::to_string(steps), "--out",
+                                   r.dir,        "--quiet"};
+  if (wait) args.push_back("--wait");
+  return args;
 }
 
 bool startedRun(const RunSpec& r) { return fs::exists(r.dir + "/config.yaml"); }
@@ -219,10 +232,17 @@ void checkStaleRuns(const std::vector<RunSpec>& runs, bool rerun_stale, const le
     }
     if (why.empty()) continue;
     if (rerun_stale) {
-      std::fprintf(stderr, "compare: %s seed %llu is stale (%s); running it again\n", r.variant.c_str(),
-                   static_cast<unsigned long long>(r.seed), why.c_str());
-      fs::remove_all(r.dir);
-      fs::remove(r.marker);
+      try {
+        const learning::DirLock lock(r.dir, learning::kRunLockName, false, &std::cerr);
+        std::fprintf(stderr, "compare: %s seed %llu is stale (%s); running it again\n", r.variant.c_str(),
+                     static_cast<unsigned long long>(r.seed), why.c_str());
+        for (const auto& entry : fs::directory_iterator(r.dir))
+          if (entry.path().filename() != learning::kRunLockName) fs::remove_all(entry.path());
+        fs::remove(r.marker);
+      } catch (const learning::RunTakenError& e) {
+        std::fprintf(stderr, "compare: %s seed %llu is stale but %s; left alone\n", r.variant.c_str(),
+                     static_cast<unsigned long long>(r.seed), e.what());
+      }
       continue;
     }
     stale.push_back(r.variant + " seed " + std::to_string(r.seed) + " (" + r.dir + "): " + why);

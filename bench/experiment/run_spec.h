@@ -32,8 +32,11 @@ std::vector<RunSpec> prepareRuns(const Experiment& x, const std::string& out, co
 /// what they would run now: removed with `rerun_stale`, else an Error listing them.
 void checkStaleRuns(const std::vector<RunSpec>& runs, bool rerun_stale, const learning::AgentRegistry& agents);
 
-/// The argv of the run's `skillseq train` (`--resume` once its config.yaml exists).
-std::vector<std::string> trainArgs(const std::string& exe, const RunSpec& r, std::uint64_t steps, bool resume);
+/// The argv of the run's `skillseq train`: `--resume` with every start flag, so
+/// the process that gets the run's lock starts it or resumes it, whichever its
+/// directory needs then (deciding before the lock would race another process).
+/// `wait`: wait for a run another process holds instead of skipping it.
+std::vector<std::string> trainArgs(const std::string& exe, const RunSpec& r, std::uint64_t steps, bool wait);
 bool startedRun(const RunSpec& r);  ///< Its config.yaml exists.
 /// env_steps of the last line of DIR/episodes.csv (0 if none).
 std::uint64_t runSteps(const std::string& dir);

@@ -9,6 +9,7 @@
 
 #include "bench/experiment/experiment_config.h"
 #include "bench/experiment/run_spec.h"
+#include "learning/run_lock.h"
 #include "learning/agent.h"
 
 namespace fs = std::filesystem;
@@ -33,18 +34,22 @@ void runSweep(const SweepOptions& c) {
   const std::string exe = selfExe();
   std::ostringstream jobs;
   for (const RunSpec& r : runs) {
-    // Skip if done; resume if started; time it; write the marker last.
+    // Skip if done; train (the run's lock decides: start, resume, or skip it
+    // when another process holds it, exit 75); time it; write the marker last,
+    // under a temporary name of this shell's own, keeping a marker already there.
     const auto join = [](const std::vector<std::string>& a) {
       std::string s;
       for (const auto& w : a) s += (s.empty() ? "" : " ") + shellQuote(w);
       return s;
     };
-    jobs << "test -e " << shellQuote(r.marker) << " || { mkdir -p " << shellQuote(fs::path(r.dir).parent_path().string())
-         << " && t0=$(date +%s%N) && if test -e " << shellQuote(r.dir + "/config.yaml") << "; then "
-         << join(trainArgs(exe, r, x.steps, true)) << "; else " << join(trainArgs(exe, r, x.steps, false))
-         << "; fi >> " << shellQuote(r.log) << " 2>&1 && echo \"wall_seconds $(( ($(date +%s%N) - t0) / 1000000 ))e-3\" > "
-         << shellQuote(r.marker + ".tmp") << " && mv " << shellQuote(r.marker + ".tmp") << " " << shellQuote(r.marker)
-         << "; }\n";
+    const std::string marker = shellQuote(r.marker), tmp = shellQuote(r.marker + ".tmp.") + "$$";
+    jobs << "test -e " << marker << " || { mkdir -p " << shellQuote(fs::path(r.dir).parent_path().string())
+         << " && t0=$(date +%s%N) && " << join(trainArgs(exe, r, x.steps, false)) << " >> " << shellQuote(r.log)
+         << " 2>&1; rc=$?; if test $rc -eq 0; then echo \"wall_seconds $(( ($(date +%s%N) - t0) / 1000000 ))e-3\" > "
+         << tmp << " && { test -e " << marker << " && rm -f " << tmp << " || mv " << tmp << " " << marker
+         << "; }; elif test $rc -eq " << learning::kRunTakenExitCode << "; then echo "
+         << shellQuote("skipped: " + r.dir + " is held by another process (see " + r.log + ")")
+         << " >&2; else (exit $rc); fi; }\n";
   }
   if (c.jobs_file.empty() || c.jobs_file == "-") {
     std::fputs(jobs.str().c_str(), stdout);

@@ -11,7 +11,7 @@ from . import _spaces
 
 _Base = _spaces.gymnasium.Env if _spaces.gymnasium is not None else object
 
-#: Steps end the episode with one of these; only "step_limit" is a truncation.
+#: Steps end the episode with one of these; "step_limit" is a truncation (a terminal step at the limit is both).
 TERMINAL_REASONS = ("task_done", "block_off_table", "physics_diverged")
 
 
@@ -116,6 +116,13 @@ class TaskEnv(_Base):
     ``info_timing``: add the skill's wall times (ik_ms, plan_ms, physics_ms,
     skill_ms, step_ms) to each step's info. Off by default because Gymnasium's
     env checker wants equal infos from equal seeds; ``last_timing`` always has them.
+    ``normalize_actions``: parameters in [-1, 1], mapped linearly onto the chosen
+    skill's own box (``param_bounds``), as the project's PPO samples them; the
+    action space is then Tuple(Discrete(4), Box(-1, 1, (2,))). Off by default:
+    (x, y) in metres in the world frame. ``expert_action()`` and
+    ``sample_action()`` answer in the env's own form either way.
+    Hashes (``info["result_hash"]``, ``result_hash``, ``state_hash``) are 16
+    lower-case hex digits: as integers they exceed int64.
     """
 
     metadata = {"render_modes": []}
@@ -123,12 +130,13 @@ class TaskEnv(_Base):
     spec = None
     skill_names = _core.skill_names
 
-    def __init__(self, task=None, overrides=None, *, info_timing=False):
+    def __init__(self, task=None, overrides=None, *, info_timing=False, normalize_actions=False):
         self.task = resolve_path(task, _core.default_task_path())
         self._core = _core.TaskEnvCore(self.task, override_list(overrides))
         self._spec = self._core.spec()
+        self.normalize_actions = bool(normalize_actions)
         self.observation_space = _spaces.observation_space(self._spec)
-        self.action_space = _spaces.action_space(self._spec)
+        self.action_space = _spaces.action_space(self._spec, normalized=self.normalize_actions)
         #: Each skill's exploration region ((x_lo, x_hi), (y_lo, y_hi)) [m], by skill index.
         self.param_bounds = tuple(tuple(tuple(axis) for axis in b) for b in self._spec["bounds"])
         self.max_steps = int(self._spec["max_steps"])
@@ -178,6 +186,8 @@ class TaskEnv(_Base):
         episode ended (reset first).
         """
         skill, x, y = parse_action(action)
+        if self.normalize_actions:
+            x, y = self.to_metres(skill, x, y)
         r = self._core.step(skill, x, y)
         end = r["end_reason"]
         self.last_timing = {"ik_ms": r["ik_ms"], "plan_ms": r["plan_ms"], "physics_ms": r["physics_ms"],
@@ -197,7 +207,11 @@ class TaskEnv(_Base):
         }
         if self.info_timing:
             info.update(self.last_timing)
-        return r["observation"], float(r["reward"]), end in TERMINAL_REASONS, end == "step_limit", info
+        # Truncated whenever the step limit is reached, also on a step that ended
+        # the task: Gymnasium's TimeLimit rule, so gymnasium.make's TimeLimit
+        # (max_episode_steps = the same limit) never changes a flag.
+        truncated = end == "step_limit" or (end in TERMINAL_REASONS and self._core.steps >= self.max_steps)
+        return r["observation"], float(r["reward"]), end in TERMINAL_REASONS, truncated, info
 
     def render(self):
         return None
@@ -209,20 +223,36 @@ class TaskEnv(_Base):
 
     # -- skillseq extras ---------------------------------------------------
     def expert_action(self):
-        """The oracle's next action (skill index, x, y) in the current state."""
-        return self._core.expert_action()
+        """The oracle's next action (skill index, x, y) in the current state, in
+        the env's action form (normalized with ``normalize_actions``)."""
+        skill, x, y = self._core.expert_action()
+        return (skill, *self.to_normalized(skill, x, y)) if self.normalize_actions else (skill, x, y)
 
     def expert_parameters(self, skill):
-        """The oracle's (x, y) for `skill` (index or name) in the current state."""
-        return self._core.expert_parameters(_skill_of(skill))
+        """The oracle's (x, y) for `skill` (index or name) in the current state, in the env's form."""
+        skill = _skill_of(skill)
+        x, y = self._core.expert_parameters(skill)
+        return self.to_normalized(skill, x, y) if self.normalize_actions else (x, y)
 
     def sample_action(self, rng=None):
         """A uniform skill with a uniform parameter in that skill's bounds (a numpy
-        Generator, else ``np_random``)."""
+        Generator, else ``np_random``), in the env's action form."""
         rng = self.np_random if rng is None else rng
         skill = int(rng.integers(len(self.param_bounds)))
         (x_lo, x_hi), (y_lo, y_hi) = self.param_bounds[skill]
-        return skill, float(rng.uniform(x_lo, x_hi)), float(rng.uniform(y_lo, y_hi))
+        x, y = float(rng.uniform(x_lo, x_hi)), float(rng.uniform(y_lo, y_hi))
+        return (skill, *self.to_normalized(skill, x, y)) if self.normalize_actions else (skill, x, y)
+
+    def to_metres(self, skill, u, v):
+        """Normalized parameters (u, v) of `skill` -> (x, y) [m]: [-1, 1] spans the
+        skill's box; beyond it the map goes on linearly (bounds are not enforced)."""
+        (x_lo, x_hi), (y_lo, y_hi) = self.param_bounds[_skill_of(skill)]
+        return x_lo + (float(u) + 1.0) * 0.5 * (x_hi - x_lo), y_lo + (float(v) + 1.0) * 0.5 * (y_hi - y_lo)
+
+    def to_normalized(self, skill, x, y):
+        """(x, y) [m] of `skill` -> its normalized parameters (the inverse of to_metres)."""
+        (x_lo, x_hi), (y_lo, y_hi) = self.param_bounds[_skill_of(skill)]
+        return 2.0 * (float(x) - x_lo) / (x_hi - x_lo) - 1.0, 2.0 * (float(y) - y_lo) / (y_hi - y_lo) - 1.0
 
     def state(self):
         """Block, drawer, cabinet and arm state (nested dicts of float64 arrays),
@@ -259,12 +289,12 @@ class TaskEnv(_Base):
 
     @property
     def result_hash(self):
-        """FNV-1a over the scene and every step result (C++ TaskEnv::resultHash)."""
+        """FNV-1a over the scene and every step result (C++ TaskEnv::resultHash), 16 hex digits."""
         return self._core.result_hash
 
     @property
     def state_hash(self):
-        """The world's state hash now (C++ World::stateHash)."""
+        """The world's state hash now (C++ World::stateHash), 16 hex digits."""
         return self._core.state_hash
 
     def __repr__(self):

@@ -10,19 +10,26 @@ from . import _skillseq as _core
 from ._env import resolve_path
 
 
-def train(method="improved", seed=1, steps=10000, out=None, config=None, *, resume=False, overwrite=False,
-          progress=False):
+def train(method="improved", seed=None, steps=None, out=None, config=None, *, resume=False, overwrite=False,
+          progress=False, wait=False):
     """Trains `method` as ``skillseq train --method M --seed S --steps N --out DIR
-    [--config FILE]`` does (the same files, byte for byte); returns a summary dict
-    (episodes, steps, finished, wall_seconds, last_eval). ``resume=True`` continues
-    the run in `out` from its config.yaml (method may be None). ``progress``:
-    progress lines on stderr. The GIL is released while it runs.
+    [--config FILE]`` does (the same files, byte for byte; seed 1 and 10000 steps
+    unless given); returns a summary dict (episodes, steps, finished,
+    wall_seconds, last_eval, skipped). ``resume=True`` continues the run in `out`
+    from its config.yaml (method may be None; config, seed and steps, if given,
+    must be the run's), or starts it there if `out` holds no run yet.
+    ``progress``: progress lines on stderr. The GIL is released while it runs.
+
+    One run, one process: `out` is locked (``out/run.lock``) while the run
+    trains. If another process holds it, nothing runs: one line on stderr and
+    ``skipped`` says who holds it (``wait=True`` waits for it instead).
     """
     if out is None:
         raise ValueError("train needs out=, the run directory")
-    config = resolve_path(config, _core.default_learner_config_path())
-    return _core.train(config, method or "", int(seed), int(steps), os.path.abspath(os.fspath(out)),
-                       bool(resume), bool(overwrite), bool(progress))
+    config_path = resolve_path(config, _core.default_learner_config_path())
+    return _core.train(config_path, config is not None, method or "", 1 if seed is None else int(seed),
+                       seed is not None, 10000 if steps is None else int(steps), steps is not None,
+                       os.path.abspath(os.fspath(out)), bool(resume), bool(overwrite), bool(progress), bool(wait))
 
 
 # Column types of episodes.csv and eval.csv (learning/trainer.cpp); a column

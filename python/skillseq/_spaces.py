@@ -2,6 +2,8 @@
 else small plain-Python stand-ins with the same constructor, attributes and
 behaviour for what skillseq uses (Box, Discrete, MultiDiscrete, Tuple)."""
 
+from types import SimpleNamespace
+
 import numpy as np
 
 try:  # optional: never required
@@ -205,6 +207,9 @@ class Tuple(Space):
         return isinstance(other, Tuple) and self.spaces == other.spaces
 
 
+#: The stand-ins themselves, also where gymnasium's spaces replace them below (their tests use these).
+plain = SimpleNamespace(Box=Box, Discrete=Discrete, MultiDiscrete=MultiDiscrete, Tuple=Tuple)
+
 if gymnasium is not None:  # pragma: no cover - depends on the machine
     from gymnasium.spaces import Box, Discrete, MultiDiscrete, Tuple  # noqa: F811  (the real ones win)
 
@@ -226,9 +231,12 @@ def observation_space(spec):
     return Box(low, high, dtype=np.float64)
 
 
-def action_space(spec):
-    """Tuple(Discrete(4) skill, Box(2) parameter (x, y) [m]); the box spans every skill's bounds."""
+def action_space(spec, normalized=False):
+    """Tuple(Discrete(4) skill, Box(2) parameter (x, y) [m]); the box spans every
+    skill's bounds. normalized: Box(-1, 1, (2,)), each skill's box mapped onto it."""
     bounds = np.asarray(spec["bounds"], dtype=np.float64)  # (skill, axis, lo/hi)
+    if normalized:
+        return Tuple((Discrete(len(bounds)), Box(-1.0, 1.0, shape=(2,), dtype=np.float64)))
     low = bounds[:, :, 0].min(axis=0)
     high = bounds[:, :, 1].max(axis=0)
     return Tuple((Discrete(len(bounds)), Box(low, high, dtype=np.float64)))

@@ -24,11 +24,11 @@ import numpy as np
 from . import _spaces
 
 
-def _worker(conn, task, overrides, info_timing):
+def _worker(conn, task, overrides, info_timing, normalize_actions):
     from ._env import TaskEnv  # imported in the child: a fresh ODE/OMPL state
 
     try:
-        env = TaskEnv(task, overrides, info_timing=info_timing)
+        env = TaskEnv(task, overrides, info_timing=info_timing, normalize_actions=normalize_actions)
     except BaseException as e:  # noqa: BLE001 - sent to the parent, re-raised there
         conn.send(("error", _pack(e)))
         conn.close()
@@ -95,7 +95,8 @@ def batch_infos(infos):
         if all(isinstance(v, (bool, np.bool_)) for v in values):
             arr = np.zeros(n, dtype=bool)
         elif all(isinstance(v, (int, np.integer)) for v in values):
-            # 64-bit hashes may exceed int64: those keep Python ints (object).
+            # An int beyond int64 (e.g. a scene seed >= 2^63) keeps Python ints
+            # (object); Gymnasium's own vector envs raise OverflowError there.
             fits = all(-2**63 <= int(v) < 2**63 for v in values)
             arr = np.zeros(n, dtype=np.int64) if fits else np.zeros(n, dtype=object)
         elif all(isinstance(v, (int, float, np.number)) for v in values):
@@ -127,7 +128,8 @@ class VectorEnv:
 
     metadata = {"autoreset_mode": "NextStep"}
 
-    def __init__(self, n, task=None, seeds=None, overrides=None, *, info_timing=False, context="spawn"):
+    def __init__(self, n, task=None, seeds=None, overrides=None, *, info_timing=False, normalize_actions=False,
+                 context="spawn"):
         if int(n) < 1:
             raise ValueError(f"VectorEnv needs n >= 1 (got {n})")
         if seeds is not None and len(seeds) != n:
@@ -143,7 +145,7 @@ class VectorEnv:
         ctx = mp.get_context(context)
         for _ in range(self.num_envs):
             parent, child = ctx.Pipe()
-            proc = ctx.Process(target=_worker, args=(child, task, overrides, info_timing), daemon=True)
+            proc = ctx.Process(target=_worker, args=(child, task, overrides, info_timing, normalize_actions), daemon=True)
             proc.start()
             child.close()
             self._conns.append(parent)
@@ -156,7 +158,7 @@ class VectorEnv:
             self.close()
             raise
         self.single_observation_space = _spaces.observation_space(spec)
-        self.single_action_space = _spaces.action_space(spec)
+        self.single_action_space = _spaces.action_space(spec, normalized=bool(normalize_actions))
         low = np.broadcast_to(self.single_observation_space.low, (n,) + self.single_observation_space.shape)
         high = np.broadcast_to(self.single_observation_space.high, (n,) + self.single_observation_space.shape)
         self.observation_space = _spaces.Box(low, high, dtype=np.float64)

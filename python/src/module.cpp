@@ -1,5 +1,7 @@
 // _skillseq: the pybind11 layer under the `skillseq` Python package. It stays
-// thin: C++ types in, plain Python values and float64 arrays out. The Gymnasium
+// thin: C++ types in, plain Python values and float64 arrays out. 64-bit hashes
+// go out as 16 lower-case hex digits (learning::hashHex): as ints they pass
+// 2^63, which Gymnasium's vector envs cannot stack into their int64 info arrays. The Gymnasium
 // API, spaces, the vector env and run files are Python (python/skillseq/).
 #include <array>
 #include <chrono>
@@ -21,7 +23,10 @@
 #include "learning/agent.h"
 #include "learning/evaluation.h"
 #include "learning/learner_config.h"
+#include "learning/provenance.h"
 #include "learning/revision.h"
+#include "learning/run_lock.h"
+#include "learning/run_request.h"
 #include "learning/task_environment.h"
 #include "learning/trainer.h"
 #include "planning/motion_planner.h"
@@ -121,7 +126,7 @@ py::dict worldState(const world::World& w) {
   d["stages"] = stagesDict(w.stages());
   d["diverged"] = s.diverged;
   d["solver_messages"] = s.solver_messages;
-  d["state_hash"] = w.stateHash();
+  d["state_hash"] = learning::hashHex(w.stateHash());
   d["seed"] = w.seed();
   return d;
 }
@@ -210,7 +215,7 @@ class TaskEnvBinding {
     d["plan_ms"] = r.outcome.plan_ms;
     d["physics_ms"] = r.outcome.physics_ms;
     d["step_ms"] = step_ms;  // the whole C++ call, for the binding's overhead
-    d["result_hash"] = env_->taskEnv().resultHash();
+    d["result_hash"] = learning::hashHex(env_->taskEnv().resultHash());
     return d;
   }
 
@@ -228,7 +233,7 @@ class TaskEnvBinding {
     d["stage"] = env_->taskEnv().stage();
     d["steps"] = env_->taskEnv().steps();
     d["done"] = env_->taskEnv().done();
-    d["result_hash"] = env_->taskEnv().resultHash();
+    d["result_hash"] = learning::hashHex(env_->taskEnv().resultHash());
     return d;
   }
 
@@ -334,39 +339,45 @@ py::dict evalDict(const learning::EvalResult& e) {
   return d;
 }
 
-// `skillseq train` (bench/cli/cmd_learning.cpp runTrain), for Python.
-py::dict train(const std::string& config_path, const std::string& method, std::uint64_t seed,
-               std::uint64_t steps, const std::string& out, bool resume, bool overwrite, bool progress) {
+// `skillseq train` (bench/cli/cmd_learning.cpp runTrain), for Python: the same
+// lock and the same resolution of start / resume (learning/run_request.h).
+py::dict train(const std::string& config_path, bool config_given, const std::string& method, std::uint64_t seed,
+               bool seed_given, std::uint64_t steps, bool steps_given, const std::string& out, bool resume,
+               bool overwrite, bool progress, bool wait) {
   learning::AgentRegistry registry;
   learning::addDefaultAgents(registry);
-  learning::LearnerConfig config;
-  learning::TrainOptions o;
-  o.out_dir = out;
-  o.resume = resume;
-  o.overwrite = overwrite;
-  o.progress = progress ? &std::cerr : nullptr;
-  if (resume) {
-    // The run's own config.yaml decides everything, as `skillseq train --resume`.
-    const learning::RunInfo info = learning::readRunInfo(out, registry.names());
-    config = info.config;
-    if (!method.empty() && method != config.method)
-      throw Error("resume: the run in " + out + " is of method " + config.method + ", not " + method);
-    o.seed = info.seed;
-    o.steps = info.steps;
-  } else {
-    config = learning::LearnerConfig::load(config_path, registry.names());
-    if (!method.empty()) {
-      registry.require(method);
-      config.method = method;
-    }
-    o.seed = seed;
-    o.steps = steps;
+  py::dict d;
+  d["out"] = out;
+  std::optional<learning::DirLock> lock;
+  try {
+    // Waiting (wait=True) blocks in C++: release the GIL meanwhile.
+    py::gil_scoped_release release;
+    lock.emplace(out, learning::kRunLockName, wait, &std::cerr);
+  } catch (const learning::RunTakenError& e) {
+    std::cerr << "skillseq.train: skipped: " << e.what() << " (wait=True to wait for it)" << std::endl;
+    d["skipped"] = std::string(e.what());
+    d["finished"] = false;
+    return d;
   }
+  learning::RunRequest q;
+  q.out = out;
+  q.config = config_path;
+  q.config_given = config_given;
+  q.method = method;
+  q.seed = seed;
+  q.seed_given = seed_given;
+  q.steps = steps;
+  q.steps_given = steps_given;
+  q.resume = resume;
+  q.overwrite = overwrite;
+  learning::ResolvedRun resolved = learning::resolveRun(q, registry, &std::cerr);
+  const learning::LearnerConfig& config = resolved.config;
+  learning::TrainOptions& o = resolved.options;
+  o.progress = progress ? &std::cerr : nullptr;
   const learning::TrainResult r = withoutGil([&] {
     std::unique_ptr<learning::Environment> env = learning::makeEnvironment(config);
     return learning::train(config, o, *env, registry);
   });
-  py::dict d;
   d["method"] = config.method;
   d["seed"] = o.seed;
   d["episodes"] = r.episodes;
@@ -374,7 +385,7 @@ py::dict train(const std::string& config_path, const std::string& method, std::u
   d["finished"] = r.finished;
   d["wall_seconds"] = r.wall_seconds;
   d["last_eval"] = r.last_eval ? py::object(evalDict(*r.last_eval)) : py::object(py::none());
-  d["out"] = out;
+  d["skipped"] = py::none();
   return d;
 }
 
@@ -412,6 +423,8 @@ PYBIND11_MODULE(_skillseq, m) {
     return r.names();
   }, "Training methods (agent registry names).");
   m.def("default_task_path", &skills::defaultTaskPath);
+  m.def("task_max_steps", [](const std::string& path) { return skills::TaskConfig::load(path).env.max_steps; },
+        "env.max_steps of a task file (for gymnasium's registration), without building a world.");
   m.def("default_scene_path", &world::defaultScenePath);
   m.def("default_learner_config_path", &learning::defaultLearnerConfigPath);
   m.def("data_dir", &world::dataDir);
@@ -435,8 +448,8 @@ PYBIND11_MODULE(_skillseq, m) {
       .def_property_readonly("steps", [](const TaskEnvBinding& e) { return e.taskEnv().steps(); })
       .def_property_readonly("done", [](const TaskEnvBinding& e) { return e.taskEnv().done(); })
       .def_property_readonly("seed", [](const TaskEnvBinding& e) { return e.taskEnv().seed(); })
-      .def_property_readonly("result_hash", [](const TaskEnvBinding& e) { return e.taskEnv().resultHash(); })
-      .def_property_readonly("state_hash", [](const TaskEnvBinding& e) { return e.taskEnv().world().stateHash(); });
+      .def_property_readonly("result_hash", [](const TaskEnvBinding& e) { return learning::hashHex(e.taskEnv().resultHash()); })
+      .def_property_readonly("state_hash", [](const TaskEnvBinding& e) { return learning::hashHex(e.taskEnv().world().stateHash()); });
 
   py::class_<WorldBinding>(m, "WorldCore", "world::World; see skillseq.World")
       .def(py::init<const std::string&>(), py::arg("scene"))
@@ -453,7 +466,7 @@ PYBIND11_MODULE(_skillseq, m) {
         for (const world::Part& p : w.world().parts()) names.push_back(p.name);
         return names;
       })
-      .def_property_readonly("state_hash", [](const WorldBinding& w) { return w.world().stateHash(); })
+      .def_property_readonly("state_hash", [](const WorldBinding& w) { return learning::hashHex(w.world().stateHash()); })
       .def_property_readonly("seed", [](const WorldBinding& w) { return w.world().seed(); })
       .def_property_readonly("dt", &WorldBinding::dt)
       .def_property_readonly("home", [](const WorldBinding& w) {
@@ -461,7 +474,8 @@ PYBIND11_MODULE(_skillseq, m) {
         return array(h.data(), h.size());
       });
 
-  m.def("train", &train, py::arg("config"), py::arg("method"), py::arg("seed"), py::arg("steps"), py::arg("out"),
-        py::arg("resume") = false, py::arg("overwrite") = false, py::arg("progress") = false,
+  m.def("train", &train, py::arg("config"), py::arg("config_given"), py::arg("method"), py::arg("seed"),
+        py::arg("seed_given"), py::arg("steps"), py::arg("steps_given"), py::arg("out"), py::arg("resume") = false,
+        py::arg("overwrite") = false, py::arg("progress") = false, py::arg("wait") = false,
         "learning::train as `skillseq train` runs it; the GIL is released meanwhile.");
 }

@@ -1,6 +1,6 @@
 // skillseq_replay: the C++ reference for the Python tests and overhead.py.
 // Reads commands from stdin, one per line, and answers each with a JSON line:
-//   reset SEED         -> {"reset": SEED, "observation": [...], "result_hash": H}
+//   reset SEED         -> {"reset": SEED, "observation": [...], "result_hash": "16 hex digits"}
 //   step K X Y         -> the step's reward, stage, flags, hashes and wall time
 //   oracle             -> a step with the oracle's action
 // X and Y are read with strtod, so Python's repr() passes doubles exactly.
@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "learning/provenance.h"
 #include "learning/task_environment.h"
 #include "planning/motion_planner.h"
 #include "skills/oracle.h"
@@ -43,7 +44,7 @@ int run(const std::string& task) {
       const learning::Observation o = env.reset(seed);
       std::printf("{\"reset\": %llu, ", seed);
       printObservation(o);
-      std::printf(", \"result_hash\": %llu}\n", static_cast<unsigned long long>(env.taskEnv().resultHash()));
+      std::printf(", \"result_hash\": \"%s\"}\n", learning::hashHex(env.taskEnv().resultHash()).c_str());
     } else if (cmd == "step" || cmd == "oracle") {
       skills::Action a;
       if (cmd == "oracle") {
@@ -62,9 +63,9 @@ int run(const std::string& task) {
                   static_cast<int>(a.skill), a.x, a.y, s.reward, s.stage, s.new_stage, s.done ? "true" : "false",
                   s.invalid ? "true" : "false", s.collision ? "true" : "false", s.end_reason.c_str());
       printObservation(s.observation);
-      std::printf(", \"result_hash\": %llu, \"state_hash\": %llu, \"step_ms\": %.6f}\n",
-                  static_cast<unsigned long long>(env.taskEnv().resultHash()),
-                  static_cast<unsigned long long>(env.taskEnv().world().stateHash()), ms);
+      std::printf(", \"result_hash\": \"%s\", \"state_hash\": \"%s\", \"step_ms\": %.6f}\n",
+                  learning::hashHex(env.taskEnv().resultHash()).c_str(),
+                  learning::hashHex(env.taskEnv().world().stateHash()).c_str(), ms);
     } else {
       throw Error("unknown command '" + cmd + "'; known: reset SEED, step K X Y, oracle");
     }

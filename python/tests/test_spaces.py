@@ -6,21 +6,22 @@ import pytest
 
 import skillseq
 from skillseq import _spaces
+from skillseq._spaces import plain
 
 
 def test_box_shape_bounds_and_dtype():
-    box = _spaces.Box(np.array([0.0, -1.0]), np.array([1.0, 0.0]), dtype=np.float64)
+    box = plain.Box(np.array([0.0, -1.0]), np.array([1.0, 0.0]), dtype=np.float64)
     assert box.shape == (2,) and box.dtype == np.float64
     assert box.low.shape == box.high.shape == box.shape
-    assert _spaces.Box(0.0, 1.0).shape == (1,)  # scalar bounds give shape (1,)
+    assert plain.Box(0.0, 1.0).shape == (1,)  # scalar bounds give shape (1,)
     with pytest.raises(ValueError):
-        _spaces.Box(1.0, 0.0)
+        plain.Box(1.0, 0.0)
     with pytest.raises(ValueError):
-        _spaces.Box(np.nan, 1.0)
+        plain.Box(np.nan, 1.0)
 
 
 def test_box_contains_needs_dtype_shape_and_bounds():
-    box = _spaces.Box(np.zeros(2), np.ones(2), dtype=np.float32)
+    box = plain.Box(np.zeros(2), np.ones(2), dtype=np.float32)
     assert box.contains(np.array([0.5, 0.5], dtype=np.float32))
     assert not box.contains(np.array([0.5, 0.5]))  # float64 does not cast safely to float32
     assert not box.contains(np.array([0.5], dtype=np.float32))
@@ -29,7 +30,7 @@ def test_box_contains_needs_dtype_shape_and_bounds():
 
 
 def test_box_sample_is_seeded_and_inside():
-    box = _spaces.Box(np.zeros(3), np.ones(3), dtype=np.float64)
+    box = plain.Box(np.zeros(3), np.ones(3), dtype=np.float64)
     box.seed(123)
     a = [box.sample() for _ in range(5)]
     box.seed(123)
@@ -43,7 +44,7 @@ def test_box_sample_is_seeded_and_inside():
 
 
 def test_discrete_members_and_samples():
-    d = _spaces.Discrete(4)
+    d = plain.Discrete(4)
     assert d.shape == () and d.dtype == np.int64
     assert d.contains(3) and d.contains(np.int64(0)) and d.contains(np.array(2))
     assert not d.contains(4) and not d.contains(1.0) and not d.contains(np.array([1]))
@@ -55,7 +56,7 @@ def test_discrete_members_and_samples():
 
 
 def test_tuple_seeds_its_subspaces():
-    t = _spaces.Tuple((_spaces.Discrete(4), _spaces.Box(np.zeros(2), np.ones(2), dtype=np.float64)))
+    t = plain.Tuple((plain.Discrete(4), plain.Box(np.zeros(2), np.ones(2), dtype=np.float64)))
     assert t.shape is None and t.dtype is None and len(t) == 2
     t.seed(123)
     a = [t.sample() for _ in range(4)]
@@ -67,7 +68,7 @@ def test_tuple_seeds_its_subspaces():
 
 
 def test_multi_discrete_samples_and_members():
-    m = _spaces.MultiDiscrete([4, 4, 4])
+    m = plain.MultiDiscrete([4, 4, 4])
     m.seed(1)
     s = m.sample()
     assert s.shape == (3,) and s.dtype == np.int64 and m.contains(s)
@@ -102,7 +103,8 @@ def test_gymnasium_is_used_when_importable(env):
     assert isinstance(env.action_space, gymnasium.spaces.Tuple)
     from gymnasium.utils.env_checker import check_env
 
-    check_env(env, skip_render_check=True)
+    with pytest.warns(UserWarning, match="symmetric and normalized space"):  # metres: test_gymnasium.py
+        check_env(env, skip_render_check=True)
 
 
 _STUB = '''

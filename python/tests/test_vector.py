@@ -39,7 +39,7 @@ def test_vector_env_equals_sequential_envs():
                 e_obs, e_reward, e_term, e_trunc, e_hash = expected[i][t + 1]
                 assert np.array_equal(obs[i], e_obs) and rewards[i] == e_reward
                 assert terminated[i] == e_term and truncated[i] == e_trunc
-                assert int(infos["result_hash"][i]) == e_hash
+                assert infos["result_hash"][i] == e_hash
 
 
 def test_next_step_autoreset_and_worker_errors():
@@ -110,7 +110,7 @@ def test_send_recv_equals_sequential_envs_whatever_order_they_finish_in():
             assert len(ids) >= 1 and obs.shape == (len(ids), 6) and list(ids) == sorted(ids)
             for j, i in enumerate(ids):
                 was_reset = "_scene_seed" in infos and infos["_scene_seed"][j]
-                tag = infos["scene_seed"][j] if was_reset else int(infos["result_hash"][j])
+                tag = infos["scene_seed"][j] if was_reset else infos["result_hash"][j]
                 got[i].append((obs[j], rewards[j], terminated[j], truncated[j], tag))
                 if len(got[i]) < lengths[i]:
                     venv.send([env.sample_action(rngs[i])], env_ids=[i])
