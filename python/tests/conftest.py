@@ -64,3 +64,23 @@ def env():
     e = skillseq.TaskEnv()
     yield e
     e.close()
+
+
+def next_step_rows(env, seed, actions, reset_key="result_hash"):
+    """A lone env under Gymnasium's NEXT_STEP autoreset, written out: after an
+    episode ends, the next step resets (np_random's next scene), ignores its
+    action and gives reward 0 and both flags False. Returns the first reset's
+    (obs, info) and one (obs, reward, terminated, truncated, tag) per action,
+    tag being info[reset_key] on a reset and info["result_hash"] on a step."""
+    first = env.reset(seed=seed)
+    rows, ended = [], False
+    for action in actions:
+        if ended:
+            obs, info = env.reset()
+            rows.append((obs, 0.0, False, False, info[reset_key]))
+            ended = False
+        else:
+            obs, reward, terminated, truncated, info = env.step(action)
+            rows.append((obs, reward, terminated, truncated, info["result_hash"]))
+            ended = terminated or truncated
+    return first, rows

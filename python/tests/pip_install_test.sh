@@ -18,7 +18,8 @@ fi
 mkdir -p "$work"
 rm -rf "$work/wheels" "$work/venv" "$work/elsewhere"
 t0=$(date +%s)
-CMAKE_BUILD_PARALLEL_LEVEL=2 "$py" -m pip wheel -q --no-build-isolation --no-deps --disable-pip-version-check \
+# Make on every machine (ninja may or may not be installed; the kept build tree must not switch).
+CMAKE_GENERATOR="Unix Makefiles" CMAKE_BUILD_PARALLEL_LEVEL=2 "$py" -m pip wheel -q --no-build-isolation --no-deps --disable-pip-version-check \
   -w "$work/wheels" --config-settings=build-dir="$work/build" "$src/python"
 wheel=$(ls "$work"/wheels/skillseq-*.whl)
 echo "pip_install_test: built $(basename "$wheel") in $(( $(date +%s) - t0 )) s"

@@ -16,6 +16,7 @@ from gymnasium.utils.env_checker import check_env
 
 import skillseq
 import skillseq.wrappers as wrappers
+from conftest import next_step_rows
 
 ENV_ID = "skillseq/DrawerBlock-v0"
 SHORT = {"env.max_steps": 3}  # episodes of 3 skills: the vector tests pass two autoresets
@@ -98,22 +99,10 @@ def _actions(steps, n):
 
 
 def _alone(seed, actions):
-    """A lone env with Gymnasium's NEXT_STEP autoreset written out: the step after
-    an episode ends resets (np_random's next scene), ignores its action and
-    returns reward 0 and both flags False."""
+    """A lone env with NEXT_STEP autoreset written out (conftest.next_step_rows)."""
     env = skillseq.TaskEnv(overrides=SHORT, normalize_actions=True)
-    obs, info = env.reset(seed=seed)
-    rows, ended = [(obs, 0.0, False, False, info["result_hash"])], False
-    for a in actions:
-        if ended:
-            obs, info = env.reset()
-            rows.append((obs, 0.0, False, False, info["result_hash"]))
-            ended = False
-        else:
-            obs, reward, terminated, truncated, info = env.step(a)
-            rows.append((obs, reward, terminated, truncated, info["result_hash"]))
-            ended = terminated or truncated
-    return rows
+    (obs, info), rows = next_step_rows(env, seed, actions)
+    return [(obs, 0.0, False, False, info["result_hash"])] + rows
 
 
 def _vector_rows(venv, actions):

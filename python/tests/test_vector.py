@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 import skillseq
+from conftest import next_step_rows
 
 SEEDS = [11, 12]
 
@@ -75,19 +76,7 @@ def _stream_alone(env, seed, n, overrides_rng_seed):
     """What env i of the async loop below runs, alone: n iterations of a random
     action from its own Generator; an ended episode resets at the next one."""
     rng = np.random.default_rng(overrides_rng_seed)
-    obs, _ = env.reset(seed=seed)
-    rows, ended = [], False
-    for _ in range(n):
-        action = env.sample_action(rng)
-        if ended:
-            obs, info = env.reset()
-            rows.append((obs, 0.0, False, False, info["scene_seed"]))
-            ended = False
-        else:
-            obs, reward, terminated, truncated, info = env.step(action)
-            rows.append((obs, reward, terminated, truncated, info["result_hash"]))
-            ended = terminated or truncated
-    return rows
+    return next_step_rows(env, seed, [env.sample_action(rng) for _ in range(n)], reset_key="scene_seed")[1]
 
 
 def test_send_recv_equals_sequential_envs_whatever_order_they_finish_in():
