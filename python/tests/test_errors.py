@@ -81,3 +81,23 @@ def test_world_and_train_errors(tmp_path):
         skillseq.load_run(tmp_path)
     with pytest.raises(ValueError):
         skillseq.train(steps=1)  # no out=
+    with pytest.raises(skillseq.ConfigError, match=r"no such file \(not a training run directory\?\)"):
+        skillseq.train(out=tmp_path / "empty", resume=True, method=None)  # nothing to resume, nothing to start from
+    run = tmp_path / "run1"
+    skillseq.train(method="random", seed=1, steps=3, out=run)
+    with pytest.raises(skillseq.Error, match="has seed 1"):
+        skillseq.train(method=None, seed=2, out=run, resume=True)  # a resume must repeat the run's flags
+    with pytest.raises(skillseq.Error, match="was started from"):
+        skillseq.train(method=None, out=run, resume=True, config=skillseq.data_dir() + "/experiments/toy.yaml")
+
+
+def test_normalized_actions_keep_the_errors():
+    env = skillseq.TaskEnv(normalize_actions=True)
+    env.reset(seed=1)
+    with pytest.raises(ValueError, match="action parameter x must be finite"):
+        env.step((0, math.nan, 0.0))
+    with pytest.raises(ValueError, match="unknown skill 'lift'"):
+        env.step(("lift", 0.0, 0.0))
+    with pytest.raises(ValueError, match="action must be"):
+        env.step((0, 0.5))
+    assert env.steps == 0

@@ -2,6 +2,7 @@
 
 import os
 import subprocess
+import time
 
 import numpy as np
 import pytest
@@ -59,3 +60,39 @@ def test_train_refuses_an_existing_run_and_resumes_it(python_run):
     again = skillseq.train(out=out, resume=True, method=None)  # finished: nothing left to do
     assert again["steps"] == summary["steps"] and again["episodes"] == summary["episodes"]
     assert os.path.exists(os.path.join(out, "checkpoint.txt"))
+
+
+def test_python_train_takes_the_run_lock(tmp_path, capfd):
+    # One run, one process: while a CLI train holds the run, skillseq.train skips
+    # it with one line naming the holder; wait=True waits and then finds it done.
+    if CLI is None:
+        pytest.skip("the skillseq CLI is not built")
+    out = tmp_path / "held"
+    holder = subprocess.Popen([CLI, "train", "--method", "improved", "--seed", "2", "--steps", "200",
+                               "--out", str(out), "--quiet"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        for _ in range(600):
+            if (out / "run.lock").exists() and (out / "run.lock").read_text():
+                break
+            time.sleep(0.05)
+        skipped = skillseq.train(method="improved", seed=2, steps=200, out=out, resume=True)
+        assert skipped["skipped"].startswith(f"{out} is taken by pid {holder.pid} on host ")
+        assert not skipped["finished"]
+        err = capfd.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and err[0].startswith("skillseq.train: skipped: ") and "wait=True" in err[0]
+        waited = skillseq.train(out=out, resume=True, method=None, wait=True)
+        assert waited["skipped"] is None and waited["finished"] and waited["steps"] >= 200
+    finally:
+        holder.wait(timeout=120)
+    assert holder.returncode == 0 and not (out / "run.lock").exists()
+
+
+def test_a_runs_config_yaml_trains_the_same_run_again(python_run, tmp_path):
+    # config.yaml says `train --config` takes it: its run: section is the record of
+    # that run, not settings, so the same seed and steps give the same files.
+    out, _ = python_run
+    again = tmp_path / "again"
+    skillseq.train(method=None, seed=1, steps=STEPS, out=again, config=out / "config.yaml")
+    for name in ("episodes.csv", "eval.csv", "sources.csv"):
+        assert (again / name).read_bytes() == (out / name).read_bytes(), name
+    assert "`train --config` takes it" in (out / "config.yaml").read_text().splitlines()[0]
