@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 import skillseq
+from conftest import next_step_rows
 
 SEEDS = [11, 12]
 
@@ -39,7 +40,7 @@ def test_vector_env_equals_sequential_envs():
                 e_obs, e_reward, e_term, e_trunc, e_hash = expected[i][t + 1]
                 assert np.array_equal(obs[i], e_obs) and rewards[i] == e_reward
                 assert terminated[i] == e_term and truncated[i] == e_trunc
-                assert int(infos["result_hash"][i]) == e_hash
+                assert infos["result_hash"][i] == e_hash
 
 
 def test_next_step_autoreset_and_worker_errors():
@@ -75,19 +76,7 @@ def _stream_alone(env, seed, n, overrides_rng_seed):
     """What env i of the async loop below runs, alone: n iterations of a random
     action from its own Generator; an ended episode resets at the next one."""
     rng = np.random.default_rng(overrides_rng_seed)
-    obs, _ = env.reset(seed=seed)
-    rows, ended = [], False
-    for _ in range(n):
-        action = env.sample_action(rng)
-        if ended:
-            obs, info = env.reset()
-            rows.append((obs, 0.0, False, False, info["scene_seed"]))
-            ended = False
-        else:
-            obs, reward, terminated, truncated, info = env.step(action)
-            rows.append((obs, reward, terminated, truncated, info["result_hash"]))
-            ended = terminated or truncated
-    return rows
+    return next_step_rows(env, seed, [env.sample_action(rng) for _ in range(n)], reset_key="scene_seed")[1]
 
 
 def test_send_recv_equals_sequential_envs_whatever_order_they_finish_in():
@@ -110,7 +99,7 @@ def test_send_recv_equals_sequential_envs_whatever_order_they_finish_in():
             assert len(ids) >= 1 and obs.shape == (len(ids), 6) and list(ids) == sorted(ids)
             for j, i in enumerate(ids):
                 was_reset = "_scene_seed" in infos and infos["_scene_seed"][j]
-                tag = infos["scene_seed"][j] if was_reset else int(infos["result_hash"][j])
+                tag = infos["scene_seed"][j] if was_reset else infos["result_hash"][j]
                 got[i].append((obs[j], rewards[j], terminated[j], truncated[j], tag))
                 if len(got[i]) < lengths[i]:
                     venv.send([env.sample_action(rngs[i])], env_ids=[i])
