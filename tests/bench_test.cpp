@@ -325,27 +325,39 @@ BOOST_AUTO_TEST_CASE(perf_reports_the_physics_modes_and_the_training_split) {
   std::map<std::string, std::pair<double, std::string>> rows;
   for (auto it = std::sregex_iterator(json.begin(), json.end(), row); it != std::sregex_iterator(); ++it)
     rows[(*it)[1]] = {std::stod((*it)[2]), (*it)[4]};
-  for (const char* mode : {"dynamic_hash", "dynamic_simple", "hybrid_simple", "hybrid_simple_autodisable"}) {
+  for (const char* mode : {"dynamic_hash", "dynamic_simple", "hybrid_simple", "hybrid_simple_autodisable",
+                           "hybrid_wrist_simple_autodisable", "free_step", "free_skip", "free_skip_strokes"}) {
     BOOST_TEST_CONTEXT(mode) {
-      const auto r = rows.find(std::string("physics_step_") + mode);
+      const auto r = rows.find(std::string("physics_") + mode);
       BOOST_TEST_REQUIRE((r != rows.end()));
       BOOST_TEST(r->second.first > 0.0);
       BOOST_TEST(r->second.second.find("stage 4 in 1/1") != std::string::npos, r->second.second);
     }
   }
+  // Only skip leaves out contact passes, and the modes before free motion take no free steps.
+  const auto share = [&](const char* mode, const char* what) {
+    std::smatch m;
+    const std::string& note = rows.at(std::string("physics_") + mode).second;
+    BOOST_REQUIRE(std::regex_search(note, m, std::regex(std::string("([0-9]+)% ") + what)));
+    return std::stoi(m[1]);
+  };
+  BOOST_TEST(share("hybrid_wrist_simple_autodisable", "free") == 0);
+  BOOST_TEST(share("free_step", "free") > 50);
+  BOOST_TEST(share("free_step", "without a contact pass") == 0);
+  BOOST_TEST(share("free_skip", "without a contact pass") > 30);
   BOOST_TEST_REQUIRE(rows.count("train_env_step") == 1u);
-  double share = 0.0;
+  double total = 0.0;
   int parts = 0;
   const std::regex pct(R"(([0-9.]+)% of the run)");
   for (const auto& [item, value] : rows) {
     std::smatch m;
     if (item.rfind("train_", 0) == 0 && std::regex_search(value.second, m, pct)) {
-      share += std::stod(m[1]);
+      total += std::stod(m[1]);
       ++parts;
     }
   }
   BOOST_TEST(parts == 8);
-  BOOST_TEST(share == 100.0, boost::test_tools::tolerance(0.01));  // 8 parts rounded to 0.1 %
+  BOOST_TEST(total == 100.0, boost::test_tools::tolerance(0.01));  // 8 parts rounded to 0.1 %
 }
 
 // Past the 8-colour palette a series keeps a colour but is dashed: no two

@@ -234,27 +234,41 @@ void runPerf(const PerfCli& c) {
     rows.push_back({"episode_oracle", medianOf(episodes), R, "one oracle episode (4 skills, reset excluded)"});
   });
   guarded("physics_modes", [&] {
-    // Per physics step on the oracle's episodes: every mode has to do the same work.
+    // Physics time per oracle episode in each mode, the same scenes for all:
+    // the modes differ in how many steps they take as well as in their cost.
     struct Mode {
       const char* name;
       const char* arm;
       const char* broad_phase;
       bool auto_disable;
-      int contact_links;  // physics.contact_dynamic_links
+      int contact_links;        // physics.contact_dynamic_links
+      const char* free_motion;  // physics.free_motion
+      int pull_multiple, push_multiple;  // pull/push.stroke_step_multiple
     };
-    for (const Mode& m : {Mode{"dynamic_hash", "dynamic", "hash", false, 7}, Mode{"dynamic_simple", "dynamic", "simple", false, 7},
-                          Mode{"hybrid_simple", "hybrid", "simple", false, 7},
-                          Mode{"hybrid_simple_autodisable", "hybrid", "simple", true, 7},
-                          Mode{"hybrid_wrist_simple_autodisable", "hybrid", "simple", true, 3}}) {
+    const Mode modes[] = {
+        {"dynamic_hash", "dynamic", "hash", false, 7, "dynamic", 1, 1},  // e25591f
+        {"dynamic_simple", "dynamic", "simple", false, 7, "dynamic", 1, 1},
+        {"hybrid_simple", "hybrid", "simple", false, 7, "dynamic", 1, 1},
+        {"hybrid_simple_autodisable", "hybrid", "simple", true, 7, "dynamic", 1, 1},
+        {"hybrid_wrist_simple_autodisable", "hybrid", "simple", true, 3, "dynamic", 1, 1},  // 735144c .. 5d49059
+        {"free_step", "hybrid", "simple", true, 3, "step", 1, 1},
+        {"free_skip", "hybrid", "simple", true, 3, "skip", 1, 1},
+        {"free_skip_strokes", "hybrid", "simple", true, 3, "skip", config.pull.stroke_step_multiple,
+         config.push.stroke_step_multiple},  // the default
+    };
+    for (const Mode& m : modes) {
       guarded(std::string("physics_") + m.name, [&] {
         skills::TaskConfig mc = config;
         mc.scene.physics.arm = m.arm;
         mc.scene.physics.broad_phase = m.broad_phase;
         mc.scene.physics.auto_disable = m.auto_disable;
         mc.scene.physics.contact_dynamic_links = m.contact_links;
+        mc.scene.physics.free_motion = m.free_motion;
+        mc.pull.stroke_step_multiple = m.pull_multiple;
+        mc.push.stroke_step_multiple = m.push_multiple;
         skills::TaskEnv menv(mc);
-        std::vector<double> per_step;
-        std::uint64_t kinematic = 0, steps = 0;
+        std::vector<double> per_episode, per_step;
+        std::uint64_t kinematic = 0, free = 0, unchecked = 0, steps = 0;
         int done4 = 0;
         for (int r = 0; r < R; ++r) {
           menv.reset(500 + static_cast<std::uint64_t>(r));
@@ -266,18 +280,27 @@ void runPerf(const PerfCli& c) {
             physics += st.outcome.physics_ms;
             n += st.outcome.sim_steps;
           }
+          per_episode.push_back(physics);
           per_step.push_back(n > 0 ? physics / static_cast<double>(n) : std::nan(""));
-          kinematic += menv.world().state().kinematic_steps;
-          steps += menv.world().state().step;
+          const world::WorldState ws = menv.world().state();
+          kinematic += ws.kinematic_steps;
+          free += ws.free_steps;
+          unchecked += ws.unchecked_steps;
+          steps += ws.step;
           done4 += menv.stage() >= 4 ? 1 : 0;
         }
-        char note[240];
+        const auto pct = [&](std::uint64_t k) {
+          return steps > 0 ? 100.0 * static_cast<double>(k) / static_cast<double>(steps) : 0.0;
+        };
+        char note[400];
         std::snprintf(note, sizeof note,
-                      "physics.arm %s, contact_dynamic_links %d, broad_phase %s, auto_disable %s: per step of the "
-                      "oracle's skills; %.0f%% of steps kinematic; stage 4 in %d/%d",
-                      m.arm, m.contact_links, m.broad_phase, m.auto_disable ? "on" : "off",
-                      steps > 0 ? 100.0 * static_cast<double>(kinematic) / static_cast<double>(steps) : 0.0, done4, R);
-        rows.push_back({std::string("physics_step_") + m.name, medianOf(per_step), R, note});
+                      "ms of physics per oracle episode; physics.arm %s, contact_dynamic_links %d, broad_phase %s, "
+                      "auto_disable %s, free_motion %s, stroke multiples %d/%d: %.0f steps per episode at %.1f us, "
+                      "%.0f%% kinematic, %.0f%% free, %.0f%% without a contact pass; stage 4 in %d/%d",
+                      m.arm, m.contact_links, m.broad_phase, m.auto_disable ? "on" : "off", m.free_motion,
+                      m.pull_multiple, m.push_multiple, static_cast<double>(steps) / R, 1e3 * medianOf(per_step),
+                      pct(kinematic), pct(free), pct(unchecked), done4, R);
+        rows.push_back({std::string("physics_") + m.name, medianOf(per_episode), R, note});
       });
     }
   });
