@@ -53,7 +53,7 @@ void runGrasp(MotionExecutor& ex, double x, double y) {
   // Guarded: a finger landing on the block stops the descent instead of crushing it.
   ex.moveLine(pose(k.grasp_height), c.motion.line_speed, LineMode::kGuarded, "descend");
   ex.gripper(true, "close");
-  ex.moveLine(pose(k.lift_height), c.motion.line_speed, LineMode::kContact, "lift");
+  ex.moveLine(pose(k.lift_height), c.motion.line_speed, LineMode::kContact, "lift", k.lift_step_multiple);
 }
 
 }  // namespace skillseq::skills::detail

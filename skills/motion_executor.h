@@ -55,14 +55,17 @@ class MotionExecutor {
   SkillOutcome finish();
 
   /// Plans (OMPL) and executes a free-space move to `goal`.
-  bool moveTo(const Vector7d& goal, const std::string& phase);
+  /// With `step_multiple` > 1 the path is timed and tracked at that multiple
+  /// of physics.dt (as moveLine).
+  bool moveTo(const Vector7d& goal, const std::string& phase, int step_multiple = 1);
   /// Extra acceptance test for IK solutions, e.g. "the next Cartesian line
   /// from here is feasible".
   using Acceptor = std::function<bool(const Vector7d&)>;
 
   /// IK for a tool pose (collision-checked, seeded from the current posture,
   /// and accepted by `accept` if given), then moveTo.
-  bool moveToPose(const Eigen::Isometry3d& X_WT, const std::string& phase, const Acceptor& accept = {});
+  bool moveToPose(const Eigen::Isometry3d& X_WT, const std::string& phase, const Acceptor& accept = {},
+                  int step_multiple = 1);
   /// Whether a straight tool line from posture q to X_WT is feasible (no
   /// motion) with the planner ignoring `allowed`; `q_end` (if given) receives
   /// the posture at its end.

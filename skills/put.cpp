@@ -22,11 +22,14 @@ void runPut(MotionExecutor& ex, double x, double y) {
                                                   {{}, w.partIds().drawer, true}};
   ex.allow(fingers_block);
   // A carry posture from which lowering and the retreat back up are straight lines.
-  ex.moveToPose(pose(k.carry_height), "carry", [&](const Vector7d& q) {
-    Vector7d low;
-    return ex.lineFeasible(q, pose(k.release_height), lowering, &low) &&
-           ex.lineFeasible(low, pose(k.carry_height), fingers_block);
-  });
+  ex.moveToPose(
+      pose(k.carry_height), "carry",
+      [&](const Vector7d& q) {
+        Vector7d low;
+        return ex.lineFeasible(q, pose(k.release_height), lowering, &low) &&
+               ex.lineFeasible(low, pose(k.carry_height), fingers_block);
+      },
+      k.carry_step_multiple);
   ex.plannerAllow(lowering);
   ex.moveLine(pose(k.release_height), c.motion.line_speed, LineMode::kContact, "lower");
   ex.gripper(false, "release");  // also re-reads the scene and drops the attachment

@@ -122,6 +122,7 @@ TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
   grasp.read("grasp_height", c.grasp.grasp_height, 0.0, 0.2);
   readPositive(grasp, "lift_height", c.grasp.lift_height, 1.0);
   grasp.read("yaw_search_radius", c.grasp.yaw_search_radius, 0.0, 1.0);
+  grasp.read("lift_step_multiple", c.grasp.lift_step_multiple, 1, 8);
   if (c.grasp.pregrasp_height <= c.grasp.grasp_height)
     grasp.fail("pregrasp_height", "must be above grasp.grasp_height");
 
@@ -134,6 +135,7 @@ TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
   ConfigMap put = top.section("put");
   readPositive(put, "carry_height", c.put.carry_height, 1.0);
   readPositive(put, "release_height", c.put.release_height, 1.0);
+  put.read("carry_step_multiple", c.put.carry_step_multiple, 1, 8);
   if (c.put.release_height > c.put.carry_height)
     put.fail("release_height", "must not be above put.carry_height");
 

@@ -64,6 +64,10 @@ struct GraspConfig {
   double grasp_height{0.02};      ///< TCP above the table when closing [m].
   double lift_height{0.15};       ///< TCP above the table after lifting [m].
   double yaw_search_radius{0.06};  ///< Align to a block within this distance of (x, y) [m].
+  /// The lift (the block in the fingers) steps the physics at this multiple of
+  /// physics.dt (grasp and put tolerance curves equal to every-dt's at 2, within
+  /// 0.03 at 4); 1: every dt. In [1, 8].
+  int lift_step_multiple{2};
 };
 
 struct PushConfig {
@@ -78,6 +82,10 @@ struct PushConfig {
 struct PutConfig {
   double carry_height{0.2875};    ///< TCP above the table while carrying [m].
   double release_height{0.2175};  ///< TCP above the table when opening [m].
+  /// The carry to above (x, y) steps at this multiple of physics.dt (put's curve
+  /// equal to every-dt's at 2 and 3; the lowering stays at every dt: at 2 it
+  /// moved put at 8 cm by 0.10). In [1, 8].
+  int carry_step_multiple{3};
 };
 
 struct RewardConfig {

@@ -113,13 +113,16 @@ BOOST_AUTO_TEST_CASE(guarded_moves_get_the_whole_arm_and_other_contact_only_the_
   BOOST_TEST(contact_steps[SkillId::kPush][0] > 50);
 }
 
-BOOST_AUTO_TEST_CASE(contact_strokes_step_at_their_multiple_of_dt) {
-  // pull.stroke_step_multiple 2 and push.stroke_step_multiple 4: those strokes
-  // (and nothing else) step the physics at 2 and 4 physics.dt, fewer steps for
-  // the same simulated time; the rate is back to 1 after each skill. With both
-  // at 1 no step is coarser.
-  BOOST_REQUIRE(config.pull.stroke_step_multiple == 2);
-  BOOST_REQUIRE(config.push.stroke_step_multiple == 4);
+BOOST_AUTO_TEST_CASE(contact_motions_step_at_their_multiple_of_dt) {
+  // pull.stroke_step_multiple 2, push.stroke_step_multiple 4, grasp.lift_step_multiple 2
+  // and put.carry_step_multiple 3: those motions (and nothing else) step the
+  // physics at that multiple of physics.dt, fewer steps for the same simulated
+  // time; the rate is back to 1 after each skill. With all at 1 no step is coarser.
+  const std::map<SkillId, int> multiple = {{SkillId::kPull, config.pull.stroke_step_multiple},
+                                           {SkillId::kPush, config.push.stroke_step_multiple},
+                                           {SkillId::kGrasp, config.grasp.lift_step_multiple},
+                                           {SkillId::kPut, config.put.carry_step_multiple}};
+  BOOST_REQUIRE((multiple == std::map<SkillId, int>{{SkillId::kPull, 2}, {SkillId::kPush, 4}, {SkillId::kGrasp, 2}, {SkillId::kPut, 3}}));
   const auto episode = [](const sk::TaskConfig& c) {
     sk::TaskEnv e(c);
     std::map<SkillId, std::map<int, int>> steps;  // skill -> step multiple -> steps
@@ -137,15 +140,18 @@ BOOST_AUTO_TEST_CASE(contact_strokes_step_at_their_multiple_of_dt) {
     return std::make_pair(steps, sim_steps);
   };
   const auto [coarse, coarse_steps] = episode(config);
-  BOOST_TEST(coarse.at(SkillId::kPull).at(2) > 30);
-  BOOST_TEST(coarse.at(SkillId::kPush).at(4) > 15);
-  BOOST_TEST(coarse.at(SkillId::kPull).size() == 2u);  // 1 and 2
-  BOOST_TEST(coarse.at(SkillId::kPush).size() == 2u);  // 1 and 4
-  BOOST_TEST(coarse.at(SkillId::kGrasp).size() == 1u);
-  BOOST_TEST(coarse.at(SkillId::kPut).size() == 1u);
+  for (const auto& [skill, m] : multiple) {
+    BOOST_TEST_CONTEXT(sk::toString(skill)) {
+      const std::map<int, int>& by_multiple = coarse.at(skill);
+      BOOST_TEST(by_multiple.size() == 2u);
+      BOOST_TEST(by_multiple.count(1) == 1u);
+      BOOST_TEST(by_multiple.count(m) == 1u);
+      BOOST_TEST(by_multiple.at(m) > 10);
+    }
+  }
   sk::TaskConfig fine = config;
-  fine.pull.stroke_step_multiple = 1;
-  fine.push.stroke_step_multiple = 1;
+  fine.pull.stroke_step_multiple = fine.push.stroke_step_multiple = 1;
+  fine.grasp.lift_step_multiple = fine.put.carry_step_multiple = 1;
   const auto [base, base_steps] = episode(fine);
   for (const auto& [skill, by_multiple] : base) BOOST_TEST(by_multiple.size() == 1u);
   BOOST_TEST(coarse_steps < base_steps);

@@ -66,6 +66,7 @@ grasp:
   grasp_height: 0.02
   lift_height: 0.15
   yaw_search_radius: 0.06
+  lift_step_multiple: 2     # the lift with the block at 2 x physics.dt (grasp and put curves unchanged; 1: every dt)
 
 push:
   approach: 0.06
@@ -76,6 +77,7 @@ push:
 put:
   carry_height: 0.2875
   release_height: 0.2175
+  carry_step_multiple: 3    # the carry at 3 x physics.dt (put's curve unchanged; lowering stays at every dt)
 
 # Exploration regions of each skill's (x, y) parameter.
 bounds:
