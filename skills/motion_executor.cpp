@@ -302,11 +302,11 @@ bool MotionExecutor::solvePose(const Eigen::Isometry3d& X_WT, Vector7d& q, const
 }
 
 bool MotionExecutor::moveToPose(const Eigen::Isometry3d& X_WT, const std::string& phase,
-                                const Acceptor& accept) {
+                                const Acceptor& accept, int step_multiple) {
   if (failed_) return false;
   Vector7d q;
   if (!solvePose(X_WT, q, phase, accept)) return false;
-  return moveTo(q, phase);
+  return moveTo(q, phase, step_multiple);
 }
 
 bool MotionExecutor::lineFeasible(const Vector7d& q, const Eigen::Isometry3d& X_WT,
@@ -321,7 +321,7 @@ bool MotionExecutor::lineFeasible(const Vector7d& q, const Eigen::Isometry3d& X_
   return line.ok();
 }
 
-bool MotionExecutor::moveTo(const Vector7d& goal, const std::string& phase) {
+bool MotionExecutor::moveTo(const Vector7d& goal, const std::string& phase, int step_multiple) {
   if (failed_) return false;
   finger_q_ = world_.fingerPositions()[0];
   Vector7d start = world_.jointPositions();
@@ -355,9 +355,9 @@ bool MotionExecutor::moveTo(const Vector7d& goal, const std::string& phase) {
   Vector7d amax = Vector7d::Constant(config_.motion.acceleration);
   t0 = Clock::now();
   const planning::JointTrajectory traj =
-      planning::timeParameterize(path, vmax, amax, config_.scene.physics.dt);
+      planning::timeParameterize(path, vmax, amax, config_.scene.physics.dt * step_multiple);
   outcome_.plan_ms += msSince(t0);
-  return track(traj.t, traj.q, traj.qd, LineMode::kFree, phase);
+  return track(traj.t, traj.q, traj.qd, LineMode::kFree, phase, step_multiple);
 }
 
 bool MotionExecutor::moveLine(const Eigen::Isometry3d& X_WT, double speed, LineMode mode,
