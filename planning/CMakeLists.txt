@@ -9,7 +9,6 @@ add_library(skillseq_planning
   ompl_benchmark.cpp
   trajectory.cpp
   reachability.cpp
-  validity_cache.cpp
 )
 add_library(skillseq::planning ALIAS skillseq_planning)
 # OMPL is PRIVATE: no public header includes it (planning/ompl_access.h is for

@@ -59,7 +59,6 @@ MotionExecutor::MotionExecutor(world::World& world, const TaskConfig& config,
   planner_ = std::make_unique<planning::MotionPlanner>(
       kinematics_->lower(), kinematics_->upper(), [this](const Vector7d& q) { return valid(q); },
       config.planner);
-  selectValidityCache();
   robot_part_.assign(world_.parts().size(), 0);
   for (std::size_t i = 0; i < world_.parts().size(); ++i)
     robot_part_[i] = world_.isRobotPart(static_cast<int>(i)) ? 1 : 0;
@@ -76,25 +75,9 @@ Eigen::Isometry3d MotionExecutor::toolPose() const {
 }
 
 bool MotionExecutor::valid(const Vector7d& q) const {
-  const bool ok = validity_cache_->get(q, finger_q_, [this](const Vector7d& c) { return collision_.isValid(c, finger_q_); });
-  if (!ok) last_invalid_ = q;
-  return ok;
-}
-
-void MotionExecutor::selectValidityCache() {
-  std::vector<int> key;
-  for (const ContactAllowance& a : planner_allowed_) {
-    key.push_back(a.part);
-    key.push_back(a.attached ? 1 : 0);
-    key.push_back(static_cast<int>(a.links.size()));
-    key.insert(key.end(), a.links.begin(), a.links.end());
-  }
-  validity_cache_ = &validity_caches_[key];
-}
-
-void MotionExecutor::clearValidityCaches() {
-  validity_caches_.clear();
-  selectValidityCache();
+  if (collision_.isValid(q, finger_q_)) return true;
+  last_invalid_ = q;
+  return false;
 }
 
 std::string MotionExecutor::describeCollision(const Vector7d& q) const {
@@ -115,7 +98,6 @@ void MotionExecutor::begin(Rng rng) {
   collision_.clearAllowedContacts();
   collision_.detachObject();
   attachHeldBlock();
-  clearValidityCaches();
   outcome_.sync_ms += msSince(t0);
   outcome_.plan_ms += msSince(t0);
   hold_q_ = world_.jointPositions();
@@ -141,7 +123,6 @@ void MotionExecutor::syncScene() {
   const auto t0 = Clock::now();
   collision_.syncScene(world_);
   attachHeldBlock();
-  clearValidityCaches();
   outcome_.sync_ms += msSince(t0);
   outcome_.plan_ms += msSince(t0);
 }
@@ -159,7 +140,6 @@ void MotionExecutor::plannerAllow(const std::vector<ContactAllowance>& allowed) 
   }
   collision_.setAllowedContacts(std::move(fcl));
   planner_allowed_ = allowed;
-  selectValidityCache();
 }
 
 SkillOutcome MotionExecutor::finish() {

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <functional>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,7 +13,6 @@
 #include "planning/collision_model.h"
 #include "planning/kinematics.h"
 #include "planning/motion_planner.h"
-#include "planning/validity_cache.h"
 #include "skills/skill.h"
 #include "skills/task_config.h"
 #include "world/rng.h"
@@ -125,12 +123,6 @@ class MotionExecutor {
   std::vector<ContactAllowance> planner_allowed_;
   std::vector<char> robot_part_;  // per world part: robot link?
   mutable Vector7d last_invalid_{Vector7d::Zero()};  // for failure reasons
-  // Validity results per planner allowance set (lines switch sets back and
-  // forth); all dropped when the scene or the attached object changes.
-  mutable std::map<std::vector<int>, planning::ValidityCache> validity_caches_;
-  planning::ValidityCache* validity_cache_{nullptr};  // of planner_allowed_
-  void selectValidityCache();
-  void clearValidityCaches();
   Vector7d hold_q_{Vector7d::Zero()};
   double finger_q_{0.0};
   bool trace_{false};  // SKILLSEQ_TRACE=1: a line per motion on stderr
