@@ -27,7 +27,11 @@ constexpr const char* kSourcesHeader =
     "episode,env_steps,theta_explored_1,theta_explored_2,theta_explored_3,theta_explored_4,skill_explored_1,"
     "skill_explored_2,skill_explored_3,skill_explored_4\n";
 constexpr const char* kEvalHeader = "env_steps,episode,success_1,success_2,success_3,success_4,mean_return,mean_steps\n";
-constexpr const char* kCheckpointFormat = "skillseq-checkpoint-1";
+/// One row per scene of every evaluation (eval.csv's rows are their means):
+/// seed-by-scene analyses and scene-level pairing read this.
+constexpr const char* kEvalScenesHeader = "env_steps,episode,scene_seed,stage,return,steps\n";
+/// 2: the checkpoint also records eval_scenes.csv's size (format 1 predates that file).
+constexpr const char* kCheckpointFormat = "skillseq-checkpoint-2";
 
 /// An append-only CSV file, flushed after every line, that knows its size.
 class CsvFile {
@@ -77,6 +81,7 @@ struct RunState {
   std::uint64_t episodes_bytes{0};
   std::uint64_t eval_bytes{0};
   std::uint64_t sources_bytes{0};
+  std::uint64_t eval_scenes_bytes{0};
 };
 
 void writeCheckpoint(const std::string& dir, const LearnerConfig& config, const TrainOptions& o, const RunState& s,
@@ -99,6 +104,7 @@ void writeCheckpoint(const std::string& dir, const LearnerConfig& config, const 
     w.u64("episodes_csv_bytes", s.episodes_bytes);
     w.u64("eval_csv_bytes", s.eval_bytes);
     w.u64("sources_csv_bytes", s.sources_bytes);
+    w.u64("eval_scenes_csv_bytes", s.eval_scenes_bytes);
     agent.save(w);
     out << "end\n";
     out.flush();
@@ -159,6 +165,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
   const std::string episodes_path = (dir / "episodes.csv").string();
   const std::string eval_path = (dir / "eval.csv").string();
   const std::string sources_path = (dir / "sources.csv").string();
+  const std::string eval_scenes_path = (dir / "eval_scenes.csv").string();
   const std::string ckpt_path = checkpointPath(o.out_dir);
 
   std::unique_ptr<Agent> agent = agents.make(config, env.spec(), agentStream(o.seed));
@@ -169,6 +176,9 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     std::ifstream in(ckpt_path, std::ios::binary);
     std::string format;
     std::getline(in, format);
+    if (format == "skillseq-checkpoint-1")
+      throw Error(ckpt_path + ": written by an older skillseq (checkpoint format 1, before eval_scenes.csv); "
+                              "start the run over (--overwrite, or --rerun-stale with --resume)");
     if (format != kCheckpointFormat) throw Error(ckpt_path + ": not a skillseq checkpoint");
     CheckpointReader r(in, ckpt_path);
     const std::string method = r.token("method");
@@ -183,6 +193,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     s.episodes_bytes = r.u64("episodes_csv_bytes");
     s.eval_bytes = r.u64("eval_csv_bytes");
     s.sources_bytes = r.u64("sources_csv_bytes");
+    s.eval_scenes_bytes = r.u64("eval_scenes_csv_bytes");
     agent->load(r);
     r.line("end");
     restored = true;
@@ -207,6 +218,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
   CsvFile episodes(episodes_path, s.episodes_bytes, kEpisodesHeader);
   CsvFile evals(eval_path, s.eval_bytes, kEvalHeader);
   CsvFile sources(sources_path, s.sources_bytes, kSourcesHeader);
+  CsvFile eval_scenes(eval_scenes_path, s.eval_scenes_bytes, kEvalScenesHeader);
 
   const std::vector<std::uint64_t> eval_seeds = evalSeeds(config.eval.seed_base, config.eval.episodes);
   TrainResult result;
@@ -261,6 +273,11 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     field(num(e.mean_return));
     field(num(e.mean_steps));
     row += '\n';
+    std::string scenes;
+    for (const EpisodeOutcome& r : e.outcomes)
+      scenes += std::to_string(s.env_steps) + ',' + std::to_string(s.episode) + ',' + std::to_string(r.seed) + ',' +
+                std::to_string(r.stage) + ',' + num(r.ret) + ',' + std::to_string(r.steps) + '\n';
+    eval_scenes.write(scenes);
     evals.write(row);
     s.has_eval = true;
     s.last_eval_steps = s.env_steps;
@@ -337,6 +354,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     s.episodes_bytes = episodes.size();
     s.eval_bytes = evals.size();
     s.sources_bytes = sources.size();
+    s.eval_scenes_bytes = eval_scenes.size();
     if (at_end || s.episode % static_cast<std::uint64_t>(config.checkpoint_every) == 0)
       writeCheckpoint(o.out_dir, config, o, s, *agent);
     if (at_end || s.episode % static_cast<std::uint64_t>(config.progress_every) == 0) progress_line(at_end);
@@ -379,7 +397,9 @@ LoadedRun loadRun(const std::string& dir, const EnvSpec& spec, const AgentRegist
   if (!in) throw Error(path + ": no checkpoint yet (the run has not reached checkpoint.every episodes)");
   std::string format;
   std::getline(in, format);
-  if (format != kCheckpointFormat) throw Error(path + ": not a skillseq checkpoint");
+  // Format 1 (no eval_scenes.csv) still loads: a policy is a policy.
+  const bool format1 = format == "skillseq-checkpoint-1";
+  if (format != kCheckpointFormat && !format1) throw Error(path + ": not a skillseq checkpoint");
   CheckpointReader r(in, path);
   r.token("method");
   const std::uint64_t seed = r.u64("seed");
@@ -389,6 +409,7 @@ LoadedRun loadRun(const std::string& dir, const EnvSpec& spec, const AgentRegist
   for (const char* key :
        {"next_eval", "has_eval", "last_eval_steps", "episodes_csv_bytes", "eval_csv_bytes", "sources_csv_bytes"})
     r.u64(key);
+  if (!format1) r.u64("eval_scenes_csv_bytes");
   run.agent = agents.make(run.info.config, spec, agentStream(seed));
   run.agent->load(r);
   r.line("end");

@@ -18,7 +18,7 @@ inline learning::AgentRegistry defaultRegistry() {
 
 /// A run directory's five output files are byte-identical in `a` and `b`.
 inline void expectSameRunFiles(const std::filesystem::path& a, const std::filesystem::path& b) {
-  for (const char* f : {"config.yaml", "episodes.csv", "eval.csv", "sources.csv", "checkpoint.txt"}) {
+  for (const char* f : {"config.yaml", "episodes.csv", "eval.csv", "eval_scenes.csv", "sources.csv", "checkpoint.txt"}) {
     BOOST_TEST_INFO("file " << f);
     BOOST_TEST(std::filesystem::exists(a / f));
     BOOST_TEST((slurp(a / f) == slurp(b / f)));

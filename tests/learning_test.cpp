@@ -652,6 +652,54 @@ BOOST_AUTO_TEST_CASE(same_seed_gives_byte_identical_outputs) {
   BOOST_TEST(rows == 5);
 }
 
+BOOST_AUTO_TEST_CASE(eval_scenes_csv_holds_every_scene_of_every_evaluation) {
+  // One row per evaluation scene, in order; their stages and returns give
+  // eval.csv's per-stage success and mean return exactly.
+  const fs::path d = freshDir("eval_scenes");
+  sl::ToyEnv env;
+  sl::LearnerConfig c = toyConfig("improved");
+  c.eval.episodes = 7;
+  sl::TrainOptions o;
+  o.out_dir = d.string();
+  o.seed = 5;
+  o.steps = 1200;
+  sl::train(c, o, env, registry());
+  const auto rows = [](const std::string& text) {
+    std::vector<std::vector<std::string>> out;
+    std::istringstream in(text);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::istringstream cells(line);
+      for (std::string cell; std::getline(cells, cell, ',');) f.push_back(cell);
+      out.push_back(f);
+    }
+    return out;
+  };
+  const auto evals = rows(slurp(d / "eval.csv"));
+  const auto scenes = rows(slurp(d / "eval_scenes.csv"));
+  BOOST_TEST(slurp(d / "eval_scenes.csv").rfind("env_steps,episode,scene_seed,stage,return,steps\n", 0) == 0u);
+  BOOST_REQUIRE(!evals.empty());
+  BOOST_REQUIRE(scenes.size() == evals.size() * 7);
+  for (std::size_t e = 0; e < evals.size(); ++e) {
+    double ret = 0.0;
+    std::array<int, 4> reached{};
+    for (std::size_t k = 0; k < 7; ++k) {
+      const auto& r = scenes[e * 7 + k];
+      BOOST_TEST(r[0] == evals[e][0]);  // env_steps
+      BOOST_TEST(r[1] == evals[e][1]);  // episode
+      BOOST_TEST(std::stoull(r[2]) == c.eval.seed_base + k);
+      for (int s = 0; s < std::stoi(r[3]); ++s) ++reached[static_cast<std::size_t>(s)];
+      ret += std::stod(r[4]);
+    }
+    for (int s = 0; s < 4; ++s)
+      BOOST_TEST(std::stod(evals[e][static_cast<std::size_t>(2 + s)]) == reached[static_cast<std::size_t>(s)] / 7.0,
+                 boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(std::stod(evals[e][6]) == ret / 7, boost::test_tools::tolerance(1e-9));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(resumed_runs_equal_uninterrupted_ones_for_every_method) {
   for (const std::string method : {"improved", "traditional", "improved-literal", "random"}) {
     BOOST_TEST_CONTEXT("method " << method) {
