@@ -82,10 +82,11 @@ struct PushConfig {
 struct PutConfig {
   double carry_height{0.2875};    ///< TCP above the table while carrying [m].
   double release_height{0.2175};  ///< TCP above the table when opening [m].
-  /// The carry to above (x, y) steps at this multiple of physics.dt (put's curve
-  /// equal to every-dt's at 2 and 3; the lowering stays at every dt: at 2 it
-  /// moved put at 8 cm by 0.10). In [1, 8].
-  int carry_step_multiple{3};
+  /// The carry to above (x, y) steps at this multiple of physics.dt; 1 (every
+  /// dt) by default: at 3 put's tolerance curve was unchanged, but the oracle's
+  /// stage 4 over 300 scenes fell from 0.993 to 0.980 (the block slipped onto the
+  /// gripper base in 2 of them). In [1, 8].
+  int carry_step_multiple{1};
 };
 
 struct RewardConfig {

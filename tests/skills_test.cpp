@@ -115,9 +115,12 @@ BOOST_AUTO_TEST_CASE(guarded_moves_get_the_whole_arm_and_other_contact_only_the_
 
 BOOST_AUTO_TEST_CASE(contact_motions_step_at_their_multiple_of_dt) {
   // pull.stroke_step_multiple 2, push.stroke_step_multiple 4, grasp.lift_step_multiple 2
-  // and put.carry_step_multiple 3: those motions (and nothing else) step the
-  // physics at that multiple of physics.dt, fewer steps for the same simulated
-  // time; the rate is back to 1 after each skill. With all at 1 no step is coarser.
+  // and (set here) put.carry_step_multiple 3: those motions (and nothing else)
+  // step the physics at that multiple of physics.dt, fewer steps for the same
+  // simulated time; the rate is back to 1 after each skill. With all at 1 no
+  // step is coarser.
+  BOOST_REQUIRE(config.put.carry_step_multiple == 1);  // the default
+  config.put.carry_step_multiple = 3;
   const std::map<SkillId, int> multiple = {{SkillId::kPull, config.pull.stroke_step_multiple},
                                            {SkillId::kPush, config.push.stroke_step_multiple},
                                            {SkillId::kGrasp, config.grasp.lift_step_multiple},

@@ -216,23 +216,30 @@ def test_world_steps_deterministically_and_follows_targets():
 
 def test_the_gil_is_released_while_a_skill_runs(env):
     # A Python thread keeps running in the middle of a step only if the C++
-    # skill runs without the GIL.
+    # skill runs without the GIL. A whole expert episode (a skill is a few
+    # milliseconds since the free-motion physics): some step must see the
+    # thread run inside its middle half, which a step holding the GIL rules out.
     env.reset(seed=1)
     stamps, stop = [], threading.Event()
 
     def spin():
         while not stop.is_set():
             stamps.append(time.perf_counter())
-            time.sleep(0.0005)
+            time.sleep(0.0002)
 
     thread = threading.Thread(target=spin)
     thread.start()
     time.sleep(0.01)
-    t0 = time.perf_counter()
-    env.step(env.expert_action())  # Pull: tens of milliseconds of IK, planning and physics
-    t1 = time.perf_counter()
+    spans = []
+    done = False
+    while not done:
+        t0 = time.perf_counter()
+        _, _, terminated, truncated, _ = env.step(env.expert_action())
+        spans.append((t0, time.perf_counter()))
+        done = terminated or truncated
     stop.set()
     thread.join()
-    quarter = (t1 - t0) / 4
-    assert quarter > 0.001  # a Pull is about a thousand physics steps
-    assert any(t0 + quarter < t < t1 - quarter for t in stamps)
+    assert len(spans) >= 4
+    assert max(t1 - t0 for t0, t1 in spans) > 0.001  # the slowest skill, over a millisecond
+    inside = [any(t0 + (t1 - t0) / 4 < t < t1 - (t1 - t0) / 4 for t in stamps) for t0, t1 in spans]
+    assert any(inside)

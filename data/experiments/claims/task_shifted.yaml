@@ -77,7 +77,7 @@ push:
 put:
   carry_height: 0.2875
   release_height: 0.2175
-  carry_step_multiple: 3    # the carry at 3 x physics.dt (put's curve unchanged; lowering stays at every dt)
+  carry_step_multiple: 1    # every dt: at 3 the oracle's stage 4 fell to 0.98 over 300 scenes (docs/performance.md)
 
 # Exploration regions of each skill's (x, y) parameter.
 bounds:
