@@ -15,6 +15,7 @@ add_library(skillseq_bench_report STATIC
   report/plots.cpp
   report/aggregate.cpp
   report/claims.cpp
+  report/claims_confirm.cpp
   report/verdict.cpp
 )
 target_link_libraries(skillseq_bench_report PUBLIC skillseq::world yaml-cpp)

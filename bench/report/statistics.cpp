@@ -183,13 +183,18 @@ Interval bootstrapMeanDifferenceCi(const std::vector<double>& a, const std::vect
 
 Interval wilsonInterval(std::uint64_t k, std::uint64_t n, double z) {
   if (k > n) throw Error("wilsonInterval: k > n");
+  return wilsonIntervalHalves(static_cast<double>(k), n, z);
+}
+
+Interval wilsonIntervalHalves(double k, std::uint64_t n, double z) {
+  if (!(k >= 0.0 && k <= static_cast<double>(n))) throw Error("wilsonInterval: k outside [0, n]");
   if (n == 0) return {0.0, 1.0};
-  const double N = static_cast<double>(n), K = static_cast<double>(k), z2 = z * z;
+  const double N = static_cast<double>(n), K = k, z2 = z * z;
   const double centre = (K + z2 / 2.0) / (N + z2);
   const double half = z * std::sqrt(K * (N - K) / N + z2 / 4.0) / (N + z2);
   Interval i{centre - half, centre + half};
-  if (k == 0) i.lo = 0.0;
-  if (k == n) i.hi = 1.0;
+  if (K == 0.0) i.lo = 0.0;
+  if (K == N) i.hi = 1.0;
   return clipped(i, 0.0, 1.0);
 }
 
@@ -265,6 +270,50 @@ TestResult signFlipTest(const std::vector<double>& a, const std::vector<double>&
   }
   r.p = (1.0 + static_cast<double>(hits)) / (1.0 + resamples);
   return r;
+}
+
+double signFlipPGreater(const std::vector<double>& d) {
+  if (d.empty()) throw Error("signFlipPGreater: needs at least 1 difference");
+  if (d.size() > 24) throw Error("signFlipPGreater: at most 24 differences (all 2^n sign patterns)");
+  const int n = static_cast<int>(d.size());
+  double observed = 0.0, scale = 0.0;
+  for (double x : d) {
+    observed += x;
+    scale += std::fabs(x);
+  }
+  // Sums that equal the observed one up to rounding count as ties (>=).
+  const double threshold = observed - 1e-12 * std::max(1.0, scale);
+  const std::uint64_t patterns = 1ULL << n;
+  std::uint64_t hits = 0;
+  for (std::uint64_t mask = 0; mask < patterns; ++mask) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += ((mask >> i) & 1ULL) ? -d[static_cast<std::size_t>(i)] : d[static_cast<std::size_t>(i)];
+    if (sum >= threshold) ++hits;
+  }
+  return static_cast<double>(hits) / static_cast<double>(patterns);
+}
+
+double interquartileMean(std::vector<double> x) {
+  if (x.empty()) throw Error("interquartileMean: empty sample");
+  std::sort(x.begin(), x.end());
+  const std::size_t cut = x.size() / 4;
+  double sum = 0.0;
+  for (std::size_t i = cut; i < x.size() - cut; ++i) sum += x[i];
+  return sum / static_cast<double>(x.size() - 2 * cut);
+}
+
+Interval bootstrapIqmCi(const std::vector<double>& x, const BootstrapOptions& o) {
+  if (x.empty()) return Interval{std::nan(""), std::nan("")};
+  Rng rng(o.seed);
+  std::vector<double> stats, draw(x.size());
+  stats.reserve(static_cast<std::size_t>(o.resamples));
+  for (int b = 0; b < o.resamples; ++b) {
+    for (double& v : draw) v = x[static_cast<std::size_t>(rng.below(x.size()))];
+    stats.push_back(interquartileMean(draw));
+  }
+  std::sort(stats.begin(), stats.end());
+  const double tail = (1.0 - o.level) / 2.0;
+  return Interval{quantileSorted(stats, tail), quantileSorted(stats, 1.0 - tail)};
 }
 
 std::vector<double> holmAdjust(const std::vector<double>& p) {

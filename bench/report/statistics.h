@@ -64,6 +64,8 @@ Interval bootstrapMeanDifferenceCi(const std::vector<double>& a, const std::vect
 /// Wilson score interval for k successes of n trials (Newcombe 1998, method 3);
 /// always inside [0, 1]; lo = 0 at k = 0, hi = 1 at k = n. n = 0 gives [0, 1].
 Interval wilsonInterval(std::uint64_t k, std::uint64_t n, double z = kZ975);
+/// The same formula for a count with halves (ties counted half), 0 <= k <= n.
+Interval wilsonIntervalHalves(double k, std::uint64_t n, double z = kZ975);
 
 struct TestResult {
   double statistic{0.0};  ///< t (or the mean difference for permutation tests).
@@ -92,6 +94,22 @@ TestResult pairedTTest(const std::vector<double>& a, const std::vector<double>& 
 /// `resamples` random patterns from Rng(seed) with p = (1 + hits) / (1 + B).
 TestResult signFlipTest(const std::vector<double>& a, const std::vector<double>& b, int exact_up_to = 20,
                         int resamples = 100000, std::uint64_t seed = 0x5EED'F11B'0000'0001ULL);
+
+/// One-sided exact sign-flip test of mean(d) > 0 for paired differences d:
+/// p = #{sign patterns s: sum(s·d) >= sum(d)} / 2^n, counting the observed one
+/// (scipy.stats.permutation_test on the paired mean, alternative "greater").
+/// For mean(d) < 0 pass -d. @throws Error for empty d or n > 24.
+double signFlipPGreater(const std::vector<double>& d);
+
+/// Interquartile mean: the mean of what remains after cutting floor(n / 4)
+/// values from each end of the sorted sample (scipy.stats.trim_mean(x, 0.25),
+/// rliable's IQM). @throws Error if empty.
+double interquartileMean(std::vector<double> x);
+
+/// Percentile bootstrap CI of the IQM over `x` (the unit: training seeds;
+/// with one task, rliable's stratified bootstrap is this): B resamples of n
+/// with replacement, indices from Rng(seed).below(n).
+Interval bootstrapIqmCi(const std::vector<double>& x, const BootstrapOptions& options = {});
 
 /// Holm–Bonferroni adjusted p-values, in the input order: sort ascending,
 /// p~(k) = max_{j<=k} min(1, (m-j+1) p(j)). Reject H_i at level alpha iff p~_i <= alpha.
