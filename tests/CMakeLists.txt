@@ -159,6 +159,12 @@ if(TARGET skillseq)
                    $<TARGET_FILE:skillseq> ${CMAKE_CURRENT_BINARY_DIR}/committed_results)
 endif()
 
+# The confirmatory claims study: its pre-registration was committed before any
+# of its runs and is unchanged since (git history; skipped outside a clone)
+add_test(NAME claims_confirm_check
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/claims_confirm_check.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(claims_confirm_check PROPERTIES SKIP_RETURN_CODE 77)
+
 # docs/config-reference.md documents every key of the shipped scene, task and
 # learner files, and no key they lack
 add_test(NAME config_reference_check

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 
 #include "bench/report/aggregate.h"
 #include "bench/report/claims.h"
+#include "bench/report/claims_confirm.h"
 #include "bench/report/verdict.h"
 #include "tests/test_support.h"
 #include "world/error.h"
@@ -348,3 +350,205 @@ BOOST_AUTO_TEST_CASE(verdict_names_the_variant_that_got_furthest) {
                     "of the evaluation scenes (greedy policy after 100 steps, mean of 1 seed, 20 scenes each)") == 0u);
 }
 
+
+// ---- The confirmatory mode (claims --confirm): a pre-registration decided on a study.
+
+namespace {
+
+const char* kPrereg = R"(study: confirm.yaml
+alpha: 0.05
+sequence: [1, 3, 2, 5]
+test: sign_flip_one_sided
+intervals: {difference: paired_t, iqm: stratified_bootstrap, improvement: wilson, bootstrap_seed: 27}
+hypotheses:
+  - {claim: 1, figure: F5, statement: s1, metric: success_4, a: best, b: [ppo, schema, random], direction: greater, sesoi: 0.2, status: primary}
+  - {claim: 3, figure: F4, statement: s3, metric: return_area, a: best, b: [ppo, schema, random], direction: greater, sesoi: 20, status: primary}
+  - {claim: 2, figure: F6, statement: s2, metric: [samples_2, samples_3, samples_4], a: best, b: [trad], direction: greater, sesoi: 100, status: primary}
+  - {claim: 5, figure: F5b, statement: s5, metric: success_2_4, a: schema, b: [ppo], direction: greater, sesoi: 0.05, status: primary}
+  - {claim: 4, figure: F7, statement: s4, metric: return_area, a: best, b: [nous], direction: greater, sesoi: 5, status: underpowered}
+)";
+
+/// A synthetic confirmatory study of 8 paired seeds: best beats every baseline
+/// on stage 4 and return; best collects more positives than trad in stage 2 and
+/// 3, and in stage 4 as long as `trad_stage4` stays below it (best: 30 + seed);
+/// schema and ppo are identical (claim 5 equivalent).
+fs::path confirmStudy(const fs::path& root, const std::string& name, double trad_stage4) {
+  const fs::path d = root / name;
+  for (int seed = 1; seed <= 8; ++seed) {
+    Synth best;
+    best.success = {1, 0.9, 0.8, 0.7 + 0.01 * seed};
+    best.samples = {300, 200.0 + 10 * seed, 150.0 + seed, 30.0 + seed};
+    best.return_mid = 100 + seed;
+    best.return_end = 250 + seed;
+    synthRun(d, "best", seed, best);
+    Synth nous = best;
+    nous.undersample = false;
+    nous.return_end = 245 + (seed % 3);
+    synthRun(d, "nous", seed, nous);
+    Synth trad = best;
+    trad.method = "traditional";
+    trad.samples = {300, 20.0 + seed, 10, trad_stage4};
+    synthRun(d, "trad", seed, trad);
+    Synth ppo;
+    ppo.method = "ppo";
+    ppo.success = {0.9, 0.1 * (seed % 2), 0, 0};
+    ppo.return_mid = 20;
+    ppo.return_end = 30 + seed;
+    synthRun(d, "ppo", seed, ppo);
+    Synth schema = ppo;
+    schema.method = "schema";
+    synthRun(d, "schema", seed, schema);
+    Synth random = ppo;
+    random.method = "random";
+    random.success = {0.5, 0, 0, 0};
+    synthRun(d, "random", seed, random);
+  }
+  return d;
+}
+
+const ConfirmRow& claimRow(const ConfirmTable& t, int claim) {
+  for (const ConfirmRow& r : t.rows)
+    if (r.h.claim == claim) return r;
+  BOOST_FAIL("no row for claim " + std::to_string(claim));
+  throw 0;
+}
+
+/// The message of the ConfigError that reading `text` as a pre-registration throws ("" if none).
+std::string preregError(const fs::path& dir, const std::string& text) {
+  const fs::path p = dir / "prereg.yaml";
+  writeText(p, text);
+  try {
+    readPrereg(p.string());
+  } catch (const skillseq::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(confirm_decides_in_the_declared_order) {
+  const fs::path root = tempDir("confirm");
+  writeText(root / "prereg.yaml", kPrereg);
+  const Prereg p = readPrereg((root / "prereg.yaml").string());
+  BOOST_TEST(p.sequence == (std::vector<int>{1, 3, 2, 5}));
+  BOOST_TEST(p.study == (root / "confirm.yaml").string());
+
+  // Claims 1, 3 and 2 hold (every leg at p = 2^-8); claim 5 stops the sequence
+  // (identical variants: p 1) and does not hold by equivalence (TOST 2^-8);
+  // claim 4 is reported, never decided.
+  const ConfirmTable t = evaluateConfirm(p, confirmStudy(root, "good", 5).string());
+  const double floor8 = 1.0 / 256.0;
+  for (int claim : {1, 3, 2}) {
+    const ConfirmRow& r = claimRow(t, claim);
+    BOOST_TEST(r.verdict == "holds");
+    BOOST_TEST(r.n == 8);
+    BOOST_TEST(r.p_superiority == floor8);
+  }
+  BOOST_TEST(claimRow(t, 1).legs.size() == 3u);  // one per baseline
+  BOOST_TEST(claimRow(t, 2).legs.size() == 3u);  // one per stage
+  const ConfirmRow& c1 = claimRow(t, 1);
+  BOOST_TEST(c1.legs[0].effect == 0.745, boost::test_tools::tolerance(1e-12));  // best's mean 0.745, ppo's stage 4 is 0
+  BOOST_TEST(c1.legs[0].improvement == 1.0);
+  BOOST_TEST(c1.legs[0].improvement_ci.hi == 1.0);
+  BOOST_TEST(c1.legs[0].improvement_ci.lo < 1.0);
+  const ConfirmRow& c5 = claimRow(t, 5);
+  BOOST_TEST(c5.p_superiority == 1.0);
+  BOOST_TEST(c5.legs[0].p_tost == floor8);
+  BOOST_TEST(c5.verdict == "does not hold");
+  BOOST_TEST(c5.holm_p_not == floor8);  // the only claim tested for "does not hold"
+  BOOST_TEST(claimRow(t, 4).verdict == "underpowered");
+  BOOST_TEST(std::isnan(claimRow(t, 4).holm_p_not));
+  BOOST_TEST(t.revisions == (std::vector<std::string>{"abc"}));
+
+  // Intersection-union: trad above best's stage-4 positives on five seeds (equal
+  // on one) fails claim 2 although stages 2 and 3 pass; the
+  // sequence stops there, so claim 5 is not decided for superiority either.
+  const ConfirmTable u = evaluateConfirm(p, confirmStudy(root, "iut", 36).string());
+  const ConfirmRow& c2 = claimRow(u, 2);
+  BOOST_TEST(c2.legs[0].p_greater == floor8);
+  BOOST_TEST(c2.legs[1].p_greater == floor8);
+  BOOST_TEST(c2.legs[2].p_greater > 0.05);
+  BOOST_TEST(c2.p_superiority == c2.legs[2].p_greater);
+  BOOST_TEST(c2.verdict != "holds");
+  BOOST_TEST(c2.tested_not);
+  BOOST_TEST(claimRow(u, 5).verdict != "holds");
+  BOOST_TEST(claimRow(u, 5).reason.find("the sequence stopped at claim 2") != std::string::npos);
+  BOOST_TEST(claimRow(u, 1).verdict == "holds");
+
+  // Files and the command.
+  const fs::path out = root / "out";
+  writeConfirm(t, out.string());
+  const std::string md = slurp(out / "confirm.md"), csv = slurp(out / "confirm.csv");
+  BOOST_TEST(md.find("| 5 (F5b) | s5 | **does not hold** |") != std::string::npos);
+  BOOST_TEST(md.find("| 4 (F7) | s4 | **underpowered** |") != std::string::npos);
+  BOOST_TEST(std::count(csv.begin(), csv.end(), '\n') == 1 + 3 + 3 + 3 + 1 + 1);  // header + every leg
+  BOOST_TEST(fs::exists(out / "figures" / "per_seed.csv"));
+  const std::string profile = slurp(out / "figures" / "profile_success_4.csv");
+  BOOST_TEST(profile.find("tau,best,ppo,random,schema\n0,1,1,1,1\n") == 0u);
+  const std::string cli = SKILLSEQ_CLI;
+  const fs::path out2 = root / "out2";
+  BOOST_TEST(run(cli + " claims --confirm " + (root / "prereg.yaml").string() + " " + (root / "good").string() +
+                 " --out " + out2.string() + " > /dev/null") == 0);
+  BOOST_TEST(slurp(out2 / "confirm.csv") == csv);
+  BOOST_TEST(run(cli + " claims --confirm " + (root / "nope.yaml").string() + " " + (root / "good").string() +
+                 " 2> /dev/null") != 0);
+}
+
+BOOST_AUTO_TEST_CASE(confirm_refuses_studies_that_do_not_pair_or_are_unfinished) {
+  const fs::path root = tempDir("confirm_errors");
+  writeText(root / "prereg.yaml", kPrereg);
+  const Prereg p = readPrereg((root / "prereg.yaml").string());
+  const fs::path study = confirmStudy(root, "s", 5);
+  fs::remove_all(study / "runs" / "random");
+  BOOST_CHECK_THROW(evaluateConfirm(p, study.string()), skillseq::Error);  // a variant is missing
+  const fs::path other = confirmStudy(root, "seeds", 5);
+  fs::rename(other / "runs" / "ppo" / "seed8", other / "runs" / "ppo" / "seed9");
+  writeText(other / "runs/ppo/seed9/config.yaml",
+            std::regex_replace(slurp(other / "runs/ppo/seed9/config.yaml"), std::regex("seed: 8"), "seed: 9"));
+  BOOST_CHECK_THROW(evaluateConfirm(p, other.string()), skillseq::Error);  // seeds do not pair
+  const fs::path unfinished = confirmStudy(root, "unfinished", 5);
+  writeText(unfinished / "runs/best/seed3/eval.csv",
+            "env_steps,episode,success_1,success_2,success_3,success_4,mean_return,mean_steps\n52,6,0,0,0,0,1,10\n");
+  BOOST_CHECK_THROW(evaluateConfirm(p, unfinished.string()), skillseq::Error);
+}
+
+BOOST_AUTO_TEST_CASE(a_bad_preregistration_is_an_error_naming_file_line_and_key) {
+  const fs::path root = tempDir("prereg_errors");
+  const std::string good = kPrereg;
+  BOOST_TEST(preregError(root, good).empty());
+  const auto with = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = good.find(from);
+    BOOST_REQUIRE(at != std::string::npos);
+    return preregError(root, good.substr(0, at) + to + good.substr(at + from.size()));
+  };
+  const std::string file = (root / "prereg.yaml").string() + ":";
+  std::string e = with("alpha: 0.05", "alpha: 0.05\nalfa: 0.1");
+  BOOST_TEST(e.find(file + "3:1: unknown key 'alfa'") == 0u, e);
+  e = with("alpha: 0.05", "alpha: 0.7");
+  BOOST_TEST(e.find(file + "2:8: alpha: expected a number in (0, 0.5)") == 0u, e);
+  e = with("sequence: [1, 3, 2, 5]", "sequence: [1, 3, 2]");
+  BOOST_TEST(e.find("sequence: must list every primary hypothesis exactly once") != std::string::npos, e);
+  e = with("sequence: [1, 3, 2, 5]", "sequence: [1, 3, 2, 5, 4]");
+  BOOST_TEST(e.find("sequence: claim 4 is not a primary hypothesis") != std::string::npos, e);
+  e = with("metric: success_4", "metric: success_five");
+  BOOST_TEST(e.find(file + "7:") == 0u, e);
+  BOOST_TEST(e.find("unknown metric 'success_five'") != std::string::npos, e);
+  e = with("sesoi: 0.2", "sesoi: 0");
+  BOOST_TEST(e.find("hypotheses[].sesoi: expected a number > 0") != std::string::npos, e);
+  e = with("{claim: 3,", "{claim: 1,");
+  BOOST_TEST(e.find("hypotheses[].claim: expected 1..5, each once") != std::string::npos, e);
+  e = with("test: sign_flip_one_sided", "test: welch");
+  BOOST_TEST(e.find(file + "4:7: test: the only test is 'sign_flip_one_sided'") == 0u, e);
+  e = with("status: underpowered", "status: maybe");
+  BOOST_TEST(e.find("expected 'primary' or 'underpowered'") != std::string::npos, e);
+  e = with("direction: greater, sesoi: 20", "direction: less, sesoi: 20");
+  BOOST_TEST(e.find("hypotheses[].direction") != std::string::npos, e);
+  BOOST_TEST(preregError(root, "alpha: [").find(file) == 0u);
+  try {
+    readPrereg((root / "absent.yaml").string());
+    BOOST_FAIL("an absent file was read");
+  } catch (const skillseq::ConfigError& ex) {
+    BOOST_TEST(std::string(ex.what()).find("absent.yaml: cannot read the pre-registration") != std::string::npos);
+  }
+}
