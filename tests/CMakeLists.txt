@@ -165,6 +165,15 @@ add_test(NAME claims_confirm_check
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/claims_confirm_check.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(claims_confirm_check PROPERTIES SKIP_RETURN_CODE 77)
 
+# The confirmatory statistics recomputed with scipy and rliable from the
+# committed per-seed values (skipped where rliable is not installed)
+if(TARGET skillseq AND SKILLSEQ_TEST_PYTHON)
+  add_test(NAME claims_stats_check
+           COMMAND ${SKILLSEQ_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/claims_stats_check.py ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:skillseq> ${CMAKE_CURRENT_BINARY_DIR}/claims_stats)
+  set_tests_properties(claims_stats_check PROPERTIES SKIP_RETURN_CODE 77 LABELS python)
+endif()
+
 # docs/config-reference.md documents every key of the shipped scene, task and
 # learner files, and no key they lack
 add_test(NAME config_reference_check

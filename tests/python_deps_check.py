@@ -7,6 +7,7 @@ torch.__version__); its Debian version (dpkg) is what is checked for torch.
 Usage: python_deps_check.py python/requirements-test.txt
 """
 
+import importlib
 import importlib.metadata as md
 import re
 import subprocess
@@ -18,6 +19,12 @@ from packaging.version import Version
 
 # Distributions whose own metadata misstates the version: the Debian package to ask instead.
 DEBIAN_VERSION_OF = {"torch": "python3-torch"}
+
+# Pins of which the project imports one module only: its requirements are not
+# checked (the module must import instead). rliable: tests/claims_stats_check.py
+# uses rliable.metrics (numpy and scipy); its library.py (arch's bootstrap) and
+# plot_utils.py (seaborn) are never imported, and arch 5.3 has no wheel here.
+ONLY_MODULE = {"rliable": "rliable.metrics"}
 
 
 def installed_version(name):
@@ -45,6 +52,12 @@ def main(pins_file):
             continue
         if have not in pin.specifier:
             problems.append(f"{pin.name}: {have} installed, {pin} pinned")
+        if pin.name in ONLY_MODULE:
+            try:
+                importlib.import_module(ONLY_MODULE[pin.name])
+            except ImportError as e:
+                problems.append(f"{pin.name}: {ONLY_MODULE[pin.name]} does not import ({e})")
+            continue
         for text in md.requires(pin.name) or []:
             req = Requirement(text)
             if req.marker is not None and not req.marker.evaluate({**env, "extra": ""}):

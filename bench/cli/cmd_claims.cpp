@@ -20,6 +20,7 @@ void addClaimsCommands(CLI::App& app) {
     std::vector<std::string> dirs;
     std::string out;
     std::string confirm;
+    bool no_plots{false};
   };
   auto c = std::make_shared<ClaimsCli>();
   CLI::App* cl = app.add_subcommand("claims", "Check the paper's claims against results directories (claims.md, claims.csv)");
@@ -28,12 +29,13 @@ void addClaimsCommands(CLI::App& app) {
   cl->add_option("--confirm", c->confirm,
                  "Confirmatory mode: decide the hypotheses of this pre-registration file on the one results directory "
                  "(confirm.md, confirm.csv, figures/)");
+  cl->add_flag("--no-plots", c->no_plots, "With --confirm: write the figures' data and .gp scripts, not the PNGs");
   cl->callback([c] {
     if (!c->confirm.empty()) {
       if (c->dirs.size() != 1) throw ConfigError("claims --confirm takes exactly one results directory");
       const std::string out = c->out.empty() ? c->dirs.front() : c->out;
       const ConfirmTable t = evaluateConfirm(readPrereg(c->confirm), c->dirs.front());
-      writeConfirm(t, out);
+      writeConfirm(t, out, !c->no_plots);
       for (const ConfirmRow& r : t.rows)
         std::printf("claim %d (%s): %s: %s\n", r.h.claim, r.h.figure.c_str(), r.verdict.c_str(), r.reason.c_str());
       std::printf("claims --confirm: %zu hypotheses -> %s/confirm.md, %s/confirm.csv\n", t.rows.size(), out.c_str(),

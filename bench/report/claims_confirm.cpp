@@ -294,7 +294,7 @@ ConfirmTable evaluateConfirm(const Prereg& prereg, const std::string& results_di
   return t;
 }
 
-void writeConfirm(const ConfirmTable& t, const std::string& out_dir) {
+void writeConfirm(const ConfirmTable& t, const std::string& out_dir, bool plots) {
   const fs::path out(out_dir);
   fs::create_directories(out / "figures");
   std::ostringstream md, csv;
@@ -415,6 +415,7 @@ void writeConfirm(const ConfirmTable& t, const std::string& out_dir) {
   }
   dp << "unset multiplot\n";
   writeFile(out / "figures" / "per_seed.gp", dp.str());
+  if (!plots) return;
   runGnuplot((out / "figures").string(), "profile_success_4");
   runGnuplot((out / "figures").string(), "per_seed");
 }

@@ -79,7 +79,8 @@ struct ConfirmTable {
 ConfirmTable evaluateConfirm(const Prereg& prereg, const std::string& results_dir);
 
 /// Writes OUT/confirm.md, OUT/confirm.csv and OUT/figures/ (per-seed values and
-/// the performance profile of final stage-4 success, CSV + gnuplot + PNG).
-void writeConfirm(const ConfirmTable& table, const std::string& out_dir);
+/// the performance profile of final stage-4 success, CSV + gnuplot; the PNGs
+/// when `plots`).
+void writeConfirm(const ConfirmTable& table, const std::string& out_dir, bool plots = true);
 
 }  // namespace skillseq::bench
