@@ -170,11 +170,12 @@ BOOST_AUTO_TEST_CASE(verdicts_pairing_and_holm_across_the_table) {
   BOOST_TEST(c1.p == 2.0 / 1024.0, boost::test_tools::tolerance(1e-12));
   BOOST_TEST((c1.ci.lo > 0.3 && c1.ci.hi < 0.41));
   BOOST_TEST(c1.verdict == "holds");
-  // Raw p = 2/64 < 0.05, but not after Holm: inconclusive.
+  // Raw p = 2/64: the largest of the table's distinct tests, so Holm keeps it
+  // at 2/64 (x 1) and it holds.
   const ClaimRow& c1t = rowOf(t, 1, "paper", "traditional", "ppo");
   BOOST_TEST(c1t.p == 2.0 / 64.0, boost::test_tools::tolerance(1e-12));
-  BOOST_TEST(c1t.holm_p >= 0.05);
-  BOOST_TEST(c1t.verdict == "inconclusive");
+  BOOST_TEST(c1t.holm_p == 2.0 / 64.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(c1t.verdict == "holds");
 
   // Claim 2: holds where improved samples more (paired), does not hold where
   // traditional does (different seeds: Welch; the CI excludes the claimed side).
@@ -213,20 +214,36 @@ BOOST_AUTO_TEST_CASE(verdicts_pairing_and_holm_across_the_table) {
     BOOST_TEST(na == 1);
   }
 
-  // Holm across every tested row of the table, in order: 3x2 + 1 + 3x2 + 1 + 1 in paper, 1 in reversed.
+  // Holm across the table's distinct tests: 3x2 + 1 + 3x2 + 1 + 1 tested rows
+  // in paper, 1 in reversed; in claim 1 improved and improved-nous have the
+  // same stage 4 and ppo and schema are both 0, so four of its six rows repeat
+  // another's test exactly (same per-seed values): m = 16 - 4.
   std::vector<double> ps;
-  for (const ClaimRow& r : t.rows)
-    if (!std::isnan(r.p)) ps.push_back(r.p);
-  BOOST_TEST(t.holm_m == 16);
-  BOOST_TEST(ps.size() == 16u);
+  std::vector<std::pair<std::vector<double>, std::vector<double>>> seen;
+  int tested = 0;
+  for (const ClaimRow& r : t.rows) {
+    if (std::isnan(r.p)) continue;
+    ++tested;
+    const auto key = std::make_pair(r.per_seed_a, r.per_seed_b);
+    if (r.claim == 1 && std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+    if (r.claim == 1) seen.push_back(key);
+    ps.push_back(r.p);
+  }
+  BOOST_TEST(tested == 16);
+  BOOST_TEST(t.holm_m == 12);
+  BOOST_TEST(t.duplicates == 4);
+  BOOST_TEST(ps.size() == 12u);
   const std::vector<double> adjusted = holmAdjust(ps);
-  std::size_t k = 0;
-  for (const ClaimRow& r : t.rows)
-    if (!std::isnan(r.p)) BOOST_TEST(r.holm_p == adjusted[k++]);
-  // The reversed dir's Welch p is the smallest; the 13 rows at 2/1024 come next,
-  // so their Holm p is (m - 1) · 2/1024 = 0.029, still below 0.05.
+  for (const ClaimRow& r : t.rows) {
+    if (std::isnan(r.p)) continue;
+    const std::size_t i = static_cast<std::size_t>(std::find(ps.begin(), ps.end(), r.p) - ps.begin());
+    BOOST_TEST(r.holm_p == adjusted[i]);  // equal p-values get equal Holm p
+  }
+  BOOST_TEST(rowOf(t, 1, "paper", "improved-nous", "schema").holm_p == c1.holm_p);
+  // The reversed dir's Welch p is the smallest; the 10 distinct tests at 2/1024
+  // come next, so their Holm p is (m - 1) · 2/1024 = 0.021.
   BOOST_TEST(c2r.p < 2.0 / 1024.0);
-  BOOST_TEST(c1.holm_p == 15.0 * 2.0 / 1024.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(c1.holm_p == 11.0 * 2.0 / 1024.0, boost::test_tools::tolerance(1e-12));
 
   // One line per claim.
   BOOST_REQUIRE(t.summaries.size() == 5u);
@@ -234,8 +251,7 @@ BOOST_AUTO_TEST_CASE(verdicts_pairing_and_holm_across_the_table) {
   BOOST_TEST(t.summaries[1].find("Does not hold in") != std::string::npos);
   BOOST_TEST(t.summaries[2].find("holds (all 6 regimes)") != std::string::npos);
   BOOST_TEST(t.summaries[3].find("holds (all 1 regime)") != std::string::npos);
-  BOOST_TEST(t.summaries[0].find("holds only in") != std::string::npos);
-  BOOST_TEST(t.summaries[0].find("Inconclusive in") != std::string::npos);
+  BOOST_TEST(t.summaries[0].find("holds (all 6 regimes)") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(configs_differing_beyond_the_claim_are_not_paired_for_undersampling) {
@@ -283,7 +299,7 @@ BOOST_AUTO_TEST_CASE(files_written_and_errors) {
   BOOST_TEST(csv.find(",sign-flip (paired),") != std::string::npos);
   BOOST_TEST(csv.find(",Welch,") != std::string::npos);
   for (const std::string& s : t.summaries) BOOST_TEST(md.find("- " + s + "\n") != std::string::npos);
-  BOOST_TEST(md.find("Holm–Bonferroni across every tested row of this table (m = 16)") != std::string::npos);
+  BOOST_TEST(md.find("Holm–Bonferroni across every distinct test of this table (m = 12; 4 rows repeat another row's test exactly") != std::string::npos);
   BOOST_TEST(md.find("| n/a |") != std::string::npos);
   BOOST_TEST(md.find("**does not hold**") != std::string::npos);
 

@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -368,14 +369,26 @@ ClaimsTable evaluateClaims(const std::vector<std::string>& results_dirs) {
     claimsOfDir(dir, readFinishedRuns(dir), t.rows);
   }
   std::stable_sort(t.rows.begin(), t.rows.end(), [](const ClaimRow& a, const ClaimRow& b) { return a.claim < b.claim; });
+  // A row repeating another row's test exactly (same claim, test and per-seed
+  // values on both sides: the baselines all at 0, or one regime's pair in two
+  // results directories) is one test, counted once in the Holm family; the
+  // repeat takes the first instance's adjusted p.
   std::vector<double> ps;
-  for (const ClaimRow& r : t.rows)
-    if (!std::isnan(r.p)) ps.push_back(r.p);
+  std::vector<std::size_t> family_index(t.rows.size(), 0);
+  std::map<std::tuple<int, std::string, std::vector<double>, std::vector<double>>, std::size_t> first;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const ClaimRow& r = t.rows[i];
+    if (std::isnan(r.p)) continue;
+    const auto [it, fresh] = first.try_emplace({r.claim, r.test, r.per_seed_a, r.per_seed_b}, ps.size());
+    if (fresh) ps.push_back(r.p);
+    else ++t.duplicates;
+    family_index[i] = it->second;
+  }
   const std::vector<double> adjusted = holmAdjust(ps);
   t.holm_m = static_cast<int>(ps.size());
-  std::size_t k = 0;
-  for (ClaimRow& r : t.rows) {
-    if (!std::isnan(r.p)) r.holm_p = adjusted[k++];
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    ClaimRow& r = t.rows[i];
+    if (!std::isnan(r.p)) r.holm_p = adjusted[family_index[i]];
     decide(r);
   }
   for (int c = 1; c <= 5; ++c) t.summaries.push_back(summarise(c, t.rows));
@@ -409,10 +422,11 @@ void writeClaims(const ClaimsTable& t, const std::string& out_dir) {
         "When both variants ran the same training seeds on the same evaluation scenes the seeds pair up, and "
         "the p-value is the exact two-sided sign-flip permutation test on the per-seed differences (no normality "
         "assumption, which 5–10 seeds cannot check; its smallest p is 2/2^n). Otherwise it is Welch's "
-        "unequal-variance t-test. The p-values are corrected by Holm–Bonferroni across every tested row of this "
-        "table (m = "
-     << t.holm_m
-     << "), so adding regimes costs power. Verdict: *holds* if the Holm p < 0.05 and the effect is in the "
+        "unequal-variance t-test. The p-values are corrected by Holm–Bonferroni across every distinct test of "
+        "this table (m = "
+     << t.holm_m << "; " << t.duplicates
+     << " rows repeat another row's test exactly, same claim, test and per-seed values, and share its p), so "
+        "adding regimes costs power. Verdict: *holds* if the Holm p < 0.05 and the effect is in the "
         "claimed direction; *does not hold* if the interval excludes the claimed direction or the effect points "
         "the other way (the reason column says which: a wrong-signed effect whose interval still reaches the "
         "claimed side is not a significant reversal); *inconclusive* otherwise, and always with fewer than 2 seeds "

@@ -35,7 +35,8 @@ struct ClaimRow {
 
 struct ClaimsTable {
   std::vector<ClaimRow> rows;
-  int holm_m{0};                      ///< Rows with a p-value (the Holm family).
+  int holm_m{0};                      ///< Distinct tests (the Holm family).
+  int duplicates{0};                  ///< Tested rows repeating an earlier row's test exactly (not in the family).
   std::vector<std::string> summaries;  ///< One line per claim 1..5.
 };
 

@@ -1,3 +1,4 @@
+// The confirmatory mode of `skillseq claims`: a pre-registration read, decided and written (claims_confirm.h).
 #include "bench/report/claims_confirm.h"
 
 #include <algorithm>
