@@ -25,7 +25,10 @@ SKILLSEQ_VIEWER_BUNDLE=$bundle "$cli" viewer "$work/episode.json" --out "$work/e
 # The camera is given explicitly so the check does not depend on the viewer's default.
 cam="-0.5,-2.1,1.5,0.45,-0.42,-0.28"
 t1=0.0
-t2=11.0
+# Late in the Pull (the drawer coming out, the block on the table beside it):
+# a fixed time would drift into the Put, with the arm in front of the block,
+# whenever the physics changes the skills' durations.
+t2=$(python3 -c 'import json, sys; print(round(0.8 * json.load(open(sys.argv[1]))["skills"][0]["t_end"], 2))' "$work/episode.json")
 "$here/render_episode.sh" "$work/episode.html" "$work/t1.png" "t=$t1&cam=$cam" 800,600
 "$here/render_episode.sh" "$work/episode.html" "$work/t2.png" "t=$t2&cam=$cam" 800,600
 python3 "$here/viewer_render_check.py" "$work/episode.json" --cam="$cam" --fov 45 \
