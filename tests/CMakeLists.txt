@@ -62,7 +62,7 @@ target_compile_definitions(learning_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:ski
 add_dependencies(learning_test skillseq)
 # every key of every shipped YAML mutated, and every subcommand with bad arguments
 skillseq_add_test(config_fuzz_test)
-target_link_libraries(config_fuzz_test PRIVATE skillseq_bench_experiment)
+target_link_libraries(config_fuzz_test PRIVATE skillseq_bench_experiment skillseq_bench_report)
 target_compile_definitions(config_fuzz_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>"
                            SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(config_fuzz_test skillseq)

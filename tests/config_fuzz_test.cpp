@@ -28,6 +28,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "bench/experiment/experiment_config.h"
+#include "bench/report/claims_confirm.h"
 #include "tests/test_support.h"
 #include "learning/agent.h"
 #include "learning/learner_config.h"
@@ -43,13 +44,14 @@ const fs::path kData = fs::path(SKILLSEQ_SOURCE_DIR) / "data";
 
 using skillseq::test::slurp;
 
-enum class Kind { kScene, kTask, kLearner, kExperiment };
+enum class Kind { kScene, kTask, kLearner, kExperiment, kPrereg };
 const char* kindName(Kind k) {
   switch (k) {
     case Kind::kScene: return "scene";
     case Kind::kTask: return "task";
     case Kind::kLearner: return "learner";
     case Kind::kExperiment: return "experiment";
+    case Kind::kPrereg: return "pre-registration";
   }
   return "?";
 }
@@ -58,6 +60,8 @@ const char* kindName(Kind k) {
 Kind kindOf(const fs::path& rel, const fs::path& abs) {
   if (rel.parent_path() == "scenes") return Kind::kScene;
   if (rel.filename().string().rfind("task", 0) == 0) return Kind::kTask;  // task.yaml, claims/task_shifted.yaml
+  if (rel.stem().string().size() > 7 && rel.stem().string().substr(rel.stem().string().size() - 7) == "_prereg")
+    return Kind::kPrereg;  // claims/confirm_prereg.yaml
   return skillseq::bench::isExperimentConfig(abs.string()) ? Kind::kExperiment : Kind::kLearner;
 }
 
@@ -67,6 +71,7 @@ void load(Kind kind, const std::string& path, const skillseq::learning::AgentReg
     case Kind::kTask: skillseq::skills::TaskConfig::load(path); break;
     case Kind::kLearner: skillseq::learning::LearnerConfig::load(path, agents.names()); break;
     case Kind::kExperiment: skillseq::bench::loadExperiment(path, agents); break;
+    case Kind::kPrereg: skillseq::bench::readPrereg(path); break;
   }
 }
 
