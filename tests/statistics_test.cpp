@@ -237,3 +237,50 @@ BOOST_AUTO_TEST_CASE(holm_matches_r_p_adjust) {
   BOOST_TEST(holmAdjust({}).empty());
   BOOST_CHECK_THROW(holmAdjust({std::nan("")}), skillseq::Error);
 }
+
+BOOST_AUTO_TEST_CASE(one_sided_sign_flip_counts_every_pattern_at_or_above_the_observed_sum) {
+  BOOST_TEST(signFlipPGreater({1, 2, 3}) == 1.0 / 8.0);      // only the observed signs reach 6
+  BOOST_TEST(signFlipPGreater({1, -1}) == 3.0 / 4.0);        // sums 0, -2, 2, 0 against 0
+  BOOST_TEST(signFlipPGreater({-1, -2, -3}) == 1.0);         // every pattern is at or above -6
+  BOOST_TEST(signFlipPGreater({0, 0, 0, 0}) == 1.0);         // all ties
+  BOOST_TEST(signFlipPGreater({0.1, 0.2, 0.3}) == 1.0 / 8.0);  // 0.1 + 0.2 rounding counts as a tie, not below
+  std::vector<double> sixteen(16, 1.0);
+  BOOST_TEST(signFlipPGreater(sixteen) == std::ldexp(1.0, -16));  // the floor at 16 seeds
+  BOOST_CHECK_THROW(signFlipPGreater({}), skillseq::Error);
+  BOOST_CHECK_THROW(signFlipPGreater(std::vector<double>(25, 1.0)), skillseq::Error);
+}
+
+BOOST_AUTO_TEST_CASE(interquartile_mean_and_its_bootstrap_interval) {
+  BOOST_TEST(interquartileMean({1, 2, 3, 4, 100, 5, 6, 7}) == 4.5);  // cuts 1, 2 and 7, 100
+  BOOST_TEST(interquartileMean({3, 1, 2}) == 2.0);                    // n < 4 cuts nothing
+  BOOST_TEST(interquartileMean({1, 2, 3, 4, 5}) == 3.0);              // cuts 1 and 5
+  BOOST_CHECK_THROW(interquartileMean({}), skillseq::Error);
+  const Interval constant = bootstrapIqmCi({0.7, 0.7, 0.7, 0.7});
+  BOOST_TEST(constant.lo == 0.7);
+  BOOST_TEST(constant.hi == 0.7);
+  const std::vector<double> x = {0.2, 0.9, 0.85, 0.95, 0.8, 0.88, 0.91, 0.1, 0.87, 0.93};
+  BootstrapOptions o;
+  o.seed = 27;
+  const Interval a = bootstrapIqmCi(x, o), b = bootstrapIqmCi(x, o);
+  BOOST_TEST(a.lo == b.lo);  // seeded: the same interval twice
+  BOOST_TEST(a.hi == b.hi);
+  BOOST_TEST(a.lo <= interquartileMean(x));
+  BOOST_TEST(a.hi >= interquartileMean(x));
+  BOOST_TEST(a.lo >= 0.1);
+  BOOST_TEST(a.hi <= 0.95);
+  o.seed = 28;
+  const Interval c = bootstrapIqmCi(x, o);
+  BOOST_TEST((c.lo != a.lo || c.hi != a.hi));  // another seed, other resamples
+}
+
+BOOST_AUTO_TEST_CASE(wilson_interval_with_half_counts) {
+  const Interval whole = wilsonInterval(3, 10), same = wilsonIntervalHalves(3.0, 10);
+  BOOST_TEST(whole.lo == same.lo);
+  BOOST_TEST(whole.hi == same.hi);
+  const Interval half = wilsonIntervalHalves(2.5, 5);  // P = 0.5: symmetric around it
+  BOOST_TEST(half.lo + half.hi == 1.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(wilsonIntervalHalves(5.0, 5).hi == 1.0);
+  BOOST_TEST(wilsonIntervalHalves(0.0, 5).lo == 0.0);
+  BOOST_CHECK_THROW(wilsonIntervalHalves(5.5, 5), skillseq::Error);
+  BOOST_CHECK_THROW(wilsonIntervalHalves(-0.5, 5), skillseq::Error);
+}
