@@ -10,6 +10,7 @@ add_custom_target(skillseq_learning_revision
   VERBATIM)
 
 add_library(skillseq_learning
+  environment.cpp
   task_environment.cpp
   toy_env.cpp
   history.cpp

@@ -55,12 +55,16 @@ class Agent {
   /// The greedy policy over the agent's current state (valid while the agent lives).
   virtual std::unique_ptr<Policy> greedyPolicy() const = 0;
   /// Positive samples saved so far per stage (index 0 = stage 1).
-  virtual std::array<std::uint64_t, kNumStages> positiveSamples() const = 0;
+  virtual StageCounts positiveSamples() const = 0;
   /// The same split by the source of each sample's theta and skill (sources.csv).
   /// Agents without an exploratory draw to tell apart (ppo, schema) report none explored.
-  virtual SampleCounts positiveSampleSources() const { return {positiveSamples(), {}, {}}; }
+  virtual SampleCounts positiveSampleSources() const {
+    SampleCounts c = SampleCounts::zeros(static_cast<int>(positiveSamples().size()));
+    c.total = positiveSamples();
+    return c;
+  }
   /// The low level's greedy (x, y) for `skill` at `obs`, if the agent has one (inspect).
-  virtual std::optional<std::array<double, 2>> parameters(const Observation& obs, SkillId skill) const = 0;
+  virtual std::optional<std::array<double, 2>> parameters(const Observation& obs, SkillIndex skill) const = 0;
   /// Human-readable state for `skillseq inspect` (the Q table, network sizes...).
   virtual void describe(std::ostream& out) const = 0;
   virtual void save(CheckpointWriter& out) const = 0;

@@ -7,8 +7,15 @@
 
 namespace skillseq::learning {
 
+SampleCounts SampleCounts::zeros(int num_stages) {
+  const StageCounts z(static_cast<std::size_t>(num_stages), 0);
+  return {z, z, z};
+}
+
+Dataset::Dataset(int num_stages) : counts_(SampleCounts::zeros(num_stages)) {}
+
 void Dataset::add(Sample s) {
-  SKILLSEQ_DEMAND(s.stage >= 1 && s.stage <= kNumStages);
+  SKILLSEQ_DEMAND(s.stage >= 1 && s.stage <= numStages());
   const auto k = static_cast<std::size_t>(s.stage - 1);
   ++counts_.total[k];
   counts_.theta_explored[k] += s.theta_explored ? 1 : 0;
@@ -18,11 +25,11 @@ void Dataset::add(Sample s) {
 
 void Dataset::clear() {
   samples_.clear();
-  counts_ = {};
+  counts_ = SampleCounts::zeros(numStages());
 }
 
 std::vector<std::size_t> undersample(const Dataset& data, Rng& rng, std::size_t floor) {
-  std::array<std::vector<std::size_t>, kNumStages> classes;
+  std::vector<std::vector<std::size_t>> classes(static_cast<std::size_t>(data.numStages()));
   for (std::size_t i = 0; i < data.size(); ++i)
     classes[static_cast<std::size_t>(data.samples()[i].stage - 1)].push_back(i);
   std::size_t m = std::numeric_limits<std::size_t>::max();

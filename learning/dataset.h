@@ -2,7 +2,6 @@
 // paper's random under-sampling (§III-D).
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -13,8 +12,8 @@ namespace skillseq::learning {
 
 /// One positive sample: a step that finished meta-task `stage`.
 struct Sample {
-  int stage{1};               ///< The meta-task T_i it finished, 1..kNumStages (its class).
-  SkillId skill{SkillId::kPull};
+  int stage{1};               ///< The meta-task T_i it finished, 1..the task's stages (its class).
+  SkillIndex skill{0};        ///< The skill instance that finished it.
   Observation observation;    ///< o: what the parameters were chosen from (before the step).
   double x{0.0}, y{0.0};      ///< theta_i [env units].
   std::uint64_t episode{0};   ///< Training episode it came from (1-based).
@@ -22,21 +21,28 @@ struct Sample {
   bool skill_explored{false};  ///< The skill came from exploration (else from the greedy Q).
 };
 
+/// Samples per stage.
+using StageCounts = std::vector<std::uint64_t>;
+
 /// Samples per class (index 0 = stage 1), in total and by where their action came from.
 struct SampleCounts {
-  std::array<std::uint64_t, kNumStages> total{};
-  std::array<std::uint64_t, kNumStages> theta_explored{};  ///< total - these = theta from the network.
-  std::array<std::uint64_t, kNumStages> skill_explored{};  ///< total - these = skill from the greedy Q.
+  StageCounts total;
+  StageCounts theta_explored;  ///< total - these = theta from the network.
+  StageCounts skill_explored;  ///< total - these = skill from the greedy Q.
+  /// All zero for `num_stages` stages.
+  static SampleCounts zeros(int num_stages);
 };
 
 /// Every positive sample ever saved, in arrival order (never thinned).
 class Dataset {
  public:
+  explicit Dataset(int num_stages = 0);
   void add(Sample s);
   const std::vector<Sample>& samples() const { return samples_; }
   std::size_t size() const { return samples_.size(); }
+  int numStages() const { return static_cast<int>(counts_.total.size()); }
   /// Samples per class (index 0 = stage 1).
-  const std::array<std::uint64_t, kNumStages>& counts() const { return counts_.total; }
+  const StageCounts& counts() const { return counts_.total; }
   /// The same split by the source of theta and of the skill.
   const SampleCounts& sourceCounts() const { return counts_; }
   void clear();

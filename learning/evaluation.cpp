@@ -11,7 +11,9 @@ std::vector<std::uint64_t> evalSeeds(std::uint64_t seed_base, int count) {
 EvalResult evaluate(Policy& policy, Environment& env, const std::vector<std::uint64_t>& seeds) {
   EvalResult r;
   r.episodes = static_cast<int>(seeds.size());
-  std::array<int, kNumStages> reached{};
+  const int stages = env.spec().num_stages;
+  std::vector<int> reached(static_cast<std::size_t>(stages), 0);
+  r.stage_success.assign(static_cast<std::size_t>(stages), 0.0);
   double total_return = 0.0, total_steps = 0.0;
   for (std::uint64_t seed : seeds) {
     Rng rng = Rng(seed).fork("eval-policy");
@@ -36,7 +38,7 @@ EvalResult evaluate(Policy& policy, Environment& env, const std::vector<std::uin
     r.outcomes.push_back(std::move(e));
   }
   if (r.episodes > 0) {
-    for (int k = 0; k < kNumStages; ++k)
+    for (int k = 0; k < stages; ++k)
       r.stage_success[static_cast<std::size_t>(k)] = static_cast<double>(reached[static_cast<std::size_t>(k)]) / r.episodes;
     r.mean_return = total_return / r.episodes;
     r.mean_steps = total_steps / r.episodes;

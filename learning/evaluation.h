@@ -20,7 +20,7 @@ struct EpisodeOutcome {
 
 struct EvalResult {
   int episodes{0};
-  std::array<double, kNumStages> stage_success{};  ///< Fraction of scenes reaching stage k or beyond.
+  std::vector<double> stage_success;  ///< Per stage: fraction of scenes reaching stage k or beyond.
   double mean_return{0.0};
   double mean_steps{0.0};
   std::vector<EpisodeOutcome> outcomes;

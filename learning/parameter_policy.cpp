@@ -21,7 +21,7 @@ ParameterPolicy::ParameterPolicy(const LowLevelConfig& config, const EnvSpec& sp
     for (int i = 0; i < spec_.observation_size; ++i)
       SKILLSEQ_DEMAND(spec_.sampled_high[static_cast<std::size_t>(i)] > spec_.sampled_low[static_cast<std::size_t>(i)]);
   if (object_frame_)
-    for (SkillId s : skills::kAllSkills) {
+    for (SkillIndex s = 0; s < spec_.num_skills; ++s) {
       const ReferencePoint& r = spec_.referenceOf(s);
       SKILLSEQ_DEMAND(r.x_index >= 0 && r.x_index < spec_.observation_size && r.y_index >= 0 &&
                       r.y_index < spec_.observation_size);
@@ -29,8 +29,8 @@ ParameterPolicy::ParameterPolicy(const LowLevelConfig& config, const EnvSpec& sp
       SKILLSEQ_DEMAND(b.x[0] < b.x[1] && b.y[0] < b.y[1]);
     }
   const Activation act = activationFromString(config_.activation);
-  const int count = config_.shared ? 1 : kNumSkills;
-  const int inputs = spec_.observation_size + (config_.shared ? kNumSkills : 0);
+  const int count = config_.shared ? 1 : spec_.num_skills;
+  const int inputs = spec_.observation_size + (config_.shared ? spec_.num_skills : 0);
   for (int i = 0; i < count; ++i) {
     Mlp net(inputs, config_.hidden, 2, act);
     net.initialize(init);
@@ -39,60 +39,60 @@ ParameterPolicy::ParameterPolicy(const LowLevelConfig& config, const EnvSpec& sp
   }
 }
 
-Eigen::VectorXd ParameterPolicy::input(const Observation& obs, SkillId skill) const {
+Eigen::VectorXd ParameterPolicy::input(const Observation& obs, SkillIndex skill) const {
   SKILLSEQ_DEMAND(static_cast<int>(obs.size()) == spec_.observation_size);
   const std::vector<double>& low = sampled_inputs_ ? spec_.sampled_low : spec_.observation_low;
   const std::vector<double>& high = sampled_inputs_ ? spec_.sampled_high : spec_.observation_high;
   const int n = spec_.observation_size;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(n + (config_.shared ? kNumSkills : 0));
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n + (config_.shared ? spec_.num_skills : 0));
   for (int i = 0; i < n; ++i) {
     const double lo = low[static_cast<std::size_t>(i)];
     const double hi = high[static_cast<std::size_t>(i)];
     x[i] = 2.0 * (obs[static_cast<std::size_t>(i)] - lo) / (hi - lo) - 1.0;
   }
-  if (config_.shared) x[n + skillIndex(skill)] = 1.0;
+  if (config_.shared) x[n + skill] = 1.0;
   return x;
 }
 
-const ParamBounds& ParameterPolicy::box(SkillId skill) const {
+const ParamBounds& ParameterPolicy::box(SkillIndex skill) const {
   return object_frame_ ? spec_.relativeBoundsOf(skill) : spec_.boundsOf(skill);
 }
 
-std::array<double, 2> ParameterPolicy::origin(const Observation& obs, SkillId skill) const {
+std::array<double, 2> ParameterPolicy::origin(const Observation& obs, SkillIndex skill) const {
   if (!object_frame_) return {0.0, 0.0};
   return spec_.referenceOf(skill).at(obs);
 }
 
-std::array<double, 2> ParameterPolicy::toFrame(const Observation& obs, SkillId skill, double x, double y) const {
+std::array<double, 2> ParameterPolicy::toFrame(const Observation& obs, SkillIndex skill, double x, double y) const {
   if (!object_frame_) return {x, y};
   const auto o = origin(obs, skill);
   return {x - o[0], y - o[1]};
 }
 
-std::array<double, 2> ParameterPolicy::toWorld(const Observation& obs, SkillId skill, double u, double v) const {
+std::array<double, 2> ParameterPolicy::toWorld(const Observation& obs, SkillIndex skill, double u, double v) const {
   if (!object_frame_) return {u, v};
   const auto o = origin(obs, skill);
   return {o[0] + u, o[1] + v};
 }
 
-Eigen::Vector2d ParameterPolicy::normalizeTheta(SkillId skill, double x, double y) const {
+Eigen::Vector2d ParameterPolicy::normalizeTheta(SkillIndex skill, double x, double y) const {
   const ParamBounds& b = box(skill);
   return {2.0 * (x - b.x[0]) / (b.x[1] - b.x[0]) - 1.0, 2.0 * (y - b.y[0]) / (b.y[1] - b.y[0]) - 1.0};
 }
 
-std::array<double, 2> ParameterPolicy::fromUnits(const Observation& obs, SkillId skill, double u, double v) const {
+std::array<double, 2> ParameterPolicy::fromUnits(const Observation& obs, SkillIndex skill, double u, double v) const {
   const ParamBounds& b = box(skill);
   u = std::clamp(u, -1.0, 1.0);
   v = std::clamp(v, -1.0, 1.0);
   return toWorld(obs, skill, b.x[0] + 0.5 * (u + 1.0) * (b.x[1] - b.x[0]), b.y[0] + 0.5 * (v + 1.0) * (b.y[1] - b.y[0]));
 }
 
-std::array<double, 2> ParameterPolicy::predict(const Observation& obs, SkillId skill) const {
+std::array<double, 2> ParameterPolicy::predict(const Observation& obs, SkillIndex skill) const {
   const Eigen::VectorXd out = nets_[static_cast<std::size_t>(networkOf(skill))].forward(input(obs, skill));
   return fromUnits(obs, skill, out[0], out[1]);
 }
 
-std::array<double, 2> ParameterPolicy::sample(const Observation& obs, SkillId skill, double epsilon, Rng& rng,
+std::array<double, 2> ParameterPolicy::sample(const Observation& obs, SkillIndex skill, double epsilon, Rng& rng,
                                               bool* explored) const {
   const bool explore = rng.uniform01() < epsilon;
   if (explored) *explored = explore;
@@ -113,10 +113,10 @@ double ParameterPolicy::train(const Dataset& data, const std::vector<std::size_t
   if (config_.shared) return trainNetwork(0, data, indices, rng);
   double total = 0.0;
   int trained = 0;
-  for (int s = 0; s < kNumSkills; ++s) {
+  for (int s = 0; s < spec_.num_skills; ++s) {
     std::vector<std::size_t> mine;
     for (std::size_t i : indices)
-      if (skillIndex(data.samples()[i].skill) == s) mine.push_back(i);
+      if (data.samples()[i].skill == s) mine.push_back(i);
     if (mine.empty()) continue;
     total += trainNetwork(s, data, std::move(mine), rng);
     ++trained;

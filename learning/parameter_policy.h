@@ -15,23 +15,23 @@ namespace skillseq::learning {
 
 /// Inputs: the observation mapped to [-1, 1] by the env's observation bounds
 /// (low_level.input_bounds: the workspace or the sampled ranges), plus a one-hot
-/// of the skill for the shared network. Outputs: (x, y) in the network's frame
+/// of the skill instance for the shared network. Outputs: (x, y) in the network's frame
 /// (low_level.parameter_frame: world, or relative to the skill's reference
 /// point) mapped to [-1, 1] by that frame's box, so J is the paper's cost with
 /// each coordinate scaled by 2 / (box width); actions are clipped to the box.
 /// Every returned theta is in the world frame, which is what the skill receives.
 class ParameterPolicy {
  public:
-  /// Initializes the network(s) from `init` (shared: one; else one per skill, in SkillId order).
+  /// Initializes the network(s) from `init` (shared: one; else one per skill instance, in order).
   ParameterPolicy(const LowLevelConfig& config, const EnvSpec& spec, Rng& init);
 
   /// net(o) for `skill`, in env units, clipped to the skill's bounds.
-  std::array<double, 2> predict(const Observation& obs, SkillId skill) const;
+  std::array<double, 2> predict(const Observation& obs, SkillIndex skill) const;
   /// With probability epsilon an exploratory theta, else predict(). Draws one
   /// uniform01 for the coin, then, when exploring, two uniforms (exploration
   /// "uniform": theta uniform in the frame's box) or two normals (exploration
   /// "gaussian": clip(net(o) + N(0, noise^2)) per coordinate, in the box's [-1, 1] units).
-  std::array<double, 2> sample(const Observation& obs, SkillId skill, double epsilon, Rng& rng,
+  std::array<double, 2> sample(const Observation& obs, SkillIndex skill, double epsilon, Rng& rng,
                                bool* explored = nullptr) const;
 
   /// low_level.steps_per_update 0: `epochs` passes over data[indices] (each pass
@@ -42,25 +42,25 @@ class ParameterPolicy {
   double train(const Dataset& data, const std::vector<std::size_t>& indices, Rng& rng);
 
   /// Network input for `obs` and `skill` (exposed for unit testing only).
-  Eigen::VectorXd input(const Observation& obs, SkillId skill) const;
+  Eigen::VectorXd input(const Observation& obs, SkillIndex skill) const;
   /// theta in the network's frame mapped to [-1, 1] by that frame's box (exposed for unit testing only).
-  Eigen::Vector2d normalizeTheta(SkillId skill, double x, double y) const;
+  Eigen::Vector2d normalizeTheta(SkillIndex skill, double x, double y) const;
   /// The origin of the network's frame for `skill` at `obs` in world coordinates:
   /// (0, 0) in the world frame, the skill's reference point in the object frame.
-  std::array<double, 2> origin(const Observation& obs, SkillId skill) const;
+  std::array<double, 2> origin(const Observation& obs, SkillIndex skill) const;
   /// The box theta lives in, in the network's frame (the world or the relative box).
-  const ParamBounds& box(SkillId skill) const;
+  const ParamBounds& box(SkillIndex skill) const;
   /// World theta -> the network's frame (the training target before normalizeTheta).
-  std::array<double, 2> toFrame(const Observation& obs, SkillId skill, double x, double y) const;
+  std::array<double, 2> toFrame(const Observation& obs, SkillIndex skill, double x, double y) const;
   /// The network's frame -> world theta.
-  std::array<double, 2> toWorld(const Observation& obs, SkillId skill, double u, double v) const;
+  std::array<double, 2> toWorld(const Observation& obs, SkillIndex skill, double u, double v) const;
 
   int numNetworks() const { return static_cast<int>(nets_.size()); }
   Mlp& network(int i) { return nets_[static_cast<std::size_t>(i)]; }
   const Mlp& network(int i) const { return nets_[static_cast<std::size_t>(i)]; }
   Adam& optimizer(int i) { return adams_[static_cast<std::size_t>(i)]; }
   const Adam& optimizer(int i) const { return adams_[static_cast<std::size_t>(i)]; }
-  int networkOf(SkillId skill) const { return config_.shared ? 0 : skillIndex(skill); }
+  int networkOf(SkillIndex skill) const { return config_.shared ? 0 : skill; }
 
  private:
   double trainNetwork(int net, const Dataset& data, std::vector<std::size_t> indices, Rng& rng);
@@ -68,7 +68,7 @@ class ParameterPolicy {
   double trainStep(int net, const Dataset& data, const std::vector<std::size_t>& indices, std::size_t begin,
                    std::size_t end, Eigen::VectorXd& grad);
   /// [-1, 1] network units (clipped) -> world theta.
-  std::array<double, 2> fromUnits(const Observation& obs, SkillId skill, double u, double v) const;
+  std::array<double, 2> fromUnits(const Observation& obs, SkillIndex skill, double u, double v) const;
   LowLevelConfig config_;
   EnvSpec spec_;
   bool object_frame_{false};

@@ -14,15 +14,15 @@ constexpr double kLog2Pi = 1.8378770664093453;  // log(2 pi)
 /// Entropy of a unit-variance normal: 0.5 log(2 pi e).
 constexpr double kNormalEntropy = 0.5 * (kLog2Pi + 1.0);
 
-Eigen::Vector4d logSoftmax(const Eigen::Vector4d& z) {
+Eigen::VectorXd logSoftmax(const Eigen::VectorXd& z) {
   const double m = z.maxCoeff();
   const double lse = m + std::log((z.array() - m).exp().sum());
   return (z.array() - lse).matrix();
 }
 
-int argmax(const Eigen::Vector4d& z) {
+int argmax(const Eigen::VectorXd& z) {
   int best = 0;
-  for (int k = 1; k < kNumSkills; ++k)
+  for (int k = 1; k < z.size(); ++k)
     if (z[k] > z[best]) best = k;
   return best;
 }
@@ -83,12 +83,12 @@ void RunningMeanStd::update(const Eigen::VectorXd& x) {
 
 // ------------------------------------------------------------------ model
 
-HybridPolicyModel::HybridPolicyModel(int observation_size, const PpoConfig& config, int schema_steps)
-    : schema_steps_(schema_steps) {
-  const int outputs = (schema_steps > 0 ? 0 : kNumSkills) + 2 * kNumSkills + 1;
+HybridPolicyModel::HybridPolicyModel(int observation_size, int num_skills, const PpoConfig& config, int schema_steps)
+    : schema_steps_(schema_steps), num_skills_(num_skills) {
+  const int outputs = (schema_steps > 0 ? 0 : num_skills) + 2 * num_skills + 1;
   net_ = Mlp(observation_size, config.hidden, outputs, activationFromString(config.activation));
-  log_std_ = Eigen::VectorXd::Constant(2 * kNumSkills, config.log_std_init);
-  schema_ = Eigen::MatrixXd::Zero(kNumSkills, std::max(schema_steps, 0));
+  log_std_ = Eigen::VectorXd::Constant(2 * num_skills, config.log_std_init);
+  schema_ = Eigen::MatrixXd::Zero(num_skills, std::max(schema_steps, 0));
 }
 
 void HybridPolicyModel::initialize(Rng& rng) {
@@ -104,8 +104,9 @@ void HybridPolicyModel::initialize(Rng& rng) {
 HybridPolicyModel::Heads HybridPolicyModel::headsFromOutput(const Eigen::VectorXd& out, int t) const {
   Heads h;
   if (isSchema()) h.logits = schema_.col(schemaColumn(t));
-  else h.logits = out.head<4>();
-  for (int k = 0; k < kNumSkills; ++k) {
+  else h.logits = out.head(num_skills_);
+  h.mean.resize(2, num_skills_);
+  for (int k = 0; k < num_skills_; ++k) {
     h.mean(0, k) = out[meanRow(k)];
     h.mean(1, k) = out[meanRow(k) + 1];
   }
@@ -154,18 +155,19 @@ PpoLoss ppoLoss(const HybridPolicyModel& model, const PpoConfig& c, const PpoBat
   const Eigen::VectorXd& log_std = model.logStd();
   Eigen::MatrixXd d_out = Eigen::MatrixXd::Zero(out.rows(), n);
   Eigen::VectorXd d_log_std = Eigen::VectorXd::Zero(log_std.size());
-  Eigen::MatrixXd d_schema = Eigen::MatrixXd::Zero(kNumSkills, model.schemaLogits().cols());
+  const int skills = model.numSkills();
+  Eigen::MatrixXd d_schema = Eigen::MatrixXd::Zero(skills, model.schemaLogits().cols());
   // Entropy of each skill's Gaussian (state-independent).
-  Eigen::Vector4d h_gauss;
-  for (int k = 0; k < kNumSkills; ++k) h_gauss[k] = log_std[2 * k] + log_std[2 * k + 1] + 2.0 * kNormalEntropy;
+  Eigen::VectorXd h_gauss(skills);
+  for (int k = 0; k < skills; ++k) h_gauss[k] = log_std[2 * k] + log_std[2 * k + 1] + 2.0 * kNormalEntropy;
 
   PpoLoss L;
   const double inv_n = 1.0 / static_cast<double>(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const HybridPolicyModel::Heads h = model.headsFromOutput(out.col(i), b.t[static_cast<std::size_t>(i)]);
     const int k = b.skill[static_cast<std::size_t>(i)];
-    const Eigen::Vector4d logp_cat = logSoftmax(h.logits);
-    const Eigen::Vector4d p = logp_cat.array().exp();
+    const Eigen::VectorXd logp_cat = logSoftmax(h.logits);
+    const Eigen::VectorXd p = logp_cat.array().exp();
     double logp = logp_cat[k];
     Eigen::Vector2d z, sigma;
     for (int j = 0; j < 2; ++j) {
@@ -195,19 +197,19 @@ PpoLoss ppoLoss(const HybridPolicyModel& model, const PpoConfig& c, const PpoBat
     L.clip_fraction += (std::abs(ratio - 1.0) > c.clip ? 1.0 : 0.0) * inv_n;
 
     // d/dlogits of log p_k: onehot - p; of H_cat: -p (logp + H_cat); of sum p H: p (H - h_mix).
-    Eigen::Vector4d d_logits;
-    for (int m = 0; m < kNumSkills; ++m) {
+    Eigen::VectorXd d_logits(skills);
+    for (int m = 0; m < skills; ++m) {
       const double dlp = (m == k ? 1.0 : 0.0) - p[m];
       const double dh = -p[m] * (logp_cat[m] + h_cat) + p[m] * (h_gauss[m] - h_mix);
       d_logits[m] = (d_logp * dlp - c.entropy_coef * dh) * inv_n;
     }
     if (model.isSchema()) d_schema.col(model.schemaColumn(b.t[static_cast<std::size_t>(i)])) += d_logits;
-    else d_out.col(i).head<4>() = d_logits;
+    else d_out.col(i).head(skills) = d_logits;
     for (int j = 0; j < 2; ++j) {
       d_out(model.meanRow(k) + j, i) = d_logp * z[j] / sigma[j] * inv_n;
       d_log_std[2 * k + j] += d_logp * (z[j] * z[j] - 1.0) * inv_n;
     }
-    for (int m = 0; m < kNumSkills; ++m) {
+    for (int m = 0; m < skills; ++m) {
       d_log_std[2 * m] -= c.entropy_coef * p[m] * inv_n;
       d_log_std[2 * m + 1] -= c.entropy_coef * p[m] * inv_n;
     }
@@ -250,9 +252,10 @@ HybridPpoAgent::HybridPpoAgent(const LearnerConfig& config, const EnvSpec& spec,
       method_(schema ? "schema" : "ppo"),
       sample_(rng.fork("sample")),
       shuffle_(rng.fork("shuffle")),
-      model_(spec.observation_size, config.ppo, schema ? spec.max_steps : 0),
+      model_(spec.observation_size, spec.num_skills, config.ppo, schema ? spec.max_steps : 0),
       obs_rms_(spec.observation_size),
-      ret_rms_(1) {
+      ret_rms_(1),
+      counts_(static_cast<std::size_t>(spec.num_stages), 0) {
   ppo_.validate();
   Rng init = rng.fork("init");
   model_.initialize(init);
@@ -276,7 +279,7 @@ Eigen::VectorXd HybridPpoAgent::normalize(const Observation& obs) const {
   return ((x - obs_rms_.mean).array() / (obs_rms_.var.array() + 1e-8).sqrt()).cwiseMax(-c).cwiseMin(c).matrix();
 }
 
-std::array<double, 2> HybridPpoAgent::toEnv(SkillId skill, double ux, double uy) const {
+std::array<double, 2> HybridPpoAgent::toEnv(SkillIndex skill, double ux, double uy) const {
   const ParamBounds& b = spec_.boundsOf(skill);
   const auto map = [](double u, const std::array<double, 2>& r) {
     return r[0] + (std::clamp(u, -1.0, 1.0) + 1.0) * 0.5 * (r[1] - r[0]);
@@ -287,9 +290,8 @@ std::array<double, 2> HybridPpoAgent::toEnv(SkillId skill, double ux, double uy)
 Action HybridPpoAgent::greedyAction(const Observation& obs, int t) const {
   const HybridPolicyModel::Heads h = model_.heads(normalize(obs), t);
   const int k = argmax(h.logits);
-  const SkillId s = skillAt(k);
-  const auto xy = toEnv(s, h.mean(0, k), h.mean(1, k));
-  return {s, xy[0], xy[1]};
+  const auto xy = toEnv(k, h.mean(0, k), h.mean(1, k));
+  return {k, xy[0], xy[1]};
 }
 
 Decision HybridPpoAgent::act(const Observation& obs) {
@@ -300,11 +302,11 @@ Decision HybridPpoAgent::act(const Observation& obs) {
   s.obs = normalize(obs);
   s.t = t_;
   const HybridPolicyModel::Heads h = model_.heads(s.obs, t_);
-  const Eigen::Vector4d p = logSoftmax(h.logits).array().exp();
+  const Eigen::VectorXd p = logSoftmax(h.logits).array().exp();
   const double coin = sample_.uniform01();
   double acc = 0.0;
-  s.skill = kNumSkills - 1;
-  for (int k = 0; k < kNumSkills; ++k) {
+  s.skill = spec_.num_skills - 1;
+  for (int k = 0; k < spec_.num_skills; ++k) {
     acc += p[k];
     if (coin < acc) {
       s.skill = k;
@@ -316,10 +318,9 @@ Decision HybridPpoAgent::act(const Observation& obs) {
   s.logp = hybridLogProb(h, model_.logStd(), s.skill, s.u);
   s.value = h.value;
   pending_ = s;
-  const SkillId skill = skillAt(s.skill);
-  const auto xy = toEnv(skill, s.u[0], s.u[1]);
+  const auto xy = toEnv(s.skill, s.u[0], s.u[1]);
   Decision d;
-  d.action = {skill, xy[0], xy[1]};
+  d.action = {s.skill, xy[0], xy[1]};
   d.skill_explored = s.skill != argmax(h.logits);
   d.params_explored = true;
   return d;
@@ -411,10 +412,9 @@ void HybridPpoAgent::update(double last_value) {
 
 std::unique_ptr<Policy> HybridPpoAgent::greedyPolicy() const { return std::make_unique<HybridGreedyPolicy>(*this); }
 
-std::optional<std::array<double, 2>> HybridPpoAgent::parameters(const Observation& obs, SkillId skill) const {
+std::optional<std::array<double, 2>> HybridPpoAgent::parameters(const Observation& obs, SkillIndex skill) const {
   const HybridPolicyModel::Heads h = model_.heads(normalize(obs), 0);
-  const int k = skillIndex(skill);
-  return toEnv(skill, h.mean(0, k), h.mean(1, k));
+  return toEnv(skill, h.mean(0, skill), h.mean(1, skill));
 }
 
 void HybridPpoAgent::describe(std::ostream& out) const {
@@ -430,21 +430,24 @@ void HybridPpoAgent::describe(std::ostream& out) const {
       << ", entropy " << last_loss_.entropy << ", approx_kl " << last_loss_.approx_kl << ", clip fraction "
       << last_loss_.clip_fraction << ")\n";
   out << "log std (x, y) per skill:";
-  for (int k = 0; k < kNumSkills; ++k)
-    out << ' ' << skills::toString(skillAt(k)) << " (" << model_.logStd()[2 * k] << ", " << model_.logStd()[2 * k + 1]
-        << ")";
+  for (int k = 0; k < spec_.num_skills; ++k)
+    out << ' ' << spec_.skillName(k) << " (" << model_.logStd()[2 * k] << ", " << model_.logStd()[2 * k + 1] << ")";
   out << "\n";
   if (model_.isSchema()) {
-    out << "schema (time step: greedy skill, probabilities pull grasp put push):\n";
+    out << "schema (time step: greedy skill, probabilities";
+    for (const std::string& name : spec_.skill_names) out << ' ' << name;
+    out << "):\n";
     for (int t = 0; t < model_.schemaSteps(); ++t) {
-      const Eigen::Vector4d z = model_.schemaLogits().col(t);
-      const Eigen::Vector4d p = logSoftmax(z).array().exp();
-      out << "  " << t << ": " << skills::toString(skillAt(argmax(z))) << "  " << p[0] << ' ' << p[1] << ' ' << p[2]
-          << ' ' << p[3] << "\n";
+      const Eigen::VectorXd z = model_.schemaLogits().col(t);
+      const Eigen::VectorXd p = logSoftmax(z).array().exp();
+      out << "  " << t << ": " << spec_.skillName(argmax(z)) << " ";
+      for (Eigen::Index k = 0; k < p.size(); ++k) out << ' ' << p[k];
+      out << "\n";
     }
   }
-  out << "positive samples per stage: " << counts_[0] << ' ' << counts_[1] << ' ' << counts_[2] << ' ' << counts_[3]
-      << "\n";
+  out << "positive samples per stage:";
+  for (std::uint64_t c : counts_) out << ' ' << c;
+  out << "\n";
 }
 
 void HybridPpoAgent::save(CheckpointWriter& w) const {
@@ -452,7 +455,7 @@ void HybridPpoAgent::save(CheckpointWriter& w) const {
   w.u64("rng_sample", sample_.state());
   w.u64("rng_shuffle", shuffle_.state());
   w.u64("updates", updates_);
-  for (int s = 0; s < kNumStages; ++s) w.u64(sampleKey(s), counts_[static_cast<std::size_t>(s)]);
+  for (std::size_t s = 0; s < counts_.size(); ++s) w.u64(sampleKey(static_cast<int>(s)), counts_[s]);
   w.vec("parameters", model_.flatParameters());
   w.vec("adam_m", adam_.firstMoment());
   w.vec("adam_v", adam_.secondMoment());
@@ -487,7 +490,7 @@ void HybridPpoAgent::load(CheckpointReader& r) {
   sample_.setState(r.u64("rng_sample"));
   shuffle_.setState(r.u64("rng_shuffle"));
   updates_ = r.u64("updates");
-  for (int s = 0; s < kNumStages; ++s) counts_[static_cast<std::size_t>(s)] = r.u64(sampleKey(s));
+  for (std::size_t s = 0; s < counts_.size(); ++s) counts_[s] = r.u64(sampleKey(static_cast<int>(s)));
   const Eigen::VectorXd p = r.vec("parameters");
   if (p.size() != model_.numParameters()) r.fail("parameter count differs from the configured network");
   model_.setFlatParameters(p);

@@ -5,9 +5,9 @@
 // state-independent skill sequence (task schema, see task_schema.h).
 //
 // The policy sees the current observation only (no skill history: the paper's
-// point). A shared MLP trunk (32-64-32) feeds a categorical head over the four
-// skills (ppo only), a diagonal Gaussian head per skill for its (x, y), and a
-// value head. Squashing: the Gaussians live in the skill's parameter box mapped
+// point). A shared MLP trunk (32-64-32) feeds a categorical head over the
+// task's skill instances (ppo only), a diagonal Gaussian head per skill for its
+// (x, y), and a value head; every size comes from the environment's spec. Squashing: the Gaussians live in the skill's parameter box mapped
 // to [-1, 1]; a sample u is unbounded, its log-prob is that of u, and only the
 // action sent to the env is clipped to [-1, 1] and mapped to the box (CleanRL's
 // ppo_continuous_action: clip for the env only, no log-prob correction).
@@ -35,22 +35,22 @@ struct RunningMeanStd {
   void update(const Eigen::VectorXd& x);  ///< One sample (Chan et al.'s parallel formula).
 };
 
-/// The networks and free parameters of a hybrid policy. Flat parameter layout
-/// (what Adam and the gradient see): [MLP | log_std (skill-major, x then y) |
-/// schema logits (4 per time step, time-major; schema only)].
+/// The networks and free parameters of a hybrid policy over K skills. Flat
+/// parameter layout (what Adam and the gradient see): [MLP | log_std
+/// (skill-major, x then y) | schema logits (K per time step, time-major; schema only)].
 class HybridPolicyModel {
  public:
   HybridPolicyModel() = default;
-  /// `schema_steps` > 0: skill logits are a free 4 x schema_steps table indexed
-  /// by the time step (task schema); 0: a categorical head on the trunk (ppo).
-  HybridPolicyModel(int observation_size, const PpoConfig& config, int schema_steps);
+  /// `schema_steps` > 0: skill logits are a free num_skills x schema_steps table
+  /// indexed by the time step (task schema); 0: a categorical head on the trunk (ppo).
+  HybridPolicyModel(int observation_size, int num_skills, const PpoConfig& config, int schema_steps);
   /// Glorot trunk (Mlp::initialize), then the policy output rows scaled by 0.01
   /// (CleanRL's small-gain actor output layer), log_std = log_std_init, logits 0.
   void initialize(Rng& rng);
 
   struct Heads {
-    Eigen::Vector4d logits;            ///< Skill logits.
-    Eigen::Matrix<double, 2, 4> mean;  ///< (x, y) means per skill, normalized box.
+    Eigen::VectorXd logits;                          ///< Skill logits, one per skill.
+    Eigen::Matrix<double, 2, Eigen::Dynamic> mean;   ///< (x, y) means per skill, normalized box.
     double value{0.0};
   };
   /// Heads for a normalized observation at time step `t` (used by the schema).
@@ -60,9 +60,10 @@ class HybridPolicyModel {
 
   bool isSchema() const { return schema_steps_ > 0; }
   int schemaSteps() const { return schema_steps_; }
-  int logitRows() const { return isSchema() ? 0 : kNumSkills; }
+  int numSkills() const { return num_skills_; }
+  int logitRows() const { return isSchema() ? 0 : num_skills_; }
   int meanRow(int skill) const { return logitRows() + 2 * skill; }  ///< x; y is the next row.
-  int valueRow() const { return logitRows() + 2 * kNumSkills; }
+  int valueRow() const { return logitRows() + 2 * num_skills_; }
   /// The time step a schema uses at step t (the last one beyond its length).
   int schemaColumn(int t) const { return std::min(t, schema_steps_ - 1); }
 
@@ -70,7 +71,7 @@ class HybridPolicyModel {
   const Mlp& net() const { return net_; }
   Eigen::VectorXd& logStd() { return log_std_; }
   const Eigen::VectorXd& logStd() const { return log_std_; }
-  Eigen::MatrixXd& schemaLogits() { return schema_; }  ///< 4 x schema_steps.
+  Eigen::MatrixXd& schemaLogits() { return schema_; }  ///< num_skills x schema_steps.
   const Eigen::MatrixXd& schemaLogits() const { return schema_; }
 
   Eigen::Index numParameters() const;
@@ -82,6 +83,7 @@ class HybridPolicyModel {
   Eigen::VectorXd log_std_;
   Eigen::MatrixXd schema_;
   int schema_steps_{0};
+  int num_skills_{0};
 };
 
 /// One minibatch of a rollout.
@@ -135,8 +137,8 @@ class HybridPpoAgent final : public Agent {
   void observe(const Observation& obs, const Decision& decision, const EnvStep& step) override;
   void endEpisode(bool truncated) override;
   std::unique_ptr<Policy> greedyPolicy() const override;
-  std::array<std::uint64_t, kNumStages> positiveSamples() const override { return counts_; }
-  std::optional<std::array<double, 2>> parameters(const Observation& obs, SkillId skill) const override;
+  StageCounts positiveSamples() const override { return counts_; }
+  std::optional<std::array<double, 2>> parameters(const Observation& obs, SkillIndex skill) const override;
   void describe(std::ostream& out) const override;
   void save(CheckpointWriter& out) const override;
   void load(CheckpointReader& in) override;
@@ -148,7 +150,7 @@ class HybridPpoAgent final : public Agent {
   /// The observation as the networks see it (running normalization, no update).
   Eigen::VectorXd normalize(const Observation& obs) const;
   /// A normalized-box value mapped to the skill's bounds (clipped to [-1, 1] first).
-  std::array<double, 2> toEnv(SkillId skill, double ux, double uy) const;
+  std::array<double, 2> toEnv(SkillIndex skill, double ux, double uy) const;
   /// The greedy action: argmax skill (first on ties), the mean parameters.
   Action greedyAction(const Observation& obs, int t) const;
 
@@ -178,7 +180,7 @@ class HybridPpoAgent final : public Agent {
   int t_{0};
   Sample pending_;
   std::vector<Sample> buffer_;
-  std::array<std::uint64_t, kNumStages> counts_{};
+  StageCounts counts_;
   std::uint64_t updates_{0};
   PpoLoss last_loss_;
 };

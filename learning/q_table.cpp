@@ -6,14 +6,16 @@ namespace skillseq::learning {
 
 QValues QTable::values(const History& h) const {
   const auto it = table_.find(h);
-  return it == table_.end() ? QValues{} : it->second;
+  return it == table_.end() ? QValues(static_cast<std::size_t>(num_skills_), 0.0) : it->second;
 }
 
-void QTable::set(const History& h, SkillId a, double q) {
-  table_[h][static_cast<std::size_t>(skillIndex(a))] = q;
+void QTable::set(const History& h, SkillIndex a, double q) {
+  auto [it, added] = table_.try_emplace(h);
+  if (added) it->second.assign(static_cast<std::size_t>(num_skills_), 0.0);
+  it->second[static_cast<std::size_t>(a)] = q;
 }
 
-double QTable::update(const History& h, SkillId a, double r, const History& h_next, double lr, double gamma,
+double QTable::update(const History& h, SkillIndex a, double r, const History& h_next, double lr, double gamma,
                       bool bootstrap) {
   const QValues next = values(h_next);
   const double max_next = bootstrap ? *std::max_element(next.begin(), next.end()) : 0.0;
@@ -23,21 +25,20 @@ double QTable::update(const History& h, SkillId a, double r, const History& h_ne
   return updated;
 }
 
-SkillId QTable::greedy(const History& h, Rng& rng) const {
+SkillIndex QTable::greedy(const History& h, Rng& rng) const {
   const QValues q = values(h);
   const double best = *std::max_element(q.begin(), q.end());
-  int ties[kNumSkills];
-  int n = 0;
-  for (int i = 0; i < kNumSkills; ++i)
-    if (q[static_cast<std::size_t>(i)] == best) ties[n++] = i;
-  if (n == 1) return skillAt(ties[0]);
-  return skillAt(ties[rng.below(static_cast<std::uint64_t>(n))]);
+  std::vector<int> ties;
+  for (int i = 0; i < num_skills_; ++i)
+    if (q[static_cast<std::size_t>(i)] == best) ties.push_back(i);
+  if (ties.size() == 1) return ties[0];
+  return ties[rng.below(static_cast<std::uint64_t>(ties.size()))];
 }
 
-SkillId QTable::epsilonGreedy(const History& h, double epsilon, Rng& rng, bool* explored) const {
+SkillIndex QTable::epsilonGreedy(const History& h, double epsilon, Rng& rng, bool* explored) const {
   const bool explore = rng.uniform01() < epsilon;
   if (explored) *explored = explore;
-  if (explore) return skillAt(static_cast<int>(rng.below(kNumSkills)));
+  if (explore) return static_cast<SkillIndex>(rng.below(static_cast<std::uint64_t>(num_skills_)));
   return greedy(h, rng);
 }
 

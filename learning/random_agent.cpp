@@ -29,10 +29,13 @@ class RandomPolicy final : public Policy {
 }  // namespace
 
 RandomAgent::RandomAgent(const LearnerConfig&, const EnvSpec& spec, Rng rng)
-    : spec_(spec), explore_(rng.fork("explore")), eval_key_(rng.fork("eval").nextU64()) {}
+    : spec_(spec),
+      explore_(rng.fork("explore")),
+      eval_key_(rng.fork("eval").nextU64()),
+      counts_(static_cast<std::size_t>(spec.num_stages), 0) {}
 
 Action RandomAgent::randomAction(const EnvSpec& spec, Rng& rng) {
-  const SkillId s = skillAt(static_cast<int>(rng.below(kNumSkills)));
+  const SkillIndex s = static_cast<SkillIndex>(rng.below(static_cast<std::uint64_t>(spec.num_skills)));
   const ParamBounds& b = spec.boundsOf(s);
   const double x = rng.uniform(b.x[0], b.x[1]);
   const double y = rng.uniform(b.y[0], b.y[1]);
@@ -49,21 +52,22 @@ std::unique_ptr<Policy> RandomAgent::greedyPolicy() const { return std::make_uni
 
 void RandomAgent::describe(std::ostream& out) const {
   out << "agent: random (uniform skills and parameters; nothing learned)\n";
-  out << "positive samples per stage: " << counts_[0] << ' ' << counts_[1] << ' ' << counts_[2] << ' ' << counts_[3]
-      << "\n";
+  out << "positive samples per stage:";
+  for (std::uint64_t c : counts_) out << ' ' << c;
+  out << "\n";
 }
 
 void RandomAgent::save(CheckpointWriter& w) const {
   w.token("agent", method_);
   w.u64("rng_explore", explore_.state());
-  for (int s = 0; s < kNumStages; ++s) w.u64(sampleKey(s), counts_[static_cast<std::size_t>(s)]);
+  for (std::size_t s = 0; s < counts_.size(); ++s) w.u64(sampleKey(static_cast<int>(s)), counts_[s]);
 }
 
 void RandomAgent::load(CheckpointReader& r) {
   const std::string m = r.token("agent");
   if (m != method_) r.fail("checkpoint is of method '" + m + "', not '" + method_ + "'");
   explore_.setState(r.u64("rng_explore"));
-  for (int s = 0; s < kNumStages; ++s) counts_[static_cast<std::size_t>(s)] = r.u64(sampleKey(s));
+  for (std::size_t s = 0; s < counts_.size(); ++s) counts_[s] = r.u64(sampleKey(static_cast<int>(s)));
 }
 
 }  // namespace skillseq::learning

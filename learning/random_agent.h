@@ -16,9 +16,9 @@ class RandomAgent final : public Agent {
   void observe(const Observation& obs, const Decision& decision, const EnvStep& step) override;
   void endEpisode(bool) override {}
   std::unique_ptr<Policy> greedyPolicy() const override;
-  std::array<std::uint64_t, kNumStages> positiveSamples() const override { return counts_; }
+  StageCounts positiveSamples() const override { return counts_; }
   SampleCounts positiveSampleSources() const override { return {counts_, counts_, counts_}; }  ///< All random.
-  std::optional<std::array<double, 2>> parameters(const Observation&, SkillId) const override { return std::nullopt; }
+  std::optional<std::array<double, 2>> parameters(const Observation&, SkillIndex) const override { return std::nullopt; }
   void describe(std::ostream& out) const override;
   void save(CheckpointWriter& out) const override;
   void load(CheckpointReader& in) override;
@@ -31,7 +31,7 @@ class RandomAgent final : public Agent {
   EnvSpec spec_;
   Rng explore_;
   std::uint64_t eval_key_;  ///< From the run's stream: evaluations differ between run seeds.
-  std::array<std::uint64_t, kNumStages> counts_{};
+  StageCounts counts_;
 };
 
 }  // namespace skillseq::learning

@@ -25,12 +25,12 @@ class SkillSeqPolicy final : public Policy {
       : q_(q), low_(low), n_(history), outcomes_(outcomes) {}
   void beginEpisode() override { h_.clear(); }
   Action act(const Observation& obs, Rng& rng) override {
-    const SkillId s = q_.greedy(h_, rng);
+    const SkillIndex s = q_.greedy(h_, rng);
     const auto p = low_.predict(obs, s);
     return {s, p[0], p[1]};
   }
   void observe(const Action& action, const EnvStep& step) override {
-    h_ = extendHistory(h_, action.skill, n_, outcomes_ && step.new_stage > 0);
+    h_ = extendHistory(h_, action.skill, n_, q_.numSkills(), outcomes_ && step.new_stage > 0);
   }
 
  private:
@@ -58,7 +58,9 @@ SkillSeqAgent::SkillSeqAgent(const LearnerConfig& config, const EnvSpec& spec, E
       explore_low_(rng.fork("explore-low")),
       undersample_(rng.fork("undersample")),
       train_(rng.fork("train")),
-      low_(makeLowLevel(config, spec, rng)) {}
+      q_(spec.num_skills),
+      low_(makeLowLevel(config, spec, rng)),
+      data_(spec.num_stages) {}
 
 std::string SkillSeqAgent::beginEpisode() {
   ++episodes_;
@@ -96,7 +98,7 @@ std::string SkillSeqAgent::beginEpisode() {
 
 Decision SkillSeqAgent::act(const Observation& obs) {
   Decision d;
-  const SkillId skill = mode_.high_explores
+  const SkillIndex skill = mode_.high_explores
                             ? q_.epsilonGreedy(history_, config_.high_level.epsilon, explore_high_, &d.skill_explored)
                             : q_.greedy(history_, explore_high_);
   const auto p = mode_.low_explores
@@ -107,7 +109,7 @@ Decision SkillSeqAgent::act(const Observation& obs) {
 }
 
 void SkillSeqAgent::observe(const Observation& obs, const Decision& decision, const EnvStep& step) {
-  const History next = extendHistory(history_, decision.action.skill, config_.high_level.history,
+  const History next = extendHistory(history_, decision.action.skill, config_.high_level.history, spec_.num_skills,
                                      outcomes() && step.new_stage > 0);
   episode_.push_back({history_, decision.action.skill, step.reward, next});
   history_ = next;
@@ -152,11 +154,9 @@ void SkillSeqAgent::describe(std::ostream& out) const {
   out << (low_.numNetworks() == 1 ? ", shared" : ", one per skill") << ")\n";
   out << "episodes " << episodes_ << ", Q updates in " << high_updates_ << ", network updates in " << low_updates_
       << ", Adam steps " << low_.optimizer(0).steps() << "\n";
-  const auto c = data_.counts();
-  std::snprintf(buf, sizeof buf, "positive samples per stage: %llu %llu %llu %llu\n",
-                static_cast<unsigned long long>(c[0]), static_cast<unsigned long long>(c[1]),
-                static_cast<unsigned long long>(c[2]), static_cast<unsigned long long>(c[3]));
-  out << buf;
+  out << "positive samples per stage:";
+  for (std::uint64_t v : data_.counts()) out << ' ' << v;
+  out << "\n";
   const SampleCounts& src = data_.sourceCounts();
   out << "  of which theta explored:";
   for (std::uint64_t v : src.theta_explored) out << ' ' << v;
@@ -171,26 +171,33 @@ void SkillSeqAgent::describe(std::ostream& out) const {
     const QValues q = q_.values(h);
     if (!q_.entries().count(h)) break;
     const int best = static_cast<int>(std::max_element(q.begin(), q.end()) - q.begin());
-    out << (i ? " > " : "") << skills::toString(skillAt(best));
-    h = extendHistory(h, skillAt(best), config_.high_level.history, outcomes());
+    out << (i ? " > " : "") << spec_.skillName(best);
+    h = extendHistory(h, best, config_.high_level.history, spec_.num_skills, outcomes());
   }
   out << "\n";
 
   std::vector<const std::pair<const History, QValues>*> rows;
   for (const auto& e : q_.entries()) rows.push_back(&e);
   std::stable_sort(rows.begin(), rows.end(), [](auto* a, auto* b) { return a->first.size() < b->first.size(); });
-  out << "Q table (" << rows.size() << " histories; columns pull grasp push put):\n";
+  out << "Q table (" << rows.size() << " histories; columns";
+  for (const std::string& name : spec_.skill_names) out << ' ' << name;
+  out << "):\n";
   for (const auto* e : rows) {
     const QValues& q = e->second;
     const double best = *std::max_element(q.begin(), q.end());
     std::string bests;
-    for (int i = 0; i < kNumSkills; ++i) {
+    for (int i = 0; i < spec_.num_skills; ++i) {
       if (q[static_cast<std::size_t>(i)] != best) continue;
       if (!bests.empty()) bests += '|';  // appended piecewise: GCC 12 -Wrestrict misfires on "|" + string&&
-      bests += skills::toString(skillAt(i));
+      bests += spec_.skillName(i);
     }
-    std::snprintf(buf, sizeof buf, "  %9.3f %9.3f %9.3f %9.3f  best %-12s  ", q[0], q[1], q[2], q[3], bests.c_str());
-    out << buf << describeHistory(e->first) << "\n";
+    out << ' ';
+    for (double v : q) {
+      std::snprintf(buf, sizeof buf, " %9.3f", v);
+      out << buf;
+    }
+    std::snprintf(buf, sizeof buf, "  best %-12s  ", bests.c_str());
+    out << buf << describeHistory(e->first, spec_.skill_names) << "\n";
   }
 }
 
@@ -221,7 +228,7 @@ void SkillSeqAgent::save(CheckpointWriter& w) const {
   w.u64("samples", data_.size());
   for (const Sample& s : data_.samples()) {
     auto& line = w.line("s");
-    line << ' ' << s.stage << ' ' << skillIndex(s.skill) << ' ' << s.episode << ' ' << CheckpointWriter::hex(s.x)
+    line << ' ' << s.stage << ' ' << s.skill << ' ' << s.episode << ' ' << CheckpointWriter::hex(s.x)
          << ' ' << CheckpointWriter::hex(s.y) << ' ' << s.observation.size();
     for (double v : s.observation) line << ' ' << CheckpointWriter::hex(v);
     line << ' ' << (s.theta_explored ? 1 : 0) << ' ' << (s.skill_explored ? 1 : 0) << '\n';
@@ -243,15 +250,16 @@ void SkillSeqAgent::load(CheckpointReader& r) {
   const std::uint64_t rows = r.u64("qtable");
   for (std::uint64_t i = 0; i < rows; ++i) {
     const auto f = r.line("q");
-    if (f.size() != 1 + kNumSkills) r.fail("expected a history and 4 values");
+    if (f.size() != 1 + static_cast<std::size_t>(spec_.num_skills))
+      r.fail("expected a history and " + std::to_string(spec_.num_skills) + " values (one per skill of the task)");
     History h;
     try {
-      h = parseHistory(f[0]);
+      h = parseHistory(f[0], spec_.num_skills);
     } catch (const Error& e) {
       r.fail(e.what());
     }
-    for (int a = 0; a < kNumSkills; ++a)
-      q_.set(h, skillAt(a), CheckpointReader::parseDouble(f[static_cast<std::size_t>(a) + 1], &r));
+    for (int a = 0; a < spec_.num_skills; ++a)
+      q_.set(h, a, CheckpointReader::parseDouble(f[static_cast<std::size_t>(a) + 1], &r));
   }
   const std::uint64_t nets = r.u64("networks");
   if (nets != static_cast<std::uint64_t>(low_.numNetworks())) r.fail("network count differs from the config");
@@ -273,8 +281,9 @@ void SkillSeqAgent::load(CheckpointReader& r) {
     Sample s;
     s.stage = static_cast<int>(r.parseU64(f[0]));
     const std::uint64_t skill = r.parseU64(f[1]);
-    if (s.stage < 1 || s.stage > kNumStages || skill >= kNumSkills) r.fail("bad sample stage or skill");
-    s.skill = skillAt(static_cast<int>(skill));
+    if (s.stage < 1 || s.stage > spec_.num_stages || skill >= static_cast<std::uint64_t>(spec_.num_skills))
+      r.fail("bad sample stage or skill");
+    s.skill = static_cast<SkillIndex>(skill);
     s.episode = r.parseU64(f[2]);
     s.x = CheckpointReader::parseDouble(f[3], &r);
     s.y = CheckpointReader::parseDouble(f[4], &r);

@@ -37,9 +37,9 @@ class SkillSeqAgent final : public Agent {
   void observe(const Observation& obs, const Decision& decision, const EnvStep& step) override;
   void endEpisode(bool truncated) override;
   std::unique_ptr<Policy> greedyPolicy() const override;
-  std::array<std::uint64_t, kNumStages> positiveSamples() const override { return data_.counts(); }
+  StageCounts positiveSamples() const override { return data_.counts(); }
   SampleCounts positiveSampleSources() const override { return data_.sourceCounts(); }
-  std::optional<std::array<double, 2>> parameters(const Observation& obs, SkillId skill) const override {
+  std::optional<std::array<double, 2>> parameters(const Observation& obs, SkillIndex skill) const override {
     return low_.predict(obs, skill);
   }
   void describe(std::ostream& out) const override;
@@ -67,7 +67,7 @@ class SkillSeqAgent final : public Agent {
  private:
   struct Transition {
     History h;
-    SkillId a;
+    SkillIndex a;
     double r;
     History next;
   };

@@ -1,4 +1,5 @@
-// Environment adapter over skills::TaskEnv (the ODE/OMPL drawer task).
+// Environment adapter over skills::TaskEnv (a task in ODE/OMPL), with its spec
+// read from the task: its skill instances, stages and objects.
 #pragma once
 
 #include <memory>
@@ -8,17 +9,18 @@
 
 namespace skillseq::learning {
 
-/// Observation = skills::Observation (block xyz, handle xyz) [m], and with
-/// env.observe_block_yaw the block's yaw folded into [-pi/4, pi/4) [rad] at
-/// index 6; normalization bounds are the workspace: the table's x and y
-/// extents, z from the table top to 0.5 m above it (the yaw: its fold).
+/// Observation = skills::Observation (each block's xyz, then each handle's
+/// xyz) [m], and with env.observe_block_yaw each block's yaw folded into
+/// [-pi/4, pi/4) [rad] after them (the paper's task: index 6); normalization
+/// bounds are the workspace: the table's x and y extents, z from the table top
+/// to 0.5 m above it (the yaw: its fold).
 class TaskEnvironment final : public Environment {
  public:
   explicit TaskEnvironment(const skills::TaskConfig& config);
   const EnvSpec& spec() const override { return spec_; }
   Observation reset(std::uint64_t seed) override;
-  EnvStep step(SkillId skill, double x, double y) override;
-  std::optional<Action> expertParameters(SkillId skill) const override;
+  EnvStep step(SkillIndex skill, double x, double y) override;
+  std::optional<Action> expertParameters(SkillIndex skill) const override;
   std::optional<Action> expertAction() const override;
   int stage() const override { return env_->stage(); }
 

@@ -6,14 +6,14 @@ std::unique_ptr<Agent> makeTaskSchemaAgent(const LearnerConfig& config, const En
   return std::make_unique<HybridPpoAgent>(config, spec, /*schema=*/true, rng);
 }
 
-std::vector<SkillId> greedySchema(const HybridPolicyModel& model) {
-  std::vector<SkillId> out;
+std::vector<SkillIndex> greedySchema(const HybridPolicyModel& model) {
+  std::vector<SkillIndex> out;
   for (int t = 0; t < model.schemaSteps(); ++t) {
-    const Eigen::Vector4d z = model.schemaLogits().col(t);
+    const Eigen::VectorXd z = model.schemaLogits().col(t);
     int best = 0;
-    for (int k = 1; k < kNumSkills; ++k)
+    for (int k = 1; k < model.numSkills(); ++k)
       if (z[k] > z[best]) best = k;
-    out.push_back(skillAt(best));
+    out.push_back(best);
   }
   return out;
 }

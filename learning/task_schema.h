@@ -16,11 +16,11 @@
 
 namespace skillseq::learning {
 
-/// Method "schema": a HybridPpoAgent whose skill logits are a 4 x max_steps
-/// table indexed by the time step (steps beyond max_steps reuse the last column).
+/// Method "schema": a HybridPpoAgent whose skill logits are a num_skills x
+/// max_steps table indexed by the time step (steps beyond max_steps reuse the last column).
 std::unique_ptr<Agent> makeTaskSchemaAgent(const LearnerConfig& config, const EnvSpec& spec, Rng rng);
 
 /// The greedy schema: the most probable skill per time step (first on ties).
-std::vector<SkillId> greedySchema(const HybridPolicyModel& model);
+std::vector<SkillIndex> greedySchema(const HybridPolicyModel& model);
 
 }  // namespace skillseq::learning

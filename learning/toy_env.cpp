@@ -6,6 +6,17 @@
 #include "world/rng.h"
 
 namespace skillseq::learning {
+namespace {
+
+using skills::SkillId;
+
+// The toy's four skills, one instance each, and its four stages.
+constexpr int kToySkills = 4;
+constexpr int kToyStages = 4;
+constexpr SkillId kOrder[kToyStages] = {SkillId::kPull, SkillId::kGrasp, SkillId::kPut, SkillId::kPush};
+int at(SkillId s) { return static_cast<int>(s); }
+
+}  // namespace
 
 void ToyConfig::validate() const {
   requireThat(tolerance > 0.0 && tolerance <= 0.5, "environment.toy.tolerance", tolerance, "must be in (0, 0.5]");
@@ -28,26 +39,34 @@ ToyConfig ToyConfig::read(ConfigMap& map) {
 
 ToyEnv::ToyEnv(const ToyConfig& config) : config_(config) {
   config_.validate();
+  spec_.task = "toy";
+  spec_.num_skills = kToySkills;
+  for (SkillId s : skills::kAllSkills) spec_.skill_names.emplace_back(skills::toString(s));
+  spec_.num_stages = kToyStages;
+  spec_.stage_names = {"drawer_open", "block_grasped", "block_in_drawer", "drawer_closed"};
+  spec_.bounds.resize(kToySkills);
+  spec_.reference.resize(kToySkills);
+  spec_.relative_bounds.resize(kToySkills);
   spec_.observation_size = 6;
   spec_.observation_low = {0, 0, 0, 0, 0, 0};
   spec_.observation_high = {1, 1, 1, 1, 1, 1};
-  spec_.bounds[skillIndex(SkillId::kPull)] = {{0.5, 0.9}, {0.1, 0.5}};
-  spec_.bounds[skillIndex(SkillId::kGrasp)] = {{0.1, 0.5}, {0.5, 0.9}};
-  spec_.bounds[skillIndex(SkillId::kPut)] = {{0.4, 1.0}, {0.1, 0.5}};
-  spec_.bounds[skillIndex(SkillId::kPush)] = {{0.3, 0.8}, {0.1, 0.5}};
+  spec_.bounds[at(SkillId::kPull)] = {{0.5, 0.9}, {0.1, 0.5}};
+  spec_.bounds[at(SkillId::kGrasp)] = {{0.1, 0.5}, {0.5, 0.9}};
+  spec_.bounds[at(SkillId::kPut)] = {{0.4, 1.0}, {0.1, 0.5}};
+  spec_.bounds[at(SkillId::kPush)] = {{0.3, 0.8}, {0.1, 0.5}};
   // What reset() samples; the handle's x also covers the open drawer (- travel).
   spec_.sampled_low = {0.2, 0.6, 0, 0.6 - config_.travel, 0.2, 0};
   spec_.sampled_high = {0.4, 0.8, 1, 0.8, 0.4, 1};
   // Reference points: the handle (pull, push), the block (grasp), the toy's
   // drawer point 0.1 behind the handle (put), each target() at a fixed offset.
-  spec_.reference[skillIndex(SkillId::kPull)] = {3, 4, 0.0, 0.0};
-  spec_.reference[skillIndex(SkillId::kGrasp)] = {0, 1, 0.0, 0.0};
-  spec_.reference[skillIndex(SkillId::kPut)] = {3, 4, 0.1, 0.0};
-  spec_.reference[skillIndex(SkillId::kPush)] = {3, 4, 0.0, 0.0};
-  spec_.relative_bounds[skillIndex(SkillId::kPull)] = {{-0.1, 0.1}, {-0.1, 0.1}};
-  spec_.relative_bounds[skillIndex(SkillId::kGrasp)] = {{-0.1, 0.1}, {-0.1, 0.1}};
-  spec_.relative_bounds[skillIndex(SkillId::kPut)] = {{-0.1, 0.1}, {-0.1, 0.1}};
-  spec_.relative_bounds[skillIndex(SkillId::kPush)] = {{-0.15, 0.05}, {-0.1, 0.1}};
+  spec_.reference[at(SkillId::kPull)] = {3, 4, 0.0, 0.0};
+  spec_.reference[at(SkillId::kGrasp)] = {0, 1, 0.0, 0.0};
+  spec_.reference[at(SkillId::kPut)] = {3, 4, 0.1, 0.0};
+  spec_.reference[at(SkillId::kPush)] = {3, 4, 0.0, 0.0};
+  spec_.relative_bounds[at(SkillId::kPull)] = {{-0.1, 0.1}, {-0.1, 0.1}};
+  spec_.relative_bounds[at(SkillId::kGrasp)] = {{-0.1, 0.1}, {-0.1, 0.1}};
+  spec_.relative_bounds[at(SkillId::kPut)] = {{-0.1, 0.1}, {-0.1, 0.1}};
+  spec_.relative_bounds[at(SkillId::kPush)] = {{-0.15, 0.05}, {-0.1, 0.1}};
   spec_.max_steps = config_.max_steps;
 }
 
@@ -76,15 +95,16 @@ std::array<double, 2> ToyEnv::target(SkillId skill) const {
   return {0, 0};
 }
 
-EnvStep ToyEnv::step(SkillId skill, double x, double y) {
+EnvStep ToyEnv::step(SkillIndex index, double x, double y) {
   if (done_) throw Error("ToyEnv::step called on a finished episode; call reset first");
-  static constexpr SkillId kOrder[kNumStages] = {SkillId::kPull, SkillId::kGrasp, SkillId::kPut, SkillId::kPush};
+  if (index < 0 || index >= kToySkills) throw Error("ToyEnv::step: no skill " + std::to_string(index));
+  const SkillId skill = static_cast<SkillId>(index);
   const auto near = [&](std::array<double, 2> t) {
     return std::abs(x - t[0]) < config_.tolerance && std::abs(y - t[1]) < config_.tolerance;
   };
   EnvStep r;
   ++steps_;
-  if (stage_ < kNumStages && skill == kOrder[stage_] && near(target(skill))) {
+  if (stage_ < kToyStages && skill == kOrder[stage_] && near(target(skill))) {
     switch (skill) {
       case SkillId::kPull: hx_ -= config_.travel; break;
       case SkillId::kGrasp: bz_ = 0.3; break;
@@ -101,7 +121,7 @@ EnvStep ToyEnv::step(SkillId skill, double x, double y) {
   if (r.collision) r.reward += config_.rewards.collision;
   else if (r.invalid) r.reward += config_.rewards.invalid;
   r.stage = stage_;
-  if (stage_ == kNumStages) r.end_reason = "task_done";
+  if (stage_ == kToyStages) r.end_reason = "task_done";
   else if (steps_ >= config_.max_steps) r.end_reason = "step_limit";
   r.done = !r.end_reason.empty();
   done_ = r.done;
@@ -109,14 +129,13 @@ EnvStep ToyEnv::step(SkillId skill, double x, double y) {
   return r;
 }
 
-std::optional<Action> ToyEnv::expertParameters(SkillId skill) const {
-  const auto t = target(skill);
+std::optional<Action> ToyEnv::expertParameters(SkillIndex skill) const {
+  const auto t = target(static_cast<SkillId>(skill));
   return Action{skill, t[0], t[1]};
 }
 
 std::optional<Action> ToyEnv::expertAction() const {
-  static constexpr SkillId kOrder[kNumStages] = {SkillId::kPull, SkillId::kGrasp, SkillId::kPut, SkillId::kPush};
-  return expertParameters(kOrder[stage_ < kNumStages ? stage_ : kNumStages - 1]);
+  return expertParameters(at(kOrder[stage_ < kToyStages ? stage_ : kToyStages - 1]));
 }
 
 }  // namespace skillseq::learning

@@ -30,14 +30,15 @@ class ToyEnv final : public Environment {
   explicit ToyEnv(const ToyConfig& config = {});
   const EnvSpec& spec() const override { return spec_; }
   Observation reset(std::uint64_t seed) override;
-  EnvStep step(SkillId skill, double x, double y) override;
-  std::optional<Action> expertParameters(SkillId skill) const override;
+  /// Skill i is skills::SkillId i (pull, grasp, push, put).
+  EnvStep step(SkillIndex skill, double x, double y) override;
+  std::optional<Action> expertParameters(SkillIndex skill) const override;
   std::optional<Action> expertAction() const override;
   int stage() const override { return stage_; }
 
  private:
   Observation observation() const;
-  std::array<double, 2> target(SkillId skill) const;
+  std::array<double, 2> target(skills::SkillId skill) const;
   ToyConfig config_;
   EnvSpec spec_;
   double hx_{0}, hy_{0}, bx_{0}, by_{0}, bz_{0};

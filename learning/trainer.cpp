@@ -18,21 +18,30 @@ namespace skillseq::learning {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr const char* kEpisodesHeader =
-    "episode,env_steps,return,stage,explored,steps,invalid,collisions,end_reason,samples_1,samples_2,samples_3,"
-    "samples_4,solver_messages,diverged\n";
-/// Positive samples per stage whose theta (skill) came from exploration, cumulative,
-/// one row per episode beside episodes.csv (whose samples_k are the totals).
-constexpr const char* kSourcesHeader =
-    "episode,env_steps,theta_explored_1,theta_explored_2,theta_explored_3,theta_explored_4,skill_explored_1,"
-    "skill_explored_2,skill_explored_3,skill_explored_4\n";
-constexpr const char* kEvalHeader = "env_steps,episode,success_1,success_2,success_3,success_4,mean_return,mean_steps\n";
+// The CSV headers, with one column per stage of the task (K of them):
+// episodes.csv's samples_1..K, sources.csv's theta_explored_k and skill_explored_k
+// (positive samples per stage whose theta (skill) came from exploration,
+// cumulative, one row per episode beside episodes.csv, whose samples_k are the
+// totals), eval.csv's success_1..K.
+std::string perStage(const std::string& prefix, int stages) {
+  std::string out;
+  for (int k = 1; k <= stages; ++k) out += (k > 1 ? "," : "") + prefix + std::to_string(k);
+  return out;
+}
+std::string episodesHeader(int stages) {
+  return "episode,env_steps,return,stage,explored,steps,invalid,collisions,end_reason," + perStage("samples_", stages) +
+         ",solver_messages,diverged\n";
+}
+std::string sourcesHeader(int stages) {
+  return "episode,env_steps," + perStage("theta_explored_", stages) + "," + perStage("skill_explored_", stages) + "\n";
+}
+std::string evalHeader(int stages) { return "env_steps,episode," + perStage("success_", stages) + ",mean_return,mean_steps\n"; }
 constexpr const char* kCheckpointFormat = "skillseq-checkpoint-1";
 
 /// An append-only CSV file, flushed after every line, that knows its size.
 class CsvFile {
  public:
-  CsvFile(const std::string& path, std::uint64_t keep_bytes, const char* header) : path_(path) {
+  CsvFile(const std::string& path, std::uint64_t keep_bytes, const std::string& header) : path_(path) {
     if (keep_bytes == 0) {
       file_ = std::fopen(path.c_str(), "wb");
       if (!file_) throw Error(path + ": cannot write");
@@ -204,9 +213,10 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     }
     fs::rename(tmp, config_path);
   }
-  CsvFile episodes(episodes_path, s.episodes_bytes, kEpisodesHeader);
-  CsvFile evals(eval_path, s.eval_bytes, kEvalHeader);
-  CsvFile sources(sources_path, s.sources_bytes, kSourcesHeader);
+  const int stages = env.spec().num_stages;
+  CsvFile episodes(episodes_path, s.episodes_bytes, episodesHeader(stages));
+  CsvFile evals(eval_path, s.eval_bytes, evalHeader(stages));
+  CsvFile sources(sources_path, s.sources_bytes, sourcesHeader(stages));
 
   const std::vector<std::uint64_t> eval_seeds = evalSeeds(config.eval.seed_base, config.eval.episodes);
   TrainResult result;
@@ -215,7 +225,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
   // Progress-batch statistics (wall time and training episodes since the last line).
   auto batch_t0 = std::chrono::steady_clock::now();
   std::uint64_t batch_episodes = 0, batch_steps = 0;
-  std::array<int, kNumStages> batch_reached{};
+  std::vector<int> batch_reached(static_cast<std::size_t>(stages), 0);
   std::optional<EvalResult> last_eval;
 
   const auto progress_line = [&](bool final) {
@@ -225,27 +235,30 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     const double session = std::chrono::duration<double>(now - t0).count();
     const double sps = session > 0 ? (s.env_steps - start_steps) / session : 0.0;
     char buf[512];
-    int n = std::snprintf(buf, sizeof buf, "train %s: episode %llu, steps %llu/%llu, %.2f episodes/s, %.1f steps/s",
+    std::snprintf(buf, sizeof buf, "train %s: episode %llu, steps %llu/%llu, %.2f episodes/s, %.1f steps/s",
                           config.method.c_str(), static_cast<unsigned long long>(s.episode),
                           static_cast<unsigned long long>(s.env_steps), static_cast<unsigned long long>(o.steps),
                           dt > 0 ? batch_episodes / dt : 0.0, dt > 0 ? batch_steps / dt : 0.0);
-    if (batch_episodes > 0)
-      n += std::snprintf(buf + n, sizeof buf - n, ", stage success (last %llu) %.2f %.2f %.2f %.2f",
-                         static_cast<unsigned long long>(batch_episodes),
-                         static_cast<double>(batch_reached[0]) / batch_episodes,
-                         static_cast<double>(batch_reached[1]) / batch_episodes,
-                         static_cast<double>(batch_reached[2]) / batch_episodes,
-                         static_cast<double>(batch_reached[3]) / batch_episodes);
-    if (last_eval)
-      n += std::snprintf(buf + n, sizeof buf - n, ", eval %.2f %.2f %.2f %.2f", last_eval->stage_success[0],
-                         last_eval->stage_success[1], last_eval->stage_success[2], last_eval->stage_success[3]);
-    if (final) n += std::snprintf(buf + n, sizeof buf - n, ", done in %s", formatDuration(session).c_str());
-    else n += std::snprintf(buf + n, sizeof buf - n, ", ETA %s",
-                            formatDuration(sps > 0 ? (o.steps - s.env_steps) / sps : -1).c_str());
-    *o.progress << buf << std::endl;
+    std::string line = buf;
+    const auto fraction = [&line](double v) {
+      char f[32];
+      std::snprintf(f, sizeof f, " %.2f", v);
+      line += f;
+    };
+    if (batch_episodes > 0) {
+      line += ", stage success (last " + std::to_string(batch_episodes) + ")";
+      for (int r : batch_reached) fraction(static_cast<double>(r) / batch_episodes);
+    }
+    if (last_eval) {
+      line += ", eval";
+      for (double v : last_eval->stage_success) fraction(v);
+    }
+    if (final) line += ", done in " + formatDuration(session);
+    else line += ", ETA " + formatDuration(sps > 0 ? (o.steps - s.env_steps) / sps : -1);
+    *o.progress << line << std::endl;
     batch_t0 = now;
     batch_episodes = batch_steps = 0;
-    batch_reached = {};
+    batch_reached.assign(batch_reached.size(), 0);
   };
 
   const auto run_eval = [&] {

@@ -1,5 +1,6 @@
 #include "planning/reachability.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "planning/collision_model.h"
@@ -22,6 +23,11 @@ bool reachable(const world::World& w, const Kinematics& kinematics, const IkConf
 
 }  // namespace
 
+bool SceneReachability::all() const {
+  return std::all_of(drawers.begin(), drawers.end(), [](const DrawerReachability& d) { return d.all(); }) &&
+         std::all_of(blocks.begin(), blocks.end(), [](char b) { return b != 0; });
+}
+
 SceneReachability checkReachability(world::World& world, const Kinematics& kinematics, const IkConfig& ik) {
   const world::SceneLayout layout = world.layout();
   const std::uint64_t seed = world.seed();
@@ -30,29 +36,38 @@ SceneReachability checkReachability(world::World& world, const Kinematics& kinem
   for (int j = 0; j < 7; ++j) home[j] = c.control.home[static_cast<std::size_t>(j)];
   Rng rng = Rng(seed).fork("reachability");
   SceneReachability out;
+  out.drawers.resize(layout.drawers.size());
+  out.blocks.resize(layout.blocks.size());
   const std::vector<std::string> fingers = fingerLinks(world.robot());
-
+  const world::PartIds& ids = world.partIds();
+  // Streams: 1 + 4 k for drawer k's closed handle, 2 + 4 i for block i, 3 + 4 k
+  // and 4 + 4 k for drawer k open (the paper's scene: 1, 2, 3, 4).
   world.reset(layout, seed, home);
   world::WorldState s = world.state();
-  out.handle_closed = reachable(world, kinematics, ik, forwardToolPose(s.handle, kHandleRoll),
-                                {{fingers, world.partIds().handle}}, rng.fork(1));
-  const Eigen::Matrix3d& R = s.X_WBlock.linear();
-  const double yaw = std::atan2(R(1, 0), R(0, 0));
-  const double grasp_yaw = yaw + std::round((-kPi / 4 - yaw) / (kPi / 2)) * (kPi / 2);
-  Eigen::Vector3d grasp = s.X_WBlock.translation();
-  grasp.z() = c.table.top_z + 0.02;
-  out.block = reachable(world, kinematics, ik, topDownToolPose(grasp, grasp_yaw),
-                        {{fingers, world.partIds().block}}, rng.fork(2));
+  for (std::size_t k = 0; k < s.drawers.size(); ++k)
+    out.drawers[k].handle_closed = reachable(world, kinematics, ik, forwardToolPose(s.drawers[k].handle, kHandleRoll),
+                                             {{fingers, ids.drawers[k].handle}}, rng.fork(1 + 4 * k));
+  for (std::size_t i = 0; i < s.blocks.size(); ++i) {
+    const Eigen::Matrix3d& R = s.blocks[i].X_WB.linear();
+    const double yaw = std::atan2(R(1, 0), R(0, 0));
+    const double grasp_yaw = yaw + std::round((-kPi / 4 - yaw) / (kPi / 2)) * (kPi / 2);
+    Eigen::Vector3d grasp = s.blocks[i].X_WB.translation();
+    grasp.z() -= c.objects.blocks[i].size / 2 - 0.02;  // the tool point 2 cm above the block's bottom
+    out.blocks[i] = reachable(world, kinematics, ik, topDownToolPose(grasp, grasp_yaw), {{fingers, ids.blocks[i]}},
+                              rng.fork(2 + 4 * i)) ? 1 : 0;
+  }
 
   world::SceneLayout opened = layout;
-  opened.drawer_opening = c.drawer.travel;
+  for (world::DrawerLayout& d : opened.drawers) d.opening = c.drawer.travel;
   world.reset(opened, seed, home);
   s = world.state();
-  out.handle_open = reachable(world, kinematics, ik, forwardToolPose(s.handle, kHandleRoll),
-                              {{fingers, world.partIds().handle}}, rng.fork(3));
-  Eigen::Vector3d put = s.X_WDrawer.translation();
-  put.z() = c.table.top_z + 0.2875;
-  out.put = reachable(world, kinematics, ik, topDownToolPose(put, -kPi / 4), {}, rng.fork(4));
+  for (std::size_t k = 0; k < s.drawers.size(); ++k) {
+    out.drawers[k].handle_open = reachable(world, kinematics, ik, forwardToolPose(s.drawers[k].handle, kHandleRoll),
+                                           {{fingers, ids.drawers[k].handle}}, rng.fork(3 + 4 * k));
+    Eigen::Vector3d put = s.drawers[k].X_WDrawer.translation();
+    put.z() = c.table.top_z + 0.2875;
+    out.drawers[k].put = reachable(world, kinematics, ik, topDownToolPose(put, -kPi / 4), {}, rng.fork(4 + 4 * k));
+  }
   world.reset(layout, seed, home);
   return out;
 }

@@ -1,6 +1,9 @@
-# skillseq::skills: the four skills, the task environment, the oracle.
+# skillseq::skills: the four skills, the tasks, the task environment, the oracle.
 add_library(skillseq_skills
   skill.cpp
+  skill_instance.cpp
+  symbolic_planner.cpp
+  task_definition.cpp
   task_config.cpp
   motion_executor.cpp
   skill_motions.cpp

@@ -111,12 +111,13 @@ void MotionExecutor::attachHeldBlock() {
   auto touches = [&](int a, int b) {
     return std::binary_search(touching.begin(), touching.end(), std::make_pair(std::min(a, b), std::max(a, b)));
   };
-  if (touches(p.block, p.finger_left) && touches(p.block, p.finger_right)) {
+  for (std::size_t i = 0; i < p.blocks.size(); ++i) {
+    if (!touches(p.blocks[i], p.finger_left) || !touches(p.blocks[i], p.finger_right)) continue;
     const world::WorldState s = world_.state();
-    collision_.attachObject(p.block, s.X_WT.inverse() * s.X_WBlock);
-  } else {
-    collision_.detachObject();
+    collision_.attachObject(p.blocks[i], s.X_WT.inverse() * s.blocks[i].X_WB);
+    return;
   }
+  collision_.detachObject();
 }
 
 void MotionExecutor::syncScene() {
@@ -198,11 +199,20 @@ bool MotionExecutor::track(const std::vector<double>& t, const std::vector<Vecto
   world_.setWholeArmCompliance(false);
   if (trace_) {
     const world::WorldState s = world_.state();
-    std::fprintf(stderr, "  [%s] %s  %.2f s, err %.4f rad, drawer %.4f, block (%.3f %.3f %.3f), fingers %.4f%s\n",
-                 phase.c_str(), ok ? "ok" : outcome_.reason.c_str(), t.back() - t.front(),
-                 (q.back() - s.q).cwiseAbs().maxCoeff(), s.drawer_opening, s.X_WBlock.translation().x(),
-                 s.X_WBlock.translation().y(), s.X_WBlock.translation().z(), s.finger_left,
-                 outcome_.collision ? (" collision " + outcome_.collision_pair).c_str() : "");
+    std::string objects;
+    char buf[96];
+    for (const world::DrawerState& d : s.drawers) {
+      std::snprintf(buf, sizeof buf, ", drawer %.4f", d.opening);
+      objects += buf;
+    }
+    for (const world::BlockState& b : s.blocks) {
+      std::snprintf(buf, sizeof buf, ", block (%.3f %.3f %.3f)", b.X_WB.translation().x(), b.X_WB.translation().y(),
+                    b.X_WB.translation().z());
+      objects += buf;
+    }
+    std::fprintf(stderr, "  [%s] %s  %.2f s, err %.4f rad%s, fingers %.4f%s\n", phase.c_str(),
+                 ok ? "ok" : outcome_.reason.c_str(), t.back() - t.front(), (q.back() - s.q).cwiseAbs().maxCoeff(),
+                 objects.c_str(), s.finger_left, outcome_.collision ? (" collision " + outcome_.collision_pair).c_str() : "");
   }
   return ok;
 }

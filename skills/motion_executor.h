@@ -83,8 +83,8 @@ class MotionExecutor {
   bool solvePose(const Eigen::Isometry3d& X_WT, Vector7d& q, const std::string& phase,
                  const Acceptor& accept = {});
 
-  /// Attaches the block to the tool in the collision model if both fingers
-  /// touch it, else detaches.
+  /// Attaches the (first) block both fingers touch to the tool in the
+  /// collision model, else detaches.
   void attachHeldBlock();
   /// Re-reads the scene (after the drawer or block moved), keeping the
   /// allowed contacts; re-attaches a held block.

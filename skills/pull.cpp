@@ -1,10 +1,10 @@
-// Pull(x, y): grip the handle at (x, y) from the front and pull along -x.
+// Pull(x, y) on a drawer: grip its handle at (x, y) from the front and pull along -x.
 #include "planning/kinematics.h"
 #include "skills/detail/skill_motions.h"
 
 namespace skillseq::skills::detail {
 
-void runPull(MotionExecutor& ex, double x, double y) {
+void runPull(MotionExecutor& ex, double x, double y, const SkillInstance& skill) {
   const TaskConfig& c = ex.config();
   const PullConfig& k = c.pull;
   const world::World& w = ex.world();
@@ -12,7 +12,8 @@ void runPull(MotionExecutor& ex, double x, double y) {
   auto pose = [&](double px) {
     return planning::forwardToolPose(Eigen::Vector3d(px, y, z), planning::kHandleRoll);
   };
-  const std::vector<ContactAllowance> grip = {{fingerLinks(w), w.partIds().handle}};
+  const int handle = w.partIds().drawers[static_cast<std::size_t>(skill.target)].handle;
+  const std::vector<ContactAllowance> grip = {{fingerLinks(w), handle}};
   ex.allow(grip);
   if (ex.world().state().finger_left < 0.5 * ex.world().fingerTravel()) ex.gripper(false, "open");
   // A pre-grasp posture from which the approach and the pull are straight lines.

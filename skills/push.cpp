@@ -1,10 +1,10 @@
-// Push(x, y): from in front of (x, y) at drawer-front height, push along +x.
+// Push(x, y) on a drawer: from in front of (x, y) at drawer-front height, push along +x.
 #include "planning/kinematics.h"
 #include "skills/detail/skill_motions.h"
 
 namespace skillseq::skills::detail {
 
-void runPush(MotionExecutor& ex, double x, double y) {
+void runPush(MotionExecutor& ex, double x, double y, const SkillInstance& skill) {
   const TaskConfig& c = ex.config();
   const PushConfig& k = c.push;
   const world::World& w = ex.world();
@@ -18,9 +18,11 @@ void runPush(MotionExecutor& ex, double x, double y) {
   // the planner ignores it for the whole arm; the physics judges what touches it.
   std::vector<int> arm;
   for (std::size_t i = 0; i < w.robot().links().size(); ++i) arm.push_back(static_cast<int>(i));
-  const std::vector<ContactAllowance> touch = {{gripper, w.partIds().handle}, {gripper, w.partIds().drawer}};
-  const std::vector<ContactAllowance> stale = {
-      {arm, w.partIds().handle}, {arm, w.partIds().drawer}, {arm, w.partIds().block}};
+  const world::DrawerParts& d = w.partIds().drawers[static_cast<std::size_t>(skill.target)];
+  const std::vector<ContactAllowance> touch = {{gripper, d.handle}, {gripper, d.drawer}};
+  // Blocks in the drawer ride along: every block's synced pose may go stale.
+  std::vector<ContactAllowance> stale = {{arm, d.handle}, {arm, d.drawer}};
+  for (int block : w.partIds().blocks) stale.push_back({arm, block});
   ex.allow(touch);
   // Closed fingers make a compact pusher; the pads' ends press the handle or front.
   ex.gripper(true, "close");

@@ -1,5 +1,7 @@
 #include "skills/detail/skill_motions.h"
 
+#include <algorithm>
+
 namespace skillseq::skills::detail {
 
 std::vector<int> fingerLinks(const world::World& w) {
@@ -16,6 +18,17 @@ std::vector<int> gripperLinks(const world::World& w) {
     if (p == r.arm().joints[6] && static_cast<int>(i) != r.arm().joints[6]) out.push_back(static_cast<int>(i));
   }
   return out;
+}
+
+int heldBlock(const world::World& w) {
+  const world::PartIds& p = w.partIds();
+  const auto& touching = w.touching();
+  auto touches = [&](int a, int b) {
+    return std::binary_search(touching.begin(), touching.end(), std::make_pair(std::min(a, b), std::max(a, b)));
+  };
+  for (std::size_t i = 0; i < p.blocks.size(); ++i)
+    if (touches(p.blocks[i], p.finger_left) && touches(p.blocks[i], p.finger_right)) return static_cast<int>(i);
+  return -1;
 }
 
 }  // namespace skillseq::skills::detail

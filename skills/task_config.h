@@ -1,8 +1,10 @@
-// The long-horizon task: scene, planning, skill geometry, parameter bounds and
-// rewards. Field names are the keys of data/task.yaml.
+// The long-horizon task: scene, objects, goal, skills, planning, skill
+// geometry, parameter bounds and rewards. Field names are the keys of
+// data/task.yaml and data/tasks/*.yaml (docs/tasks.md).
 #pragma once
 
 #include <array>
+#include <map>
 #include <string>
 
 #include "planning/cartesian_path.h"
@@ -10,6 +12,7 @@
 #include "planning/ik.h"
 #include "planning/planner_config.h"
 #include "skills/skill.h"
+#include "skills/task_definition.h"
 #include "world/scene_config.h"
 
 namespace skillseq::skills {
@@ -68,6 +71,11 @@ struct GraspConfig {
   /// physics.dt (grasp and put tolerance curves equal to every-dt's at 2, within
   /// 0.03 at 4); 1: every dt. In [1, 8].
   int lift_step_multiple{2};
+  /// The heights above are measured from "table" (the table top: the paper's
+  /// Grasp, which reaches a block in a drawer or on a block only as far as
+  /// the fingers go) or "support" (what the target block rests on: the table,
+  /// a drawer's floor or the block below; world::supportHeight).
+  std::string height_from{"table"};
 };
 
 struct PushConfig {
@@ -86,10 +94,15 @@ struct PutConfig {
   /// equal to every-dt's at 2 and 3; the lowering stays at every dt: at 2 it
   /// moved put at 8 cm by 0.10). In [1, 8].
   int carry_step_multiple{3};
+  /// Put onto a block or a region: the held block's bottom is released this
+  /// far above the face it goes on [m] (a drawer: release_height above the table).
+  double place_clearance{0.005};
 };
 
 struct RewardConfig {
-  std::array<double, 4> stage{60.0, 70.0, 80.0, 100.0};  ///< Paid once, when a stage is first reached.
+  /// The paper's task's stage rewards, paid once when a stage is first
+  /// reached; a task file's goal: gives each stage's reward instead.
+  std::array<double, 4> stage{60.0, 70.0, 80.0, 100.0};
   double invalid{-2.0};    ///< A step that reaches no new stage.
   double collision{-8.0};  ///< A step with a collision (replaces `invalid`).
 };
@@ -102,6 +115,9 @@ struct EnvConfig {
   /// paper observes positions only (false).
   bool observe_block_yaw{false};
 };
+
+/// Index of a task's skill instance (its place in `skills:`).
+using SkillIndex = int;
 
 /// The task's planner settings where they differ from the planning library's
 /// generic defaults: finer motion checks (check_resolution 0.001).
@@ -129,23 +145,63 @@ struct TaskConfig {
   GraspConfig grasp;
   PushConfig push;
   PutConfig put;
-  std::array<ParamBounds, kNumSkills> bounds{defaultTaskBounds()};  ///< Indexed by SkillId.
+  /// Each skill's (x, y) exploration region in the world frame, indexed by
+  /// SkillId: the paper's task's boxes, used by files without objects:.
+  std::array<ParamBounds, kNumSkills> bounds{defaultTaskBounds()};
   /// Each skill's (x, y) region relative to its reference point (the learner's
   /// low_level.parameter_frame: object; unused in the world frame). Reference
-  /// points: Grasp the block centre, Pull and Push the handle bar centre, Put
-  /// the drawer box centre (the handle + handle.offset + drawer.depth / 2 along x).
+  /// points: Grasp and Put on a block the block's centre, Pull and Push the
+  /// handle bar centre, Put into a drawer the drawer box centre (the handle +
+  /// handle.offset + drawer.depth / 2 along x), Put on a region its centre.
   std::array<ParamBounds, kNumSkills> relative_bounds{defaultRelativeBounds()};
+  /// bounds: and relative_bounds: entries keyed by a skill instance's name.
+  std::map<std::string, ParamBounds> instance_bounds, instance_relative_bounds;
+  /// With objects: in the file, instances without an instance_bounds entry get
+  /// a world box derived from where their target is sampled (derivedBounds);
+  /// without, the skill's `bounds` box.
+  bool derive_bounds{false};
   EnvConfig env;
+  /// The objects' goal and skills (the objects themselves: scene.objects).
+  TaskDefinition task{defaultTaskDefinition()};
 
   const ParamBounds& boundsOf(SkillId skill) const { return bounds[static_cast<std::size_t>(skill)]; }
+  /// World-frame exploration box of skill instance `i`.
+  ParamBounds instanceBounds(SkillIndex i) const;
+  /// Object-frame box of skill instance `i`.
+  ParamBounds instanceRelativeBounds(SkillIndex i) const;
 
-  /// Reads a task file (its `scene:` path is relative to the file). @throws ConfigError.
-  static TaskConfig load(const std::string& path);
-  /// Reads the sections of `map` over the defaults; `dir` resolves relative paths.
+  /// Reads a task file: its `base:` file's keys first (relative paths are
+  /// relative to the file that names them), then its own; `overrides` (if
+  /// given) over both. @throws ConfigError.
+  static TaskConfig load(const std::string& path, const ConfigMap* overrides = nullptr);
+  /// Reads the sections of `map` over the defaults; `dir` resolves relative
+  /// paths of keys whose layer is not a file.
   static TaskConfig read(ConfigMap& map, const std::string& dir);
 };
 
-/// $SKILLSEQ_DATA/task.yaml (or the source tree's data/task.yaml).
+/// A rectangle of sampled points [m].
+struct Span {
+  double x0, x1, y0, y1;
+};
+/// Where block `block`'s centre is sampled (a drawer's block over both of the
+/// drawer's positions, a stacked block over its base's span).
+Span sampledBlockSpan(const world::SceneConfig& scene, int block);
+
+/// The world-frame box of instance `i` derived from its target's sampled
+/// reference points (both drawer positions for a drawer), widened by its
+/// relative box: what a learner in the world frame may need to explore.
+ParamBounds derivedBounds(const TaskConfig& config, SkillIndex i);
+
+/// The file with its `base:` chain as one layered map (the base's keys below).
+/// @throws ConfigError for a missing base or a cycle.
+ConfigMap loadTaskMap(const std::string& path);
+
+/// $SKILLSEQ_DATA/tasks/drawer_block.yaml (or the source tree's).
 std::string defaultTaskPath();
+/// $SKILLSEQ_DATA/tasks: the shipped task files.
+std::string tasksDir();
+/// A task by file path, or by name (a file NAME.yaml in tasksDir()).
+/// @throws ConfigError naming the shipped tasks when neither exists.
+std::string resolveTaskPath(const std::string& path_or_name);
 
 }  // namespace skillseq::skills

@@ -1,10 +1,16 @@
 #include "skills/task_env.h"
 
+#include <algorithm>
+
 #include "skills/detail/skill_motions.h"
 #include "world/error.h"
 #include "world/fnv_hash.h"
 
 namespace skillseq::skills {
+
+int observationSize(const world::SceneObjects& objects) {
+  return 3 * static_cast<int>(objects.blocks.size() + objects.drawers.size());
+}
 
 TaskEnv::TaskEnv(const TaskConfig& config)
     : config_(config),
@@ -16,8 +22,14 @@ TaskEnv::TaskEnv(const TaskConfig& config)
 
 Observation TaskEnv::observation() const {
   const world::WorldState s = world_.state();
-  const Eigen::Vector3d b = s.X_WBlock.translation();
-  return {b.x(), b.y(), b.z(), s.handle.x(), s.handle.y(), s.handle.z()};
+  Observation o;
+  o.reserve(static_cast<std::size_t>(observationSize(config_.scene.objects)));
+  for (const world::BlockState& b : s.blocks) {
+    const Eigen::Vector3d p = b.X_WB.translation();
+    o.insert(o.end(), {p.x(), p.y(), p.z()});
+  }
+  for (const world::DrawerState& d : s.drawers) o.insert(o.end(), {d.handle.x(), d.handle.y(), d.handle.z()});
+  return o;
 }
 
 Observation TaskEnv::reset(std::uint64_t seed) {
@@ -33,37 +45,55 @@ Observation TaskEnv::reset(std::uint64_t seed) {
 }
 
 StepResult TaskEnv::step(SkillId skill, double x, double y) {
+  const int i = config_.task.uniqueInstanceOf(skill);
+  if (i < 0)
+    throw Error("TaskEnv::step: task '" + config_.task.name + "' has no single instance of skill '" +
+                std::string(toString(skill)) + "'; step by instance index instead");
+  return step(i, x, y);
+}
+
+StepResult TaskEnv::step(SkillIndex skill, double x, double y) {
   if (done_) throw Error("TaskEnv::step called on a finished episode; call reset first");
+  if (skill < 0 || skill >= config_.task.numSkills())
+    throw Error("TaskEnv::step: no skill instance " + std::to_string(skill) + " (the task has " +
+                std::to_string(config_.task.numSkills()) + ")");
   StepResult r;
+  const SkillInstance& k = config_.task.skills[static_cast<std::size_t>(skill)];
   executor_.begin(Rng(seed_).fork("skills").fork(static_cast<std::uint64_t>(steps_)));
-  switch (skill) {
-    case SkillId::kPull: detail::runPull(executor_, x, y); break;
-    case SkillId::kGrasp: detail::runGrasp(executor_, x, y); break;
-    case SkillId::kPush: detail::runPush(executor_, x, y); break;
-    case SkillId::kPut: detail::runPut(executor_, x, y); break;
+  switch (k.skill) {
+    case SkillId::kPull: detail::runPull(executor_, x, y, k); break;
+    case SkillId::kGrasp: detail::runGrasp(executor_, x, y, k); break;
+    case SkillId::kPush: detail::runPush(executor_, x, y, k); break;
+    case SkillId::kPut: detail::runPut(executor_, x, y, k); break;
   }
   r.outcome = executor_.finish();
   ++steps_;
 
-  // Stages count once, in order (paper §IV).
-  const world::StageFlags f = world_.stages();
-  const bool reached[4] = {f.drawer_open, f.block_grasped, f.block_in_drawer, f.task_done};
+  // Stages count once, in order (paper §IV): each when its conjunction holds.
+  const world::WorldState s = world_.state();
+  const world::SceneConfig& sc = config_.scene;
+  const world::PartIds& ids = world_.partIds();
+  const std::vector<GoalStage>& goal = config_.task.stages;
+  const int stages = static_cast<int>(goal.size());
   double reward = 0.0;
-  while (stage_ < 4 && reached[stage_]) {
-    reward += config_.env.rewards.stage[static_cast<std::size_t>(stage_)];
+  while (stage_ < stages) {
+    const Conjunction& c = goal[static_cast<std::size_t>(stage_)].when;
+    if (!std::all_of(c.begin(), c.end(), [&](const world::Predicate& p) { return world::holds(p, s, sc, ids); })) break;
+    reward += goal[static_cast<std::size_t>(stage_)].reward;
     ++stage_;
     r.new_stage = stage_;
   }
-  r.collision = r.outcome.collision || f.block_off_table;
+  const bool off_table = world::anyBlockOffTable(s, sc);
+  r.collision = r.outcome.collision || off_table;
   r.invalid = r.new_stage == 0;
   if (r.collision) reward += config_.env.rewards.collision;
   else if (r.invalid) reward += config_.env.rewards.invalid;
   r.reward = reward;
   r.stage = stage_;
 
-  if (stage_ == 4) r.end_reason = "task_done";
-  else if (f.diverged) r.end_reason = "physics_diverged";
-  else if (f.block_off_table) r.end_reason = "block_off_table";
+  if (stage_ == stages) r.end_reason = "task_done";
+  else if (s.diverged) r.end_reason = "physics_diverged";
+  else if (off_table) r.end_reason = "block_off_table";
   else if (steps_ >= config_.env.max_steps) r.end_reason = "step_limit";
   r.done = !r.end_reason.empty();
   done_ = r.done;

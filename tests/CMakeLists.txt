@@ -6,6 +6,7 @@ function(skillseq_add_test name)
 endfunction()
 
 skillseq_add_test(world_test)
+skillseq_add_test(predicates_test)
 skillseq_add_test(free_motion_test)
 skillseq_add_test(config_test)
 skillseq_add_test(determinism_test)

@@ -252,7 +252,7 @@ BOOST_AUTO_TEST_CASE(padding_inflates_the_robot_against_the_scene_only) {
 BOOST_AUTO_TEST_CASE(attached_block_moves_with_the_tool) {
   sp::CollisionModel model(robot);
   model.syncScene(world);
-  const int block = world.partIds().block;
+  const int block = world.partIds().blocks[0];
   const double grip = (config.block.size - 0.016) / 2;  // fingers on the block faces
   // Block centred on the TCP, its faces square to the fingers.
   model.attachObject(block, Eigen::Isometry3d::Identity());
@@ -284,12 +284,12 @@ BOOST_AUTO_TEST_CASE(block_on_the_table_collides_with_the_fingers_until_allowed_
   const sw::WorldState s = world.state();
   // Tool over the block centre, top-down, closed onto the block: the fingers cut into it.
   Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
-  const Eigen::Vector3d x_block = s.X_WBlock.linear().col(0);
+  const Eigen::Vector3d x_block = s.blocks[0].X_WB.linear().col(0);
   const Eigen::Vector3d down(0, 0, -1);
   goal.linear().col(2) = down;
   goal.linear().col(1) = x_block;  // fingers travel along the block's x
   goal.linear().col(0) = x_block.cross(down);
-  goal.translation() = s.X_WBlock.translation();
+  goal.translation() = s.blocks[0].X_WB.translation();
   const auto q = solveTcp(*robot, goal, home(config));
   BOOST_REQUIRE(q.has_value());
   const sp::CollisionReport closed = model.check(*q, 0.0);
@@ -297,10 +297,10 @@ BOOST_AUTO_TEST_CASE(block_on_the_table_collides_with_the_fingers_until_allowed_
   BOOST_TEST(hasPair(closed, "r_gripper_l_finger", "block"));
   BOOST_TEST(!hasPair(closed, "r_gripper_l_finger", "table"));
   BOOST_TEST(model.isValid(*q, open));  // open fingers straddle the block
-  model.setAllowedContacts({{sp::fingerLinks(*robot), world.partIds().block}});
+  model.setAllowedContacts({{sp::fingerLinks(*robot), world.partIds().blocks[0]}});
   BOOST_TEST(model.isValid(*q, 0.0));
   model.clearAllowedContacts();
-  model.attachObject(world.partIds().block, goal.inverse() * s.X_WBlock);
+  model.attachObject(world.partIds().blocks[0], goal.inverse() * s.blocks[0].X_WB);
   BOOST_TEST(model.isValid(*q, 0.0));  // held: finger contacts with it are not collisions
 }
 
@@ -313,7 +313,7 @@ BOOST_AUTO_TEST_CASE(fingers_on_the_handle_are_invalid_until_allowed) {
   goal.linear().col(0) = Eigen::Vector3d(0, 1, 0);
   goal.linear().col(1) = Eigen::Vector3d(0, 0, 1);
   goal.linear().col(2) = Eigen::Vector3d(1, 0, 0);
-  goal.translation() = s.handle;
+  goal.translation() = s.drawers[0].handle;
   std::optional<Vector7d> q;
   for (const Eigen::Vector3d& via : {Eigen::Vector3d(-0.1, 0, 0.15), Eigen::Vector3d(-0.1, 0, 0)}) {
     Eigen::Isometry3d pre = goal;
@@ -332,13 +332,13 @@ BOOST_AUTO_TEST_CASE(fingers_on_the_handle_are_invalid_until_allowed) {
   const sp::CollisionReport opened = model.check(*q, open);
   BOOST_TEST_INFO("open:" << describe(opened));
   BOOST_TEST(!opened.in_collision);  // the open fingers straddle the bar
-  model.setAllowedContacts({{sp::fingerLinks(*robot), world.partIds().handle}});
+  model.setAllowedContacts({{sp::fingerLinks(*robot), world.partIds().drawers[0].handle}});
   BOOST_TEST(model.isValid(*q, 0.0));
-  model.setAllowedContacts({{{"r_gripper_l_finger"}, world.partIds().handle}});
+  model.setAllowedContacts({{{"r_gripper_l_finger"}, world.partIds().drawers[0].handle}});
   BOOST_TEST(!model.isValid(*q, 0.0));  // the right finger still collides
   model.clearAllowedContacts();
   BOOST_TEST(!model.isValid(*q, 0.0));
-  BOOST_CHECK_THROW(model.setAllowedContacts({{{"no_such_link"}, world.partIds().handle}}),
+  BOOST_CHECK_THROW(model.setAllowedContacts({{{"no_such_link"}, world.partIds().drawers[0].handle}}),
                     skillseq::Error);
   BOOST_CHECK_THROW(model.setAllowedContacts({{sp::fingerLinks(*robot), 999}}), skillseq::Error);
 }

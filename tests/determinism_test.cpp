@@ -27,7 +27,7 @@ std::uint64_t rollout(sw::World& w, std::uint64_t seed) {
   w.setArmTarget(target);
   w.closeGripper();
   for (int i = 0; i < 1500; ++i) {
-    if (i < 100) w.applyForce(w.partIds().block, Eigen::Vector3d(0.0, 0.5, 0.0));
+    if (i < 100) w.applyForce(w.partIds().blocks[0], Eigen::Vector3d(0.0, 0.5, 0.0));
     w.step();
   }
   return w.stateHash();

@@ -80,7 +80,7 @@ Trace script(sw::World& w) {
   run(150);
   w.setArmTarget(down);
   run(300);
-  w.applyForce(w.partIds().block, Eigen::Vector3d(0.0, 0.4, 0.0));
+  w.applyForce(w.partIds().blocks[0], Eigen::Vector3d(0.0, 0.4, 0.0));
   w.setArmTarget(far);
   run(300);
   t.hashes.push_back(w.stateHash());

@@ -183,16 +183,16 @@ BOOST_AUTO_TEST_CASE(query_set_is_valid_and_covers_the_pose_kinds) {
     BOOST_TEST_CONTEXT("query " << q.index << " goal " << sb::toString(q.goal_kind)) {
       switch (q.goal_kind) {
         case sb::PoseKind::kBlockPregrasp:
-          BOOST_TEST((p.head<2>() - s.X_WBlock.translation().head<2>()).norm() < 0.03);
+          BOOST_TEST((p.head<2>() - s.blocks[0].X_WB.translation().head<2>()).norm() < 0.03);
           BOOST_TEST(std::abs(p.z() - (t + task().grasp.pregrasp_height)) < 1e-3);
           break;
         case sb::PoseKind::kHandlePrepose:
-          BOOST_TEST((p - (s.handle - Eigen::Vector3d(task().pull.approach, 0, 0))).norm() < 0.03);
+          BOOST_TEST((p - (s.drawers[0].handle - Eigen::Vector3d(task().pull.approach, 0, 0))).norm() < 0.03);
           break;
         case sb::PoseKind::kDrawerPut:
         case sb::PoseKind::kDrawerInto:
           BOOST_TEST(q.drawer_open);
-          BOOST_TEST((p.head<2>() - s.X_WDrawer.translation().head<2>()).norm() < 0.05);
+          BOOST_TEST((p.head<2>() - s.drawers[0].X_WDrawer.translation().head<2>()).norm() < 0.05);
           break;
         case sb::PoseKind::kHome: BOOST_TEST(false); break;
       }

@@ -351,7 +351,7 @@ BOOST_AUTO_TEST_CASE(moving_parts_are_stored_relative_to_their_body) {
   w.reset(2);
   EpisodeRecorder rec;
   rec.attach(w);
-  w.applyForce(w.partIds().drawer, Eigen::Vector3d(-30, 0, 0));  // move the drawer a little
+  w.applyForce(w.partIds().drawers[0].drawer, Eigen::Vector3d(-30, 0, 0));  // move the drawer a little
   w.step(300);
   rec.detach();
   // Body pose of the last frame times the stored shape pose = the world's shape pose now.
@@ -360,8 +360,8 @@ BOOST_AUTO_TEST_CASE(moving_parts_are_stored_relative_to_their_body) {
   for (const auto& g : rec.geometry()) {
     for (const auto& s : g.shapes) {
       Eigen::Isometry3d X = s.X_LS;
-      if (g.body == "drawer") X = last.X_WDrawer * X;
-      if (g.body == "block") X = last.X_WBlock * X;
+      if (g.body == "drawer") X = last.drawers[0].X_WDrawer * X;
+      if (g.body == "block") X = last.blocks[0].X_WB * X;
       if (g.body == "link") X = last.links.at(static_cast<std::size_t>(g.link)) * X;
       stored[g.name].push_back(X);
     }
@@ -439,7 +439,7 @@ BOOST_AUTO_TEST_CASE(viewer_schema_accepts_recordings_and_names_the_first_bad_fi
       {"{\"format\":\"skillseq-episode\",\n\"version\":1,", "ep.json:2: malformed JSON"},
       {R"({"format":"skillseq-episode","format":"x"})", "duplicate key"},
       {replaced("\"stage\":0}", "\"stage\":7}"), "frames[0].stage: expected an integer in [0, 4]"},
-      {replaced(",\"drawer_opening\":", ",\"drawer_openin\":"), "frames[0].drawer_opening: required field is missing"},
+      {replaced(",\"drawer_opening\":", ",\"drawer_openin\":"), "frames[0].drawers[0].opening: required field is missing"},
       {replaced("\"step\":0,", "\"step\":0.5,"), "frames[0].step: expected an integer"},
       {replaced("\"body\":\"link\"", "\"body\":\"limb\""), "geometry[0].body: expected one of link, world, drawer, block"},
       {replaced("\"type\":", "\"kind\":"), "geometry[0].shapes[0].type: required field is missing"},

@@ -50,14 +50,14 @@ BOOST_AUTO_TEST_CASE(each_skill_succeeds_with_oracle_parameters) {
       const sk::StepResult pull = oracleStep(SkillId::kPull);
       BOOST_TEST(pull.outcome.completed(), pull.outcome.reason);
       BOOST_TEST(pull.new_stage == 1);
-      BOOST_TEST(env.world().state().drawer_opening >= config.scene.stages.drawer_open);
+      BOOST_TEST(env.world().state().drawers[0].opening >= config.scene.stages.drawer_open);
       const sk::StepResult grasp = oracleStep(SkillId::kGrasp);
       BOOST_TEST(grasp.new_stage == 2, grasp.outcome.reason);
       const sk::StepResult put = oracleStep(SkillId::kPut);
       BOOST_TEST(put.new_stage == 3, put.outcome.reason);
       const sk::StepResult push = oracleStep(SkillId::kPush);
       BOOST_TEST(push.new_stage == 4, push.outcome.reason);
-      BOOST_TEST(env.world().state().drawer_opening <= config.scene.stages.drawer_closed);
+      BOOST_TEST(env.world().state().drawers[0].opening <= config.scene.stages.drawer_closed);
       BOOST_TEST(push.done);
       BOOST_TEST(push.end_reason == "task_done");
     }
@@ -163,7 +163,7 @@ BOOST_AUTO_TEST_CASE(pull_and_grasp_fail_with_far_off_parameters) {
   BOOST_TEST(pull.new_stage == 0);
   BOOST_TEST(pull.invalid);
   BOOST_TEST(pull.reward == config.env.rewards.invalid);
-  BOOST_TEST(env.world().state().drawer_opening < config.scene.stages.drawer_open);
+  BOOST_TEST(env.world().state().drawers[0].opening < config.scene.stages.drawer_open);
   oracleTo(1);
   const sk::StepResult grasp = oracleStep(SkillId::kGrasp, 0.0, 0.08);  // beside the block
   BOOST_TEST(grasp.new_stage == 0);
@@ -180,7 +180,7 @@ BOOST_AUTO_TEST_CASE(put_and_push_fail_with_far_off_parameters) {
   oracleTo(3);
   const sk::StepResult push = oracleStep(SkillId::kPush, 0.0, 0.25);  // beside the cabinet
   BOOST_TEST(push.new_stage == 0);
-  BOOST_TEST(env.world().state().drawer_opening > config.scene.stages.drawer_closed);
+  BOOST_TEST(env.world().state().drawers[0].opening > config.scene.stages.drawer_closed);
 }
 
 BOOST_AUTO_TEST_CASE(an_oracle_episode_earns_exactly_the_stage_rewards) {

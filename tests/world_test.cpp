@@ -1,4 +1,4 @@
-// Tests of the robot description, the ODE world and the stage predicates.
+// Tests of the robot description and the ODE world (the predicates: predicates_test).
 #define BOOST_TEST_MODULE world_test
 #include <boost/test/unit_test.hpp>
 
@@ -11,7 +11,7 @@
 #include "world/error.h"
 #include "world/robot_model.h"
 #include "world/scene_config.h"
-#include "world/stages.h"
+#include "world/predicates.h"
 #include "world/world.h"
 
 namespace sw = skillseq::world;
@@ -135,16 +135,16 @@ BOOST_AUTO_TEST_CASE(arm_holds_home_and_block_rests_on_the_table) {
   w.reset(3);
   const Vector7d q0 = w.state().q;
   BOOST_TEST((q0 - home(config)).norm() < 1e-9);
-  const Eigen::Vector3d block0 = w.state().X_WBlock.translation();
+  const Eigen::Vector3d block0 = w.state().blocks[0].X_WB.translation();
   w.step(1000);  // 2 s
   const sw::WorldState s = w.state();
   BOOST_TEST(!s.diverged);
   BOOST_TEST(s.solver_messages == 0);
   BOOST_TEST((s.q - q0).cwiseAbs().maxCoeff() < 2e-3);
-  BOOST_TEST((s.X_WBlock.translation() - block0).norm() < 2e-3);
-  BOOST_TEST(s.X_WBlock.translation().z() == config.table.top_z + config.block.size / 2,
+  BOOST_TEST((s.blocks[0].X_WB.translation() - block0).norm() < 2e-3);
+  BOOST_TEST(s.blocks[0].X_WB.translation().z() == config.table.top_z + config.block.size / 2,
              boost::test_tools::tolerance(0.05));
-  BOOST_TEST(sw::touching(s, w.partIds().block, w.partIds().table));
+  BOOST_TEST(sw::touching(s, w.partIds().blocks[0], w.partIds().table));
 }
 
 BOOST_AUTO_TEST_CASE(arm_tracks_joint_targets_within_velocity_limits) {
@@ -183,26 +183,26 @@ BOOST_AUTO_TEST_CASE(fingers_close_together_through_the_mimic_coupling) {
 BOOST_AUTO_TEST_CASE(drawer_slider_stops_at_its_limits) {
   sw::World w(robot, config);
   w.reset(5);
-  const int drawer = w.partIds().drawer;
+  const int drawer = w.partIds().drawers[0].drawer;
   for (int i = 0; i < 1500; ++i) {  // pull hard toward the robot for 3 s
     w.applyForce(drawer, Eigen::Vector3d(-20, 0, 0));
     w.step();
   }
-  BOOST_TEST(w.state().drawer_opening == config.drawer.travel, boost::test_tools::tolerance(0.01));
+  BOOST_TEST(w.state().drawers[0].opening == config.drawer.travel, boost::test_tools::tolerance(0.01));
   BOOST_TEST(!w.state().diverged);
   for (int i = 0; i < 1500; ++i) {  // and push it back in
     w.applyForce(drawer, Eigen::Vector3d(20, 0, 0));
     w.step();
   }
-  BOOST_TEST(std::abs(w.state().drawer_opening) < 1e-3);
+  BOOST_TEST(std::abs(w.state().drawers[0].opening) < 1e-3);
   // Friction holds a released drawer: a small force does not move it.
   w.step(100);
-  const double rest = w.state().drawer_opening;
+  const double rest = w.state().drawers[0].opening;
   for (int i = 0; i < 200; ++i) {
     w.applyForce(drawer, Eigen::Vector3d(-0.3, 0, 0));
     w.step();
   }
-  BOOST_TEST(std::abs(w.state().drawer_opening - rest) < 1e-4);
+  BOOST_TEST(std::abs(w.state().drawers[0].opening - rest) < 1e-4);
   BOOST_CHECK_THROW(w.applyForce(w.partIds().table, Eigen::Vector3d::Zero()), skillseq::Error);
 }
 
@@ -306,12 +306,12 @@ BOOST_AUTO_TEST_CASE(broad_phases_and_arm_modes_agree_on_a_resting_scene) {
         c.physics.arm = arm;
         sw::World w(robot, c);
         w.reset(3);
-        const Eigen::Vector3d block0 = w.state().X_WBlock.translation();
+        const Eigen::Vector3d block0 = w.state().blocks[0].X_WB.translation();
         w.step(250);
         BOOST_TEST(!w.state().diverged);
         BOOST_TEST((w.state().q - home(c)).cwiseAbs().maxCoeff() < 2e-3);
-        BOOST_TEST((w.state().X_WBlock.translation() - block0).norm() < 2e-3);
-        BOOST_TEST(sw::touching(w.state(), w.partIds().block, w.partIds().table));
+        BOOST_TEST((w.state().blocks[0].X_WB.translation() - block0).norm() < 2e-3);
+        BOOST_TEST(sw::touching(w.state(), w.partIds().blocks[0], w.partIds().table));
       }
     }
   }
@@ -325,12 +325,12 @@ BOOST_AUTO_TEST_CASE(a_sleeping_block_wakes_for_an_applied_force) {
   sw::World w(robot, c);
   w.reset(3);
   w.step(500);  // 2 s at rest: asleep
-  const Eigen::Vector3d p0 = w.state().X_WBlock.translation();
+  const Eigen::Vector3d p0 = w.state().blocks[0].X_WB.translation();
   for (int i = 0; i < 100; ++i) {
-    w.applyForce(w.partIds().block, Eigen::Vector3d(0, 2.0, 0));
+    w.applyForce(w.partIds().blocks[0], Eigen::Vector3d(0, 2.0, 0));
     w.step();
   }
-  BOOST_TEST(w.state().X_WBlock.translation().y() - p0.y() > 0.01);
+  BOOST_TEST(w.state().blocks[0].X_WB.translation().y() - p0.y() > 0.01);
 }
 
 BOOST_AUTO_TEST_CASE(seeds_give_different_layouts_within_the_ranges) {
@@ -340,17 +340,17 @@ BOOST_AUTO_TEST_CASE(seeds_give_different_layouts_within_the_ranges) {
   for (std::uint64_t seed = 0; seed < 50; ++seed) {
     w.reset(seed);
     const sw::SceneLayout& l = w.layout();
-    BOOST_TEST(l.cabinet_front_x >= r.cabinet_front_x[0]);
-    BOOST_TEST(l.cabinet_front_x <= r.cabinet_front_x[1]);
-    BOOST_TEST(l.block_x >= r.block_x[0]);
-    BOOST_TEST(l.block_x <= r.block_x[1]);
-    BOOST_TEST(l.block_y >= r.block_y[0]);
-    BOOST_TEST(l.block_y <= r.block_y[1]);
-    xs.push_back(l.block_x);
+    BOOST_TEST(l.drawers[0].front_x >= r.cabinet_front_x[0]);
+    BOOST_TEST(l.drawers[0].front_x <= r.cabinet_front_x[1]);
+    BOOST_TEST(l.blocks[0].x >= r.block_x[0]);
+    BOOST_TEST(l.blocks[0].x <= r.block_x[1]);
+    BOOST_TEST(l.blocks[0].y >= r.block_y[0]);
+    BOOST_TEST(l.blocks[0].y <= r.block_y[1]);
+    xs.push_back(l.blocks[0].x);
     // The handle sits at the documented place relative to the cabinet front.
     const sw::WorldState s = w.state();
-    BOOST_TEST(s.handle.x() == l.cabinet_front_x - config.handle.offset, boost::test_tools::tolerance(1e-6));
-    BOOST_TEST(s.handle.z() == config.table.top_z + config.drawer.centre_z, boost::test_tools::tolerance(1e-6));
+    BOOST_TEST(s.drawers[0].handle.x() == l.drawers[0].front_x - config.handle.offset, boost::test_tools::tolerance(1e-6));
+    BOOST_TEST(s.drawers[0].handle.z() == config.table.top_z + config.drawer.centre_z, boost::test_tools::tolerance(1e-6));
   }
   std::sort(xs.begin(), xs.end());
   const long distinct = std::unique(xs.begin(), xs.end()) - xs.begin();
@@ -366,126 +366,14 @@ BOOST_AUTO_TEST_CASE(scene_shapes_name_every_environment_part) {
     return std::count_if(shapes.begin(), shapes.end(), [&](const sw::SceneShape& s) { return s.part == part; });
   };
   BOOST_TEST(count(p.table) == 1);
-  BOOST_TEST(count(p.cabinet) == 5);
-  BOOST_TEST(count(p.drawer) == 5);
-  BOOST_TEST(count(p.handle) == 3);
-  BOOST_TEST(count(p.block) == 1);
-  BOOST_TEST(w.partIndex("block") == p.block);
+  BOOST_TEST(count(p.drawers[0].cabinet) == 5);
+  BOOST_TEST(count(p.drawers[0].drawer) == 5);
+  BOOST_TEST(count(p.drawers[0].handle) == 3);
+  BOOST_TEST(count(p.blocks[0]) == 1);
+  BOOST_TEST(w.partIndex("block") == p.blocks[0]);
+  BOOST_TEST(w.partIndex("drawer_handle") == p.drawers[0].handle);
+  BOOST_TEST(w.partIndex("drawer_cabinet") == p.drawers[0].cabinet);
   BOOST_CHECK_THROW(w.partIndex("sofa"), skillseq::Error);
-}
-
-BOOST_AUTO_TEST_SUITE_END()
-
-BOOST_FIXTURE_TEST_SUITE(stage_predicates, SceneFixture)
-
-namespace {
-
-// A state with the drawer of the default layout at `opening`, the block at `p`.
-sw::WorldState stateWith(const sw::World& w, double opening, const Eigen::Vector3d& p) {
-  sw::WorldState s = w.state();
-  const Eigen::Vector3d shift(-opening - s.drawer_opening, 0, 0);
-  s.drawer_opening = opening;
-  s.X_WDrawer.translation() += shift;
-  s.handle += shift;
-  s.X_WBlock = Eigen::Isometry3d::Identity();
-  s.X_WBlock.translation() = p;
-  s.block_velocity.setZero();
-  s.touching.clear();
-  return s;
-}
-
-}  // namespace
-
-BOOST_AUTO_TEST_CASE(drawer_open_and_closed_thresholds) {
-  sw::World w(robot, config);
-  const Eigen::Vector3d on_table(0.55, -0.1, config.table.top_z + 0.02);
-  BOOST_TEST(!sw::drawerOpen(stateWith(w, 0.10, on_table), config));
-  BOOST_TEST(sw::drawerOpen(stateWith(w, 0.16, on_table), config));
-  BOOST_TEST(sw::drawerClosed(stateWith(w, 0.005, on_table), config));
-  BOOST_TEST(!sw::drawerClosed(stateWith(w, 0.02, on_table), config));
-}
-
-BOOST_AUTO_TEST_CASE(block_grasped_needs_both_fingers_lift_and_the_tool_point) {
-  sw::World w(robot, config);
-  const sw::PartIds& p = w.partIds();
-  sw::WorldState s = stateWith(w, 0.0, Eigen::Vector3d(0.55, -0.1, config.table.top_z + 0.12));
-  s.X_WT.translation() = s.X_WBlock.translation() + Eigen::Vector3d(0, 0, 0.01);
-  s.touching = {{std::min(p.block, p.finger_left), std::max(p.block, p.finger_left)},
-                {std::min(p.block, p.finger_right), std::max(p.block, p.finger_right)}};
-  std::sort(s.touching.begin(), s.touching.end());
-  BOOST_TEST(sw::blockGrasped(s, config, p));
-  sw::WorldState one_finger = s;
-  one_finger.touching.pop_back();
-  BOOST_TEST(!sw::blockGrasped(one_finger, config, p));
-  sw::WorldState low = s;
-  low.X_WBlock.translation().z() = config.table.top_z + 0.03;
-  BOOST_TEST(!sw::blockGrasped(low, config, p));
-  sw::WorldState far = s;
-  far.X_WT.translation() += Eigen::Vector3d(0.1, 0, 0);
-  BOOST_TEST(!sw::blockGrasped(far, config, p));
-}
-
-BOOST_AUTO_TEST_CASE(block_in_drawer_and_task_done) {
-  sw::World w(robot, config);
-  const sw::PartIds& p = w.partIds();
-  sw::WorldState open = stateWith(w, 0.2, Eigen::Vector3d::Zero());
-  const double floor_z = open.X_WDrawer.translation().z() - config.drawer.height / 2 + config.drawer.bottom;
-  open.X_WBlock.translation() = open.X_WDrawer.translation();
-  open.X_WBlock.translation().z() = floor_z + config.block.size / 2;
-  BOOST_TEST(sw::blockInDrawer(open, config, p));
-  BOOST_TEST(!sw::evaluateStages(open, config, p).task_done);  // still open
-  // Closing carries the block along: same relative pose, drawer shut.
-  sw::WorldState closed = open;
-  const Eigen::Vector3d shift(0.2, 0, 0);
-  closed.drawer_opening = 0.0;
-  closed.X_WDrawer.translation() += shift;
-  closed.X_WBlock.translation() += shift;
-  BOOST_TEST(sw::evaluateStages(closed, config, p).task_done);
-  // On the rim, or held by a finger, is not "in".
-  sw::WorldState outside = open;
-  outside.X_WBlock.translation().x() += config.drawer.depth / 2;
-  BOOST_TEST(!sw::blockInDrawer(outside, config, p));
-  sw::WorldState held = open;
-  held.touching = {{std::min(p.block, p.finger_left), std::max(p.block, p.finger_left)}};
-  BOOST_TEST(!sw::blockInDrawer(held, config, p));
-
-  // Regression: only the centre had to be below the rims (README: every corner).
-  // A block tilted 45 deg about x with its centre 2 mm below the rim has its
-  // upper edge 2.6 cm above it: not in.
-  sw::WorldState tilted = open;
-  const double rim_z = open.X_WDrawer.translation().z() + config.drawer.height / 2;
-  tilted.X_WBlock.linear() = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  tilted.X_WBlock.translation().z() = rim_z - 0.002;
-  BOOST_TEST(!sw::blockInDrawer(tilted, config, p));
-  // Upright, top face 1 mm below the rim: in; 1 mm above it: not.
-  sw::WorldState high = open;
-  high.X_WBlock.translation().z() = rim_z - config.block.size / 2 - 0.001;
-  BOOST_TEST(sw::blockInDrawer(high, config, p));
-  high.X_WBlock.translation().z() = rim_z - config.block.size / 2 + 0.001;
-  BOOST_TEST(!sw::blockInDrawer(high, config, p));
-
-  // At rest: stages 3 and 4 need the block slower than stages.rest_speed.
-  BOOST_TEST(config.stages.rest_speed == 0.05);
-  sw::WorldState moving = open;
-  moving.block_velocity = Eigen::Vector3d(0.0, 0.0, -0.2);  // still falling
-  BOOST_TEST(!sw::blockInDrawer(moving, config, p));
-  moving.block_velocity = Eigen::Vector3d(0.03, 0.0, 0.03);  // |v| = 0.042 < 0.05
-  BOOST_TEST(sw::blockInDrawer(moving, config, p));
-  sw::WorldState closing = closed;
-  closing.block_velocity = Eigen::Vector3d(0.1, 0.0, 0.0);  // carried along, not yet at rest
-  BOOST_TEST(!sw::evaluateStages(closing, config, p).task_done);
-  BOOST_TEST(!sw::evaluateStages(closing, config, p).block_in_drawer);
-}
-
-BOOST_AUTO_TEST_CASE(block_off_table_and_divergence_are_states) {
-  sw::World w(robot, config);
-  const sw::PartIds& p = w.partIds();
-  sw::WorldState fallen = stateWith(w, 0.0, Eigen::Vector3d(0.55, -0.1, config.table.top_z - 0.2));
-  BOOST_TEST(sw::evaluateStages(fallen, config, p).block_off_table);
-  sw::WorldState ok = stateWith(w, 0.0, Eigen::Vector3d(0.55, -0.1, config.table.top_z + 0.02));
-  BOOST_TEST(!sw::evaluateStages(ok, config, p).block_off_table);
-  ok.diverged = true;
-  BOOST_TEST(sw::evaluateStages(ok, config, p).diverged);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

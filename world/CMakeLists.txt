@@ -8,10 +8,16 @@ add_library(skillseq_world
   config_reader.cpp
   robot_model.cpp
   scene_config.cpp
+  scene_objects.cpp
   scene.cpp
-  stages.cpp
+  predicates.cpp
   world.cpp
+  detail/contacts.cpp
+  detail/grasp_assist.cpp
   detail/motion_bound.cpp
+  detail/ode_util.cpp
+  detail/robot_bodies.cpp
+  detail/scene_fixtures.cpp
 )
 add_library(skillseq::world ALIAS skillseq_world)
 target_link_libraries(skillseq_world

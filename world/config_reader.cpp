@@ -12,14 +12,31 @@
 namespace skillseq {
 
 struct ConfigMap::Impl {
-  YAML::Node node;
-  std::string file;
+  struct Layer {
+    YAML::Node node;  // a mapping
+    std::string file;
+  };
+  std::vector<Layer> layers;  // bottom to top; never empty
   std::string path;  // dotted
   std::set<std::string> used;
   std::vector<std::shared_ptr<Impl>> children;
   // Shared by a file's map and all its sections: (dotted key, value) per read.
   std::shared_ptr<std::vector<std::pair<std::string, std::string>>> log =
       std::make_shared<std::vector<std::pair<std::string, std::string>>>();
+
+  // The topmost layer holding `key`, or null.
+  const Layer* layerOf(std::string_view key) const {
+    for (auto it = layers.rbegin(); it != layers.rend(); ++it) {
+      const YAML::Node& n = it->node;
+      if (n[std::string(key)]) return &*it;
+    }
+    return nullptr;
+  }
+  YAML::Node value(std::string_view key) const {
+    const Layer* l = layerOf(key);
+    return l ? YAML::Node(l->node[std::string(key)]) : YAML::Node();
+  }
+  const Layer& top() const { return layers.back(); }
 };
 
 namespace {
@@ -44,6 +61,11 @@ std::string text(std::uint64_t v) { return std::to_string(v); }
 std::string text(bool v) { return v ? "true" : "false"; }
 std::string text(const std::string& v) { return "\"" + v + "\""; }
 std::string text(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + text(v[i]);
+  return s + "]";
+}
+std::string text(const std::vector<std::string>& v) {
   std::string s = "[";
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + text(v[i]);
   return s + "]";
@@ -78,25 +100,88 @@ ConfigMap ConfigMap::loadFile(const std::string& path) {
 
 ConfigMap ConfigMap::fromString(const std::string& text, const std::string& origin) {
   auto impl = std::make_shared<Impl>();
-  impl->file = origin;
+  YAML::Node node;
   try {
-    impl->node = YAML::Load(text);
+    node = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(location(origin, e.mark) + ": malformed YAML: " + e.msg);
   }
-  rejectDuplicateKeys(impl->node, origin);
-  if (impl->node.IsNull()) impl->node = YAML::Node(YAML::NodeType::Map);
-  if (!impl->node.IsMap()) throw ConfigError(origin + ": expected a mapping at the top level");
+  rejectDuplicateKeys(node, origin);
+  if (node.IsNull()) node = YAML::Node(YAML::NodeType::Map);
+  if (!node.IsMap()) throw ConfigError(origin + ": expected a mapping at the top level");
+  impl->layers.push_back({node, origin});
   return ConfigMap(impl);
 }
 
-bool ConfigMap::has(std::string_view key) const {
-  return static_cast<bool>(impl_->node[std::string(key)]);
+ConfigMap ConfigMap::fromOverrides(const std::vector<std::pair<std::string, std::string>>& overrides,
+                                   const std::string& origin) {
+  YAML::Node root(YAML::NodeType::Map);
+  for (const auto& [key, value_text] : overrides) {
+    YAML::Node value;
+    try {
+      value = YAML::Load(value_text);
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(origin + " '" + key + "': bad value '" + value_text + "': " + e.msg);
+    }
+    std::vector<std::string> parts;
+    std::string part;
+    for (char c : key + '.') {
+      if (c != '.') {
+        part += c;
+        continue;
+      }
+      if (part.empty()) throw ConfigError(origin + " '" + key + "': expected a dotted key such as planner.planner");
+      parts.push_back(part);
+      part.clear();
+    }
+    // Node::reset rebinds; `node = node[k]` would assign through the reference.
+    YAML::Node node;
+    node.reset(root);
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      YAML::Node child = node[parts[i]];
+      if (child.IsDefined() && !child.IsNull() && !child.IsMap())
+        throw ConfigError(origin + " '" + key + "': '" + parts[i] + "' holds a value, not a section of keys");
+      if (!child.IsDefined() || child.IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      node.reset(node[parts[i]]);
+    }
+    node[parts.back()] = value;
+  }
+  auto impl = std::make_shared<Impl>();
+  impl->layers.push_back({root, origin});
+  return ConfigMap(impl);
+}
+
+ConfigMap ConfigMap::layered(const ConfigMap& base, const ConfigMap& top) {
+  auto impl = std::make_shared<Impl>();
+  impl->layers = base.impl_->layers;
+  impl->layers.insert(impl->layers.end(), top.impl_->layers.begin(), top.impl_->layers.end());
+  return ConfigMap(impl);
+}
+
+bool ConfigMap::has(std::string_view key) const { return impl_->layerOf(key) != nullptr; }
+
+std::vector<std::string> ConfigMap::keys() const {
+  std::set<std::string> out;
+  for (const Impl::Layer& l : impl_->layers)
+    for (const auto& item : l.node) out.insert(item.first.as<std::string>());
+  return {out.begin(), out.end()};
 }
 
 std::string ConfigMap::where(std::string_view key) const {
-  if (!key.empty() && has(key)) return location(impl_->file, impl_->node[std::string(key)].Mark());
-  return location(impl_->file, impl_->node.Mark());
+  if (!key.empty())
+    if (const Impl::Layer* l = impl_->layerOf(key)) return location(l->file, l->node[std::string(key)].Mark());
+  return location(impl_->top().file, impl_->top().node.Mark());
+}
+
+std::string ConfigMap::where(std::string_view key, std::size_t index) const {
+  const YAML::Node list = impl_->value(key);
+  if (list.IsSequence() && index < list.size()) return location(impl_->layerOf(key)->file, list[index].Mark());
+  return where(key);
+}
+
+const std::string& ConfigMap::fileOf(std::string_view key) const {
+  const Impl::Layer* l = impl_->layerOf(key);
+  return l ? l->file : impl_->top().file;
 }
 
 const std::string& ConfigMap::path() const { return impl_->path; }
@@ -105,20 +190,62 @@ void ConfigMap::fail(std::string_view key, const std::string& message) const {
   throw ConfigError(where(key) + ": " + dotted(impl_->path, key) + ": " + message);
 }
 
+namespace {
+
+// The mappings under `key`, layer by layer up to the topmost layer that holds
+// the key (sections merge: the topmost's mapping stands over the ones below).
+std::vector<ConfigMap::Impl::Layer> subLayers(const ConfigMap& map, const ConfigMap::Impl& impl, std::string_view key) {
+  const ConfigMap::Impl::Layer* top = impl.layerOf(key);
+  if (top && !top->node[std::string(key)].IsMap()) map.fail(key, "expected a mapping of keys");
+  std::vector<ConfigMap::Impl::Layer> out;
+  for (const ConfigMap::Impl::Layer& l : impl.layers) {
+    const YAML::Node& n = l.node;
+    const YAML::Node child = n[std::string(key)];
+    if (child && child.IsMap()) out.push_back({child, l.file});
+    if (&l == top) break;
+  }
+  if (out.empty()) out.push_back({YAML::Node(YAML::NodeType::Map), impl.top().file});
+  return out;
+}
+
+}  // namespace
+
 ConfigMap ConfigMap::section(std::string_view key) {
   auto impl = std::make_shared<Impl>();
-  impl->file = impl_->file;
   impl->path = dotted(impl_->path, key);
   impl->log = impl_->log;
   impl_->used.insert(std::string(key));
-  if (has(key)) {
-    impl->node = impl_->node[std::string(key)];
-    if (!impl->node.IsMap()) fail(key, "expected a mapping of keys");
-  } else {
-    impl->node = YAML::Node(YAML::NodeType::Map);
-  }
+  impl->layers = subLayers(*this, *impl_, key);
   impl_->children.push_back(impl);
   return ConfigMap(impl);
+}
+
+ConfigMap ConfigMap::detach(std::string_view key) {
+  impl_->used.insert(std::string(key));
+  auto impl = std::make_shared<Impl>();
+  impl->path = dotted(impl_->path, key);
+  impl->layers = subLayers(*this, *impl_, key);
+  return ConfigMap(impl);
+}
+
+std::vector<ConfigMap> ConfigMap::list(std::string_view key) {
+  impl_->used.insert(std::string(key));
+  std::vector<ConfigMap> out;
+  const Impl::Layer* l = impl_->layerOf(key);
+  if (!l) return out;
+  const YAML::Node node = l->node[std::string(key)];
+  if (!node.IsSequence()) fail(key, "expected a list of mappings");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    if (!node[i].IsMap()) throw ConfigError(location(l->file, node[i].Mark()) + ": " + dotted(impl_->path, key) +
+                                            "[" + std::to_string(i) + "]: expected a mapping of keys");
+    auto impl = std::make_shared<Impl>();
+    impl->path = dotted(impl_->path, key) + "[" + std::to_string(i) + "]";
+    impl->log = impl_->log;
+    impl->layers.push_back({node[i], l->file});
+    impl_->children.push_back(impl);
+    out.push_back(ConfigMap(impl));
+  }
+  return out;
 }
 
 namespace {
@@ -156,23 +283,23 @@ void ConfigMap::read(std::string_view key, double& value) {
   impl_->used.insert(std::string(key));
   Logged logged{*impl_->log, impl_->path, key, value};
   if (!has(key)) return;
-  value = scalarAs<double>(*this, impl_->node[std::string(key)], key, "a number");
+  value = scalarAs<double>(*this, impl_->value(key), key, "a number");
   // No key means anything by .nan or .inf; they would pass unchecked into the physics or the learner.
-  if (!std::isfinite(value)) fail(key, "expected a finite number (got '" + impl_->node[std::string(key)].Scalar() + "')");
+  if (!std::isfinite(value)) fail(key, "expected a finite number (got '" + impl_->value(key).Scalar() + "')");
 }
 
 void ConfigMap::read(std::string_view key, int& value) {
   impl_->used.insert(std::string(key));
   Logged logged{*impl_->log, impl_->path, key, value};
   if (!has(key)) return;
-  value = scalarAs<int>(*this, impl_->node[std::string(key)], key, "an integer");
+  value = scalarAs<int>(*this, impl_->value(key), key, "an integer");
 }
 
 void ConfigMap::read(std::string_view key, std::uint64_t& value) {
   impl_->used.insert(std::string(key));
   Logged logged{*impl_->log, impl_->path, key, value};
   if (!has(key)) return;
-  const YAML::Node node = impl_->node[std::string(key)];
+  const YAML::Node node = impl_->value(key);
   if (node.IsScalar() && !node.Scalar().empty() && node.Scalar()[0] == '-')
     fail(key, "expected a non-negative integer (got '" + node.Scalar() + "')");
   value = scalarAs<std::uint64_t>(*this, node, key, "a non-negative integer");
@@ -182,26 +309,41 @@ void ConfigMap::read(std::string_view key, bool& value) {
   impl_->used.insert(std::string(key));
   Logged logged{*impl_->log, impl_->path, key, value};
   if (!has(key)) return;
-  value = scalarAs<bool>(*this, impl_->node[std::string(key)], key, "true or false");
+  value = scalarAs<bool>(*this, impl_->value(key), key, "true or false");
 }
 
 void ConfigMap::read(std::string_view key, std::string& value) {
   impl_->used.insert(std::string(key));
   Logged logged{*impl_->log, impl_->path, key, value};
   if (!has(key)) return;
-  value = scalarAs<std::string>(*this, impl_->node[std::string(key)], key, "a string");
+  value = scalarAs<std::string>(*this, impl_->value(key), key, "a string");
 }
 
 void ConfigMap::read(std::string_view key, std::vector<double>& value) {
   impl_->used.insert(std::string(key));
   Logged logged{*impl_->log, impl_->path, key, value};
   if (!has(key)) return;
-  const YAML::Node node = impl_->node[std::string(key)];
+  const YAML::Node node = impl_->value(key);
   if (!node.IsSequence()) fail(key, "expected a list of numbers");
   std::vector<double> out;
   for (const auto& item : node) {
     out.push_back(scalarAs<double>(*this, item, key, "a list of numbers"));
     if (!std::isfinite(out.back())) fail(key, "expected a list of finite numbers (got '" + item.Scalar() + "')");
+  }
+  value = std::move(out);
+}
+
+void ConfigMap::read(std::string_view key, std::vector<std::string>& value) {
+  impl_->used.insert(std::string(key));
+  Logged logged{*impl_->log, impl_->path, key, value};
+  if (!has(key)) return;
+  const YAML::Node node = impl_->value(key);
+  std::vector<std::string> out;
+  if (node.IsScalar()) {
+    out.push_back(node.Scalar());
+  } else {
+    if (!node.IsSequence()) fail(key, "expected a list of strings");
+    for (const auto& item : node) out.push_back(scalarAs<std::string>(*this, item, key, "a list of strings"));
   }
   value = std::move(out);
 }
@@ -233,16 +375,16 @@ void ConfigMap::readChoice(std::string_view key, std::string& value,
 }
 
 void ConfigMap::finish() const {
-  for (const auto& item : impl_->node) {
-    const std::string key = item.first.as<std::string>();
-    if (!impl_->used.count(key)) {
-      std::string known;
-      for (const auto& k : impl_->used) known += (known.empty() ? "" : ", ") + k;
-      throw ConfigError(location(impl_->file, item.first.Mark()) + ": unknown key '" +
-                        dotted(impl_->path, key) + "'" +
-                        (known.empty() ? "" : " (known here: " + known + ")"));
+  for (const Impl::Layer& l : impl_->layers)
+    for (const auto& item : l.node) {
+      const std::string key = item.first.as<std::string>();
+      if (!impl_->used.count(key)) {
+        std::string known;
+        for (const auto& k : impl_->used) known += (known.empty() ? "" : ", ") + k;
+        throw ConfigError(location(l.file, item.first.Mark()) + ": unknown key '" + dotted(impl_->path, key) + "'" +
+                          (known.empty() ? "" : " (known here: " + known + ")"));
+      }
     }
-  }
   for (const auto& child : impl_->children) ConfigMap(child).finish();
 }
 

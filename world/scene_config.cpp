@@ -105,6 +105,10 @@ SceneConfig SceneConfig::read(ConfigMap& top) {
   readRange(random, "block_y", c.randomization.block_y);
   readRange(random, "block_yaw", c.randomization.block_yaw);
 
+  ConfigMap reach = top.section("reach");
+  readRange(reach, "cabinet_front_x", c.reach.cabinet_front_x);
+  readRange(reach, "cabinet_y", c.reach.cabinet_y);
+
   ConfigMap stages = top.section("stages");
   stages.read("drawer_open", c.stages.drawer_open, 0.0, 1.0);
   stages.read("drawer_closed", c.stages.drawer_closed, 0.0, 1.0);
@@ -112,6 +116,8 @@ SceneConfig SceneConfig::read(ConfigMap& top) {
   stages.read("inside_margin", c.stages.inside_margin, 0.0, 0.05);
   stages.read("off_table_drop", c.stages.off_table_drop, 0.0, 1.0);
   stages.read("rest_speed", c.stages.rest_speed, 0.0, 10.0);
+  stages.read("support_tolerance", c.stages.support_tolerance, 0.0, 0.05);
+  stages.readChoice("lift_from", c.stages.lift_from, {"table", "support"});
 
   // Cross-field checks: the geometry must be buildable.
   if (c.stages.drawer_open > c.drawer.travel)
@@ -129,16 +135,19 @@ SceneConfig SceneConfig::read(ConfigMap& top) {
     block.fail("size", "the block must fit inside the drawer");
   if (c.randomization.cabinet_front_x[0] - c.drawer.travel - c.handle.offset < c.table.x[0])
     random.fail("cabinet_front_x", "the opened drawer's handle would leave the table");
+  c.objects = defaultObjects(c);
   return c;
 }
 
-SceneConfig SceneConfig::load(const std::string& path) {
-  ConfigMap map = ConfigMap::loadFile(path);
+SceneConfig SceneConfig::load(const std::string& path, const ConfigMap* overrides) {
+  ConfigMap map = overrides ? ConfigMap::layered(ConfigMap::loadFile(path), *overrides) : ConfigMap::loadFile(path);
   SceneConfig config = read(map);
   map.finish();
   std::filesystem::path robot(config.robot);
+  // Relative to the file that names it (the scene, or a task's scene_overrides).
+  const std::string& file = map.fileOf("robot");
   if (robot.is_relative())
-    config.robot = (std::filesystem::path(path).parent_path() / robot).lexically_normal().string();
+    config.robot = (std::filesystem::path(file).parent_path() / robot).lexically_normal().string();
   config.source = path;
   return config;
 }

@@ -5,6 +5,8 @@
 #include <array>
 #include <string>
 
+#include "world/scene_objects.h"
+
 namespace skillseq {
 class ConfigMap;
 }
@@ -130,13 +132,23 @@ struct ControlConfig {
   std::array<double, 7> home{0.177, -1.441, 0.024, 1.849, -0.003, 1.162, 0.203};
 };
 
-/// Per-episode sampling ranges (uniform, from the episode seed).
+/// Per-episode sampling ranges (uniform, from the episode seed) of the
+/// default objects (defaultObjects(); a task file's objects carry their own).
 struct RandomizationConfig {
   std::array<double, 2> cabinet_front_x{0.74, 0.80};  ///< Case front face x.
   std::array<double, 2> cabinet_y{-0.56, -0.48};      ///< Case centre y.
   std::array<double, 2> block_x{0.47, 0.65};          ///< Block centre.
   std::array<double, 2> block_y{-0.22, -0.02};
   std::array<double, 2> block_yaw{-0.7853981634, 0.7853981634};  ///< [rad]
+};
+
+/// Where the arm reaches a drawer (its handle line closed to open, the put
+/// over it): the cabinet placements a task may use. Measured for this arm and
+/// cabinet (shared/facts/workspace.md 6.2: every pull line passes for case fronts
+/// 0.50..0.96 and centres -0.72..-0.26); a task's drawer range must lie inside.
+struct ReachConfig {
+  std::array<double, 2> cabinet_front_x{0.50, 0.96};  ///< Case front face x [m].
+  std::array<double, 2> cabinet_y{-0.72, -0.26};      ///< Case centre y [m].
 };
 
 /// Thresholds of the stage predicates.
@@ -149,6 +161,15 @@ struct StageConfig {
   /// The block counts as in the drawer (stages 3 and 4) only at rest: its
   /// speed below this [m/s]; in [0, 10].
   double rest_speed{0.05};
+  /// on(b, b2) and at(b, region): the block's bottom within this of the face
+  /// below [m]; also how far above a block's bottom a surface may be and still
+  /// count as what it rests on (contacts sink a little); in [0, 0.05].
+  double support_tolerance{0.01};
+  /// holding(b) measures stages.lift_height from "table" (the table top: the
+  /// paper's predicate, where a block resting in a drawer between touching
+  /// fingers counts as lifted) or from "support" (what the block would rest
+  /// on: the table, a drawer's floor or another block; world::supportHeight).
+  std::string lift_from{"table"};
 };
 
 struct SceneConfig {
@@ -163,10 +184,16 @@ struct SceneConfig {
   PhysicsConfig physics;
   ControlConfig control;
   RandomizationConfig randomization;
+  ReachConfig reach;
   StageConfig stages;
+  /// The drawers, blocks and regions the world builds: a task file's
+  /// `objects:`, else defaultObjects() (set by read(); these initializers equal
+  /// defaultObjects of the default scene).
+  SceneObjects objects{{DrawerObject{"drawer"}}, {BlockObject{"block"}}, {}};
 
-  /// Reads and validates a scene file. @throws ConfigError with file:line.
-  static SceneConfig load(const std::string& path);
+  /// Reads and validates a scene file, with `overrides` (a task file's
+  /// scene_overrides, if given) over its keys. @throws ConfigError with file:line.
+  static SceneConfig load(const std::string& path, const ConfigMap* overrides = nullptr);
   /// Reads the keys of `map` (the top level of a scene file) over the defaults.
   static SceneConfig read(ConfigMap& map);
 };

@@ -1,5 +1,6 @@
-// The simulated scene: a Baxter right arm in front of a table with a cabinet,
-// its sliding drawer and a block, stepped by ODE (hidden behind this interface).
+// The simulated scene: a Baxter right arm in front of a table with the task's
+// objects (config.objects: drawers in their cabinets, blocks), stepped by ODE
+// (hidden behind this interface; world/detail/ holds its parts).
 #pragma once
 
 #include <array>
@@ -13,7 +14,7 @@
 #include "world/robot_model.h"
 #include "world/scene.h"
 #include "world/scene_config.h"
-#include "world/stages.h"
+#include "world/predicates.h"
 #include "world/world_state.h"
 
 namespace skillseq::world {
@@ -39,6 +40,7 @@ class World {
   /// the arm at control.home; seeds ODE's RNG with `seed`.
   void reset(std::uint64_t seed);
   /// Rebuilds with a given layout and initial arm posture (tests, replays).
+  /// @throws skillseq::Error if the layout's object counts differ from the scene's.
   void reset(const SceneLayout& layout, std::uint64_t seed, const Vector7d& q0);
 
   /// Joint-position servo targets (and feed-forward velocities) for the arm.
@@ -66,7 +68,7 @@ class World {
   void setStepMultiple(int multiple);
   int stepMultiple() const;
 
-  /// Adds a force [N] at the centre of mass of the block or drawer part for
+  /// Adds a force [N] at the centre of mass of a block or drawer part for
   /// the next step only: a perturbation hook for tests and disturbance studies.
   /// @throws skillseq::Error for other parts.
   void applyForce(int part, const Eigen::Vector3d& force);
@@ -79,7 +81,6 @@ class World {
   void setStepObserver(std::function<void(const World&)> observer);
 
   WorldState state() const;
-  StageFlags stages() const;
   const SceneLayout& layout() const;
   std::uint64_t seed() const;
   /// FNV-1a over every body's position, orientation and velocities, the joint
@@ -106,8 +107,8 @@ class World {
   std::vector<ContactRecord> contactLog() const;
   void clearContactLog();
 
-  /// Environment primitives at their current poses (table, cabinet walls,
-  /// drawer walls and bottom, handle, block).
+  /// Environment primitives at their current poses (table, then per drawer its
+  /// cabinet walls, drawer walls and bottom and handle, then the blocks).
   std::vector<SceneShape> sceneShapes() const;
   /// Link frames of every URDF link as simulated (fixed links follow their body).
   std::vector<Eigen::Isometry3d> linkPoses() const;

@@ -18,7 +18,36 @@ enum class PartKind { kRobotLink, kTable, kFloor, kCabinet, kDrawer, kHandle, kB
 struct Part {
   PartKind kind{PartKind::kRobotLink};
   int link{-1};      ///< URDF link index for robot parts, else -1.
-  std::string name;  ///< URDF link name, or "table", "floor", "cabinet", "drawer", "handle", "block".
+  int object{-1};    ///< Index of the drawer (cabinet, drawer, handle) or block, else -1.
+  /// URDF link name, "table", "floor", the drawer's or block's name, or the
+  /// drawer's name + "_cabinet" / "_handle".
+  std::string name;
+};
+
+/// Part indices of one drawer (see World::parts()).
+struct DrawerParts {
+  int cabinet{-1}, drawer{-1}, handle{-1};
+};
+
+/// Part indices the predicates and skills need (see World::parts()).
+struct PartIds {
+  int finger_left{-1}, finger_right{-1}, table{-1}, floor{-1};
+  std::vector<DrawerParts> drawers;  ///< In SceneObjects::drawers order.
+  std::vector<int> blocks;           ///< In SceneObjects::blocks order.
+};
+
+/// One block's state.
+struct BlockState {
+  Eigen::Isometry3d X_WB{Eigen::Isometry3d::Identity()};  ///< Block centre.
+  Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};      ///< Of the centre [m/s].
+};
+
+/// One drawer's state.
+struct DrawerState {
+  Eigen::Isometry3d X_WCabinet{Eigen::Isometry3d::Identity()};  ///< Case centre at the table top.
+  Eigen::Isometry3d X_WDrawer{Eigen::Isometry3d::Identity()};   ///< Drawer box centre.
+  Eigen::Vector3d handle{Eigen::Vector3d::Zero()};              ///< Handle bar centre.
+  double opening{0.0};  ///< Slider position [m], 0 = closed.
 };
 
 /// Contact between two parts (a < b) during the steps since the log was cleared.
@@ -37,13 +66,9 @@ struct WorldState {
   Vector7d qd{Vector7d::Zero()};  ///< [rad/s]
   double finger_left{0.0};    ///< Left finger joint (opening per finger) [m].
   double finger_right{0.0};   ///< Right finger joint, mirrored sign (>= 0 when open) [m].
-  Eigen::Isometry3d X_WT{Eigen::Isometry3d::Identity()};        ///< Tool (TCP) frame.
-  Eigen::Isometry3d X_WBlock{Eigen::Isometry3d::Identity()};    ///< Block centre.
-  Eigen::Vector3d block_velocity{Eigen::Vector3d::Zero()};
-  Eigen::Isometry3d X_WCabinet{Eigen::Isometry3d::Identity()};  ///< Case centre at the table top.
-  Eigen::Isometry3d X_WDrawer{Eigen::Isometry3d::Identity()};   ///< Drawer box centre.
-  Eigen::Vector3d handle{Eigen::Vector3d::Zero()};              ///< Handle bar centre.
-  double drawer_opening{0.0};  ///< Slider position [m], 0 = closed.
+  Eigen::Isometry3d X_WT{Eigen::Isometry3d::Identity()};  ///< Tool (TCP) frame.
+  std::vector<BlockState> blocks;    ///< In SceneObjects::blocks order.
+  std::vector<DrawerState> drawers;  ///< In SceneObjects::drawers order.
   /// Parts touching in the last step (pairs, a < b, sorted).
   std::vector<std::pair<int, int>> touching;
   bool diverged{false};        ///< NaN, runaway speed or an ODE solver error happened.

@@ -159,15 +159,16 @@ void runInspect(const InspectCli& c) {
   const std::uint64_t base = c.seed_opt->count() ? c.seed_base : info.config.eval.seed_base;
   std::printf("\nlow level vs the oracle on %d evaluation scenes from seed %llu (walked with the oracle's actions):\n",
               episodes, static_cast<unsigned long long>(base));
-  std::array<double, 4> err_sum{};
-  std::array<int, 4> err_n{};
+  const learning::EnvSpec& spec = env->spec();
+  std::vector<double> err_sum(static_cast<std::size_t>(spec.num_skills), 0.0);
+  std::vector<int> err_n(static_cast<std::size_t>(spec.num_skills), 0);
   for (std::uint64_t seed : learning::evalSeeds(base, episodes)) {
     learning::Observation obs = env->reset(seed);
-    for (int step = 0; step < env->spec().max_steps && env->stage() < learning::kNumStages; ++step) {
+    for (int step = 0; step < spec.max_steps && env->stage() < spec.num_stages; ++step) {
       const std::optional<learning::Action> expert = env->expertAction();
       if (!expert) break;
       const auto mine = run.agent->parameters(obs, expert->skill);
-      const std::string skill(skills::toString(expert->skill));
+      const std::string& skill = spec.skillName(expert->skill);
       if (mine) {
         const double err = std::hypot((*mine)[0] - expert->x, (*mine)[1] - expert->y);
         err_sum[static_cast<std::size_t>(expert->skill)] += err;
@@ -185,9 +186,9 @@ void runInspect(const InspectCli& c) {
     }
   }
   std::printf("mean error per skill:");
-  for (int k = 0; k < 4; ++k)
+  for (int k = 0; k < spec.num_skills; ++k)
     if (err_n[static_cast<std::size_t>(k)] > 0)
-      std::printf("  %s %.4f m (%d)", std::string(skills::toString(learning::skillAt(k))).c_str(),
+      std::printf("  %s %.4f m (%d)", spec.skillName(k).c_str(),
                   err_sum[static_cast<std::size_t>(k)] / err_n[static_cast<std::size_t>(k)],
                   err_n[static_cast<std::size_t>(k)]);
   std::printf("\n");

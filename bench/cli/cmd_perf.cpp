@@ -79,7 +79,7 @@ class TimedEnvironment final : public learning::Environment {
     reset_ms += ms(a, Clock::now());
     return o;
   }
-  learning::EnvStep step(learning::SkillId skill, double x, double y) override {
+  learning::EnvStep step(learning::SkillIndex skill, double x, double y) override {
     const auto a = Clock::now();
     learning::EnvStep r = env_.step(skill, x, y);
     step_ms += ms(a, Clock::now());
@@ -94,7 +94,7 @@ class TimedEnvironment final : public learning::Environment {
     ++steps;
     return r;
   }
-  std::optional<learning::Action> expertParameters(learning::SkillId s) const override {
+  std::optional<learning::Action> expertParameters(learning::SkillIndex s) const override {
     return env_.expertParameters(s);
   }
   std::optional<learning::Action> expertAction() const override { return env_.expertAction(); }
@@ -161,7 +161,7 @@ void runPerf(const PerfCli& c) {
   });
   guarded("ik_top_down", [&] {
     const world::WorldState s = world.state();
-    const Eigen::Vector3d p = s.X_WBlock.translation() + Eigen::Vector3d(0, 0, 0.10);
+    const Eigen::Vector3d p = s.blocks.at(0).X_WB.translation() + Eigen::Vector3d(0, 0, 0.10);
     const Eigen::Isometry3d goal = planning::topDownToolPose(p, 0.0);
     std::vector<double> t;
     int solved = 0;
@@ -179,7 +179,7 @@ void runPerf(const PerfCli& c) {
   });
   guarded("plan", [&] {
     // Goal: a collision-free top-down posture above the block.
-    const Eigen::Vector3d p = world.state().X_WBlock.translation() + Eigen::Vector3d(0, 0, 0.10);
+    const Eigen::Vector3d p = world.state().blocks.at(0).X_WB.translation() + Eigen::Vector3d(0, 0, 0.10);
     Rng rng(11);
     const planning::IkResult ik = planning::solveIk(kin, planning::topDownToolPose(p, 0.0), home, config.ik, rng,
                                                     [&](const world::Vector7d& q) { return collision.isValid(q, 0.02); });
@@ -214,7 +214,7 @@ void runPerf(const PerfCli& c) {
       while (!env.done()) {
         const skills::Action act = skills::oracleAction(env);
         const skills::StepResult s = env.step(act.skill, act.x, act.y);
-        const std::string k(skills::toString(act.skill));
+        const std::string& k = config.task.skills[static_cast<std::size_t>(act.skill)].name;
         total[k].push_back(s.outcome.totalMs());
         ik[k].push_back(s.outcome.ik_ms);
         plan[k].push_back(s.outcome.plan_ms);
@@ -348,8 +348,8 @@ void runPerf(const PerfCli& c) {
     }
   });
   guarded("mlp_train_step", [&] {
-    // The learner's shared network: observation plus the skill one-hot.
-    constexpr int kInputs = skills::kObservationSize + skills::kNumSkills;
+    // The learner's shared network on the task: observation plus the skill one-hot.
+    const int kInputs = skills::observationSize(config.scene.objects) + config.task.numSkills();
     learning::Mlp net(kInputs, {32, 64, 32}, 2, learning::Activation::kRelu);
     Rng rng(3);
     net.initialize(rng);

@@ -1,5 +1,6 @@
 // `skillseq record`: runs a policy for one episode and writes the episode file
 // that `skillseq viewer` turns into a replay page.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -38,6 +39,25 @@ struct RecordOptions {
   double rate_hz = EpisodeRecorder::kDefaultRateHz;
 };
 
+/// The highest goal stage whose conjunction holds in the world now (0: none).
+StageFunction stageOf(std::vector<skills::Conjunction> stages) {
+  return [stages = std::move(stages)](const world::World& w) {
+    const world::WorldState s = w.state();
+    for (std::size_t k = stages.size(); k > 0; --k) {
+      const skills::Conjunction& c = stages[k - 1];
+      if (std::all_of(c.begin(), c.end(), [&](const world::Predicate& p) { return world::holds(p, s, w.config(), w.partIds()); }))
+        return static_cast<int>(k);
+    }
+    return 0;
+  };
+}
+
+/// The paper's stages for a scene with a drawer and a block, else none.
+StageFunction defaultStages(const world::World& w) {
+  if (w.partIds().drawers.empty() || w.partIds().blocks.empty()) return {};
+  return stageOf(skills::defaultTaskDefinition().conjunctions());
+}
+
 /// Drives `world` (already reset, recorder attached) through one episode and
 /// marks its skill segments on `recorder`.
 using Policy = std::function<void(world::World& world, EpisodeRecorder& recorder,
@@ -74,7 +94,8 @@ void runSweep(world::World& w, EpisodeRecorder& rec, const RecordOptions& o) {
   };
   const auto end = [&] {
     const world::WorldState s = w.state();
-    rec.endSkill(0.0, stageReached(w), s.diverged ? "diverged" : "completed",
+    const StageFunction stage = defaultStages(w);
+    rec.endSkill(0.0, stage ? stage(w) : 0, s.diverged ? "diverged" : "completed",
                  s.diverged ? "physics diverged" : "");
   };
 
@@ -111,11 +132,14 @@ void recordTaskEpisode(const RecordOptions& o, learning::TaskEnvironment& env, c
   rec.setMeta("policy", o.policy);
   rec.setMetaInteger("seed", o.seed);
   rec.setMeta("task", task_path);
-  rec.attach(env.taskEnv().world());
+  const skills::TaskConfig& task = env.taskEnv().config();
+  rec.setMeta("task_name", task.task.name);
+  rec.setMetaInteger("stages", static_cast<std::uint64_t>(task.task.numStages()));
+  rec.attach(env.taskEnv().world(), stageOf(task.task.conjunctions()));
   double total = 0.0;
   while (!env.taskEnv().done()) {
     const skills::Action a = policy.act(env, obs);
-    rec.beginSkill(std::string(skills::toString(a.skill)), a.x, a.y);
+    rec.beginSkill(task.task.skills[static_cast<std::size_t>(a.skill)].name, a.x, a.y);
     const learning::EnvStep s = env.step(a.skill, a.x, a.y);
     if (policy.observe) policy.observe(a, s);
     obs = s.observation;
@@ -171,8 +195,9 @@ void runRecord(const RecordOptions& o) {
   const Policy policy = policyFor(o.policy);
   if (!policy && o.policy == "oracle") {
     planning::silenceOmplLogs();
-    learning::TaskEnvironment env(skills::TaskConfig::load(o.task_path));
-    recordTaskEpisode(o, env, o.task_path,
+    const std::string task = skills::resolveTaskPath(o.task_path);
+    learning::TaskEnvironment env(skills::TaskConfig::load(task));
+    recordTaskEpisode(o, env, task,
                       {[](learning::TaskEnvironment& e, const learning::Observation&) {
                          return skills::oracleAction(e.taskEnv());
                        },
@@ -190,7 +215,7 @@ void runRecord(const RecordOptions& o) {
   rec.setMeta("policy", o.policy);
   rec.setMetaInteger("seed", o.seed);
   rec.setMeta("scene", o.scene_path);
-  rec.attach(w);
+  rec.attach(w, defaultStages(w));
   policy(w, rec, o);
   rec.detach();
   rec.write(o.out);
@@ -207,7 +232,7 @@ void addRecordCommands(CLI::App& app) {
   record->add_option("--policy", o->policy, "sim (the scripted sweep of `sim`), oracle, or a results directory")
       ->capture_default_str();
   record->add_option("--scene", o->scene_path, "Scene config (YAML), policy sim");
-  record->add_option("--task", o->task_path, "Task config (YAML), policy oracle (a run uses its own)");
+  record->add_option("--task", o->task_path, "Task file or shipped task name, policy oracle (a run uses its own)");
   record->add_option("--seed", o->seed, "Episode seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   record->add_option("--steps", o->steps, "Physics steps (policy sim)")
       ->check(CLI::PositiveNumber)

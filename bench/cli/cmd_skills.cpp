@@ -21,8 +21,6 @@
 namespace skillseq::bench {
 namespace {
 
-using skills::SkillId;
-
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -40,9 +38,10 @@ struct OracleOptions {
 
 void runOracle(const OracleOptions& o) {
   planning::silenceOmplLogs();
-  const skills::TaskConfig config = skills::TaskConfig::load(o.task);
+  const skills::TaskConfig config = skills::TaskConfig::load(skills::resolveTaskPath(o.task));
   skills::TaskEnv env(config);
-  std::array<int, 4> reached{};
+  const int stages = env.numStages();
+  std::vector<int> reached(static_cast<std::size_t>(stages), 0);
   double total_return = 0.0;
   std::vector<double> skill_ms, ik_ms, plan_ms, physics_ms;
   std::map<std::string, int> failures;
@@ -62,7 +61,7 @@ void runOracle(const OracleOptions& o) {
       plan_ms.push_back(r.outcome.plan_ms);
       physics_ms.push_back(r.outcome.physics_ms);
       if (r.invalid || r.collision) {
-        const std::string key = std::string(skills::toString(a.skill)) + ": " +
+        const std::string key = config.task.skills[static_cast<std::size_t>(a.skill)].name + ": " +
                                 (r.outcome.completed() ? (r.collision ? "collision " + r.outcome.collision_pair
                                                                       : std::string("no stage"))
                                                        : r.outcome.reason);
@@ -70,7 +69,7 @@ void runOracle(const OracleOptions& o) {
       }
       if (o.verbose)
         std::fprintf(stderr, "seed %llu step %d %s(%.3f, %.3f): reward %g stage %d %s %s\n",
-                     static_cast<unsigned long long>(seed), env.steps(), std::string(skills::toString(a.skill)).c_str(),
+                     static_cast<unsigned long long>(seed), env.steps(), config.task.skills[static_cast<std::size_t>(a.skill)].name.c_str(),
                      a.x, a.y, r.reward, r.stage, std::string(skills::toString(r.outcome.status)).c_str(),
                      (r.outcome.reason + (r.collision ? " collision " + r.outcome.collision_pair : "")).c_str());
     }
@@ -79,7 +78,9 @@ void runOracle(const OracleOptions& o) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<double> success;
-  for (int s = 0; s < 4; ++s) success.push_back(static_cast<double>(reached[static_cast<std::size_t>(s)]) / o.episodes);
+  for (int s = 0; s < stages; ++s) success.push_back(static_cast<double>(reached[static_cast<std::size_t>(s)]) / o.episodes);
+  double best = 0.0;
+  for (const skills::GoalStage& g : config.task.stages) best += g.reward;
   const double skills_per_s = wall > 0 ? skill_count / wall : 0.0;
   if (o.json) {
     Json fails = Json::object();
@@ -101,8 +102,9 @@ void runOracle(const OracleOptions& o) {
   }
   std::printf("oracle: %d episodes from seed %llu (%s)\n", o.episodes, static_cast<unsigned long long>(o.seed),
               o.task.c_str());
-  std::printf("  stage success   1: %.3f  2: %.3f  3: %.3f  4: %.3f\n", success[0], success[1], success[2], success[3]);
-  std::printf("  mean return     %.2f (best 310)\n", total_return / o.episodes);
+  std::printf("  stage success  ");
+  for (int s = 0; s < stages; ++s) std::printf(" %d: %.3f ", s + 1, success[static_cast<std::size_t>(s)]);
+  std::printf("\n  mean return     %.2f (best %g)\n", total_return / o.episodes, best);
   std::printf("  median skill    %.1f ms = IK %.2f + planning %.1f + physics %.1f (medians of each part)\n",
               median(skill_ms), median(ik_ms), median(plan_ms), median(physics_ms));
   std::printf("  skill executions %d, %.1f per second\n", skill_count, skills_per_s);
@@ -119,37 +121,29 @@ struct ToleranceOptions {
   bool verbose = false;
 };
 
-// The stage at which the oracle's plan calls `skill` (its index in the plan).
-int stageBefore(SkillId skill) {
-  switch (skill) {
-    case SkillId::kPull: return 0;
-    case SkillId::kGrasp: return 1;
-    case SkillId::kPut: return 2;
-    case SkillId::kPush: return 3;
-  }
-  return 0;
-}
-
 // Success rate of `skill` against the distance of its parameter from the
 // oracle's, in a seeded random direction, from the oracle's state before it.
 void runTolerance(const ToleranceOptions& o) {
   planning::silenceOmplLogs();
-  const skills::TaskConfig config = skills::TaskConfig::load(o.task);
-  const SkillId skill = skills::skillFromString(o.skill);
+  const skills::TaskConfig config = skills::TaskConfig::load(skills::resolveTaskPath(o.task));
+  // A skill instance, or a skill the task has one instance of.
+  int skill = config.task.skillIndex(o.skill);
+  if (skill < 0 && o.skill.find(':') == std::string::npos) skill = config.task.uniqueInstanceOf(skills::skillFromString(o.skill));
+  if (skill < 0) throw ConfigError("--skill " + o.skill + ": not a skill instance of task '" + config.task.name + "'");
   skills::TaskEnv env(config);
-  const int before = stageBefore(skill);
   std::vector<int> successes(o.distances.size(), 0), trials(o.distances.size(), 0);
   for (int e = 0; e < o.episodes; ++e) {
     const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(e);
     Rng dir_rng = Rng(seed).fork("tolerance");
     const double angle = dir_rng.uniform(0.0, 2.0 * M_PI);
     for (std::size_t d = 0; d < o.distances.size(); ++d) {
+      // The expert's steps up to where it would call the skill.
       env.reset(seed);
-      while (!env.done() && env.stage() < before) {
+      while (!env.done() && skills::oracleAction(env).skill != skill) {
         const skills::Action a = skills::oracleAction(env);
         env.step(a.skill, a.x, a.y);
       }
-      if (env.done() || env.stage() != before) continue;  // the prefix failed: no trial
+      if (env.done()) continue;  // the prefix failed: no trial
       const skills::Action a = skills::oracleParameters(env, skill);
       const skills::StepResult r = env.step(skill, a.x + o.distances[d] * std::cos(angle),
                                             a.y + o.distances[d] * std::sin(angle));
@@ -189,7 +183,7 @@ void runTolerance(const ToleranceOptions& o) {
 void addSkillCommands(CLI::App& app) {
   auto o = std::make_shared<OracleOptions>();
   CLI::App* oracle = app.add_subcommand("oracle", "Run the scripted expert and report per-stage success");
-  oracle->add_option("--task", o->task, "Task config (YAML)");
+  oracle->add_option("--task", o->task, "Task file or shipped task name (`skillseq tasks`)");
   oracle->add_option("--episodes", o->episodes, "Episodes")->check(CLI::PositiveNumber);
   oracle->add_option("--seed", o->seed, "First episode seed")->check(CLI::NonNegativeNumber);
   oracle->add_flag("--json", o->json, "One JSON object on stdout");
@@ -198,9 +192,8 @@ void addSkillCommands(CLI::App& app) {
 
   auto t = std::make_shared<ToleranceOptions>();
   CLI::App* tol = app.add_subcommand("tolerance", "A skill's success rate against its parameter error");
-  tol->add_option("--task", t->task, "Task config (YAML)");
-  tol->add_option("--skill", t->skill, "pull, grasp, push or put")
-      ->check(CLI::IsMember({"pull", "grasp", "push", "put"}));
+  tol->add_option("--task", t->task, "Task file or shipped task name (`skillseq tasks`)");
+  tol->add_option("--skill", t->skill, "A skill instance of the task (pull:drawer), or pull, grasp, push or put");
   tol->add_option("--episodes", t->episodes, "Scenes per distance")->check(CLI::PositiveNumber);
   tol->add_option("--seed", t->seed, "First scene seed")->check(CLI::NonNegativeNumber);
   tol->add_option("--distances", t->distances, "Parameter errors to test [m]");

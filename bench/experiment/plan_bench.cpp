@@ -65,7 +65,7 @@ double yawOf(const Eigen::Isometry3d& X) { return std::atan2(X.linear()(1, 0), X
 // skill picks it); `alt` takes the next equivalent one (a quarter turn on).
 double blockYaw(const world::WorldState& s, bool alt) {
   const double home_yaw = -kPi / 4;
-  const double b = yawOf(s.X_WBlock);
+  const double b = yawOf(s.blocks.at(0).X_WB);
   const double k = std::round((home_yaw - b) / (kPi / 2));
   return b + (k + (alt ? 1.0 : 0.0)) * kPi / 2;
 }
@@ -85,21 +85,21 @@ Eigen::Isometry3d poseFor(PoseKind kind, const world::WorldState& s, const skill
   }
   switch (kind) {
     case PoseKind::kBlockPregrasp: {
-      const Eigen::Vector3d b = s.X_WBlock.translation();
+      const Eigen::Vector3d b = s.blocks.at(0).X_WB.translation();
       return planning::topDownToolPose(Eigen::Vector3d(b.x(), b.y(), t + c.grasp.pregrasp_height) + jitter,
                                        blockYaw(s, alt));
     }
     case PoseKind::kHandlePrepose: {
-      const Eigen::Vector3d p = s.handle - Eigen::Vector3d(c.pull.approach, 0.0, 0.0);
+      const Eigen::Vector3d p = s.drawers.at(0).handle - Eigen::Vector3d(c.pull.approach, 0.0, 0.0);
       return planning::forwardToolPose(p + jitter, alt ? -planning::kHandleRoll : planning::kHandleRoll);
     }
     case PoseKind::kDrawerPut: {
-      const Eigen::Vector3d d = s.X_WDrawer.translation();
+      const Eigen::Vector3d d = s.drawers.at(0).X_WDrawer.translation();
       return planning::topDownToolPose(Eigen::Vector3d(d.x(), d.y(), t + c.put.carry_height) + jitter,
                                        blockYaw(s, alt));
     }
     case PoseKind::kDrawerInto: {
-      const Eigen::Vector3d d = s.X_WDrawer.translation();
+      const Eigen::Vector3d d = s.drawers.at(0).X_WDrawer.translation();
       const double rim = c.scene.drawer.centre_z + c.scene.drawer.height / 2;  // above the table
       const double h = rng.bernoulli(0.5) ? c.put.release_height : rim - 0.02;
       const Eigen::Vector3d p(d.x() + rng.uniform(-0.03, 0.03), d.y() + rng.uniform(-0.03, 0.03), t + h);
@@ -201,7 +201,7 @@ void resetToScene(world::World& world, const PlanQuery& query) {
     return;
   }
   world::SceneLayout layout = world::layoutForSeed(c, query.scene_seed);
-  layout.drawer_opening = c.drawer.travel;
+  for (world::DrawerLayout& d : layout.drawers) d.opening = c.drawer.travel;
   Vector7d home;
   for (int j = 0; j < 7; ++j) home[j] = c.control.home[static_cast<std::size_t>(j)];
   world.reset(layout, query.scene_seed, home);

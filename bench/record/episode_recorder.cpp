@@ -11,20 +11,21 @@
 #include "world/error.h"
 #include "world/world.h"
 
-// The episode file ("format": "skillseq-episode", "version": 1). Units m, s,
+// The episode file ("format": "skillseq-episode", "version": 2). Units m, s,
 // rad; every pose is [x, y, z, qw, qx, qy, qz] in the world frame (Baxter's
 // base frame, z up) unless the entry says otherwise.
 //
-//   meta      {policy, seed, scene, dt, stride, rate_hz, steps, sim_time,
-//              hash, floor_z, ...}: provenance and timing
+//   meta      {policy, seed, scene, task, stages, dt, stride, rate_hz, steps,
+//              sim_time, hash, floor_z, ...}: provenance and timing
 //   robot     {name, links: [URDF link names]}: the order of frames[].links
-//   geometry  [{name, body, link, rgba, shapes: [{type, size, pose}]}]
+//   geometry  [{name, body, link, index, rgba, shapes: [{type, size, pose}]}]
 //             body "link": pose in frames[].links[link]; "world": static;
-//             "drawer" / "block": pose relative to frames[].drawer / .block.
-//             type box: size = full (x, y, z); cylinder / capsule: (radius,
-//             length of the straight part along local z, 0); sphere: (r, 0, 0)
-//   frames    [{t, step, links: [pose], drawer: pose, block: pose,
-//              drawer_opening, gripper_opening, stage}]
+//             "drawer" / "block": pose relative to frames[].drawers[index] /
+//             .blocks[index]. type box: size = full (x, y, z); cylinder /
+//             capsule: (radius, length of the straight part along local z,
+//             0); sphere: (r, 0, 0)
+//   frames    [{t, step, links: [pose], drawers: [pose], blocks: [pose],
+//              drawer_openings: [m], gripper_opening, stage}]
 //   skills    [{name, x, y, t_start, t_end, reward, stage, status, reason}]
 
 namespace skillseq::bench {
@@ -127,15 +128,6 @@ constexpr double kFloorZ = -0.93;
 
 }  // namespace
 
-int stageReached(const world::World& world) {
-  const world::StageFlags f = world.stages();
-  if (f.task_done) return 4;
-  if (f.block_in_drawer) return 3;
-  if (f.block_grasped) return 2;
-  if (f.drawer_open) return 1;
-  return 0;
-}
-
 EpisodeRecorder::EpisodeRecorder(double rate_hz) : rate_hz_(rate_hz) {
   requireThat(rate_hz > 0.0 && std::isfinite(rate_hz), "record.rate_hz", rate_hz, "must be > 0");
 }
@@ -144,9 +136,10 @@ EpisodeRecorder::~EpisodeRecorder() {
   if (world_) world_->setStepObserver({});
 }
 
-void EpisodeRecorder::attach(world::World& world) {
+void EpisodeRecorder::attach(world::World& world, StageFunction stage) {
   if (world_) throw Error("EpisodeRecorder::attach: already attached");
   world_ = &world;
+  stage_ = std::move(stage);
   dt_ = world.config().physics.dt;
   stride_ = std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz_ * dt_))));
   const world::WorldState s = world.state();
@@ -162,12 +155,10 @@ void EpisodeRecorder::attach(world::World& world) {
     const world::Link& link = robot.links()[i];
     link_names_.push_back(link.name);
     if (link.collisions.empty()) continue;
-    geometry_.push_back({link.name, "link", static_cast<int>(i), link.rgba, link.collisions});
+    geometry_.push_back({link.name, "link", static_cast<int>(i), -1, link.rgba, link.collisions});
   }
   // Environment parts, grouped by part in first-seen order; moving parts are
   // stored relative to their body so frames carry one pose per body.
-  const Eigen::Isometry3d X_DW = s.X_WDrawer.inverse();
-  const Eigen::Isometry3d X_BW = s.X_WBlock.inverse();
   const std::size_t first_env = geometry_.size();
   for (const world::SceneShape& ss : world.sceneShapes()) {
     const world::Part& part = world.parts().at(static_cast<std::size_t>(ss.part));
@@ -179,16 +170,23 @@ void EpisodeRecorder::attach(world::World& world) {
       g.rgba = partColour(part.kind);
       switch (part.kind) {
         case world::PartKind::kDrawer:
-        case world::PartKind::kHandle: g.body = "drawer"; break;
-        case world::PartKind::kBlock: g.body = "block"; break;
+        case world::PartKind::kHandle: g.body = "drawer"; g.index = part.object; break;
+        case world::PartKind::kBlock: {
+          g.body = "block";
+          g.index = part.object;
+          const auto& c = world.config().objects.blocks[static_cast<std::size_t>(part.object)].colour;
+          g.rgba = {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]), 1.0f};
+          break;
+        }
         default: g.body = "world"; break;
       }
       geometry_.push_back(std::move(g));
       it = geometry_.end() - 1;
     }
     world::Shape shape = ss.shape;
-    if (it->body == "drawer") shape.X_LS = X_DW * shape.X_LS;
-    if (it->body == "block") shape.X_LS = X_BW * shape.X_LS;
+    const std::size_t index = static_cast<std::size_t>(it->index);
+    if (it->body == "drawer") shape.X_LS = s.drawers[index].X_WDrawer.inverse() * shape.X_LS;
+    if (it->body == "block") shape.X_LS = s.blocks[index].X_WB.inverse() * shape.X_LS;
     it->shapes.push_back(shape);
   }
 
@@ -213,11 +211,13 @@ void EpisodeRecorder::captureFrame(const world::World& w) {
   f.t = s.time;
   f.step = s.step;
   f.links = w.linkPoses();
-  f.X_WDrawer = s.X_WDrawer;
-  f.X_WBlock = s.X_WBlock;
-  f.drawer_opening = s.drawer_opening;
+  for (const world::DrawerState& d : s.drawers) {
+    f.drawers.push_back(d.X_WDrawer);
+    f.drawer_openings.push_back(d.opening);
+  }
+  for (const world::BlockState& b : s.blocks) f.blocks.push_back(b.X_WB);
   f.gripper_opening = world::gripperOpening(s);
-  f.stage = stageReached(w);
+  f.stage = stage_ ? stage_(w) : 0;
   frames_.push_back(std::move(f));
 }
 
@@ -279,7 +279,7 @@ std::string EpisodeRecorder::json() const {
   out.reserve(64 + frames_.size() * (link_names_.size() * 60 + 200));
   const double t_last = frames_.empty() ? 0.0 : frames_.back().t;
 
-  out += "{\"format\":\"skillseq-episode\",\"version\":1,\n\"meta\":{";
+  out += "{\"format\":\"skillseq-episode\",\"version\":2,\n\"meta\":{";
   std::vector<std::pair<std::string, std::string>> meta = meta_;
   const auto add = [&](const std::string& key, std::string value) {
     if (std::none_of(meta.begin(), meta.end(), [&](const auto& kv) { return kv.first == key; }))
@@ -313,7 +313,7 @@ std::string EpisodeRecorder::json() const {
     appendString(out, g.name);
     out += ",\"body\":";
     appendString(out, g.body);
-    out += ",\"link\":" + std::to_string(g.link) + ",\"rgba\":[";
+    out += ",\"link\":" + std::to_string(g.link) + ",\"index\":" + std::to_string(g.index) + ",\"rgba\":[";
     for (int c = 0; c < 4; ++c) {
       if (c) out += ',';
       appendNumber(out, g.rgba[static_cast<std::size_t>(c)], 3);
@@ -336,13 +336,25 @@ std::string EpisodeRecorder::json() const {
       if (j) out += ',';
       appendPose(out, f.links[j]);
     }
-    out += "],\"drawer\":";
-    appendPose(out, f.X_WDrawer);
-    out += ",\"block\":";
-    appendPose(out, f.X_WBlock);
-    out += ",\"drawer_opening\":";
-    appendNumber(out, f.drawer_opening, 5);
-    out += ",\"gripper_opening\":";
+    const auto poses = [&out](const char* key, const std::vector<Eigen::Isometry3d>& list) {
+      out += ",\"";
+      out += key;
+      out += "\":[";
+      for (std::size_t j = 0; j < list.size(); ++j) {
+        if (j) out += ',';
+        appendPose(out, list[j]);
+      }
+      out += ']';
+    };
+    out += ']';
+    poses("drawers", f.drawers);
+    poses("blocks", f.blocks);
+    out += ",\"drawer_openings\":[";
+    for (std::size_t j = 0; j < f.drawer_openings.size(); ++j) {
+      if (j) out += ',';
+      appendNumber(out, f.drawer_openings[j], 5);
+    }
+    out += "],\"gripper_opening\":";
     appendNumber(out, f.gripper_opening, 5);
     out += ",\"stage\":" + std::to_string(f.stage) + '}';
   }

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,11 +24,12 @@ namespace skillseq::bench {
 /// One entry of the episode's geometry: the primitives of a robot link or of
 /// an environment part, in the frame of the body that carries them.
 struct EpisodeGeometry {
-  std::string name;  ///< URDF link name, or "table", "cabinet", "drawer", "handle", "block".
+  std::string name;  ///< URDF link name, or the part's name (world::Part::name).
   /// Frame the shapes are given in: "link" (frames[].links[link]), "world"
-  /// (static), "drawer" (frames[].drawer) or "block" (frames[].block).
+  /// (static), "drawer" (frames[].drawers[index]) or "block" (frames[].blocks[index]).
   std::string body;
-  int link{-1};  ///< URDF link index for body "link", else -1.
+  int link{-1};   ///< URDF link index for body "link", else -1.
+  int index{-1};  ///< The drawer or block for body "drawer" or "block", else -1.
   std::array<float, 4> rgba{0.6f, 0.6f, 0.6f, 1.0f};
   std::vector<world::Shape> shapes;  ///< shape.X_LS is the pose in the body frame.
 };
@@ -37,11 +39,11 @@ struct EpisodeFrame {
   double t{0.0};        ///< Simulated time [s].
   std::uint64_t step{0};
   std::vector<Eigen::Isometry3d> links;  ///< World::linkPoses(), URDF link order.
-  Eigen::Isometry3d X_WDrawer{Eigen::Isometry3d::Identity()};
-  Eigen::Isometry3d X_WBlock{Eigen::Isometry3d::Identity()};
-  double drawer_opening{0.0};   ///< [m]
+  std::vector<Eigen::Isometry3d> drawers;  ///< Drawer box centres, drawer order.
+  std::vector<Eigen::Isometry3d> blocks;   ///< Block centres, block order.
+  std::vector<double> drawer_openings;     ///< [m], drawer order.
   double gripper_opening{0.0};  ///< world::gripperOpening [m]
-  int stage{0};                 ///< Highest task stage reached now, 0..4.
+  int stage{0};                 ///< Highest task stage whose conjunction holds now (0: none).
 };
 
 /// One skill (or pseudo-skill) segment of the timeline.
@@ -50,14 +52,14 @@ struct EpisodeSkill {
   double x{0.0}, y{0.0};  ///< The skill's target on the table, world frame [m].
   double t_start{0.0}, t_end{0.0};  ///< Simulated time [s].
   double reward{0.0};
-  int stage{0};         ///< Highest task stage reached at the end, 0..4.
+  int stage{0};         ///< Highest task stage reached at the end (0: none).
   std::string status;   ///< e.g. "succeeded", "execution_failed"; "unfinished" if never ended.
   std::string reason;   ///< Why it failed; empty on success.
   bool open{true};
 };
 
-/// Highest task stage the flags show (0 none, 1 drawer open, ... 4 task done).
-int stageReached(const world::World& world);
+/// The stage a frame shows, from the world (the task's goal, world::holds).
+using StageFunction = std::function<int(const world::World&)>;
 
 /// Records one episode of a world. Attach after World::reset and before
 /// stepping (resetting while attached is not supported); the world must
@@ -75,8 +77,9 @@ class EpisodeRecorder {
   EpisodeRecorder& operator=(const EpisodeRecorder&) = delete;
 
   /// Captures the geometry and the first frame, then records through the
-  /// world's step observer (replacing any other observer).
-  void attach(world::World& world);
+  /// world's step observer (replacing any other observer); `stage` gives each
+  /// frame's stage (0 for every frame if empty).
+  void attach(world::World& world, StageFunction stage = {});
   /// Records the current state as a last frame if it is not on the frame
   /// grid, and removes the observer. Safe to call twice.
   void detach();
@@ -93,7 +96,7 @@ class EpisodeRecorder {
   /// Closes the open segment. @throws skillseq::Error if none is open.
   void endSkill(double reward, int stage, const std::string& status, const std::string& reason = "");
 
-  /// The episode as JSON ("format": "skillseq-episode", "version": 1).
+  /// The episode as JSON ("format": "skillseq-episode", "version": 2).
   std::string json() const;
   /// Writes json() to `path`. @throws skillseq::Error if it cannot be written.
   void write(const std::string& path) const;
@@ -111,6 +114,7 @@ class EpisodeRecorder {
   int stride_{1};
   double dt_{0.0};
   world::World* world_{nullptr};
+  StageFunction stage_;
   std::uint64_t step_{0};        // world step counter, tracked from the observer calls
   std::uint64_t final_hash_{0};  // World::stateHash() at detach
   std::vector<std::string> link_names_;

@@ -300,7 +300,7 @@ void validateEpisode(const std::string& text, const std::string& origin) {
   const Value& format = c.field(doc, "", "format");
   if (c.string(format, "format") != "skillseq-episode")
     c.fail(format, "format", "expected \"skillseq-episode\" (write one with `skillseq record`)" + Checker::got(format));
-  c.integer(c.field(doc, "", "version"), "version", 1, 1);
+  c.integer(c.field(doc, "", "version"), "version", 2, 2);
 
   const Value& meta = c.object(c.field(doc, "", "meta"), "meta");
   if (const Value* v = meta.find("dt")) c.number(*v, "meta.dt", 1e-9, 10.0);
@@ -310,6 +310,16 @@ void validateEpisode(const std::string& text, const std::string& origin) {
   if (const Value* v = meta.find("sim_time")) c.number(*v, "meta.sim_time", 0.0, 1e12);
   if (const Value* v = meta.find("hash")) c.string(*v, "meta.hash");
   if (const Value* v = meta.find("floor_z")) c.number(*v, "meta.floor_z");
+  long long stages = kMaxInt;  // the task's goal stages, when the file says
+  if (const Value* v = meta.find("stages")) stages = c.integer(*v, "meta.stages", 0, kMaxInt);
+  // Drawers and blocks: as many as the first frame has (every frame must agree).
+  long long n_drawers = -1, n_blocks = -1;
+  {
+    const Value& frames = c.array(c.field(doc, "", "frames"), "frames", 1);
+    const Value& f0 = c.object(frames.items[0], "frames[0]");
+    n_drawers = static_cast<long long>(c.array(c.field(f0, "frames[0]", "drawers"), "frames[0].drawers").items.size());
+    n_blocks = static_cast<long long>(c.array(c.field(f0, "frames[0]", "blocks"), "frames[0].blocks").items.size());
+  }
 
   const Value& robot = c.object(c.field(doc, "", "robot"), "robot");
   c.string(c.field(robot, "robot", "name"), "robot.name");
@@ -328,6 +338,10 @@ void validateEpisode(const std::string& text, const std::string& origin) {
     const Value& link = c.field(g, p, "link");
     if (body.text == "link") c.integer(link, p + ".link", 0, n_links - 1);
     else c.integer(link, p + ".link", -1, -1);
+    const Value& index = c.field(g, p, "index");
+    if (body.text == "drawer") c.integer(index, p + ".index", 0, n_drawers - 1);
+    else if (body.text == "block") c.integer(index, p + ".index", 0, n_blocks - 1);
+    else c.integer(index, p + ".index", -1, -1);
     const Value& rgba = c.field(g, p, "rgba");
     c.numbers(rgba, p + ".rgba", 4);
     for (std::size_t k = 0; k < 4; ++k) c.number(rgba.items[k], p + ".rgba[" + std::to_string(k) + "]", 0.0, 1.0);
@@ -363,11 +377,19 @@ void validateEpisode(const std::string& text, const std::string& origin) {
       c.fail(links, p + ".links", "expected one pose per robot.links entry (" + std::to_string(n_links) + "), got " +
                                       std::to_string(links.items.size()));
     for (std::size_t j = 0; j < links.items.size(); ++j) c.pose(links.items[j], p + ".links[" + std::to_string(j) + "]");
-    c.pose(c.field(f, p, "drawer"), p + ".drawer");
-    c.pose(c.field(f, p, "block"), p + ".block");
-    c.number(c.field(f, p, "drawer_opening"), p + ".drawer_opening");
+    const auto poses = [&](const char* key, long long n) {
+      const Value& list = c.array(c.field(f, p, key), p + "." + key);
+      if (static_cast<long long>(list.items.size()) != n)
+        c.fail(list, p + "." + key, "expected " + std::to_string(n) + " poses (as frames[0]), got " +
+                                        std::to_string(list.items.size()));
+      for (std::size_t j = 0; j < list.items.size(); ++j) c.pose(list.items[j], p + "." + key + "[" + std::to_string(j) + "]");
+    };
+    poses("drawers", n_drawers);
+    poses("blocks", n_blocks);
+    const Value& openings = c.field(f, p, "drawer_openings");
+    c.numbers(openings, p + ".drawer_openings", static_cast<std::size_t>(n_drawers));
     c.number(c.field(f, p, "gripper_opening"), p + ".gripper_opening");
-    c.integer(c.field(f, p, "stage"), p + ".stage", 0, 4);
+    c.integer(c.field(f, p, "stage"), p + ".stage", 0, stages);
   }
 
   const Value& skills = c.array(c.field(doc, "", "skills"), "skills");
@@ -386,7 +408,7 @@ void validateEpisode(const std::string& text, const std::string& origin) {
     if (t0 < last_end) c.fail(ts, p + ".t_start", "starts before the previous skill ends");
     last_end = t1;
     c.number(c.field(k, p, "reward"), p + ".reward");
-    c.integer(c.field(k, p, "stage"), p + ".stage", 0, 4);
+    c.integer(c.field(k, p, "stage"), p + ".stage", 0, stages);
     c.string(c.field(k, p, "status"), p + ".status");
     c.string(c.field(k, p, "reason"), p + ".reason");
   }

@@ -26,7 +26,8 @@ std::vector<SweepWaypoint> sweepScript(const world::World& world) {
     return r.q;
   };
   const double t = c.table.top_z;
-  const Eigen::Vector3d h = s.handle;
+  // The first drawer's handle (a scene without drawers sweeps over the table's front).
+  const Eigen::Vector3d h = s.drawers.empty() ? Eigen::Vector3d(0.7, -0.52, t + c.drawer.centre_z) : s.drawers.front().handle;
   const Vector7d over_block = solve(planning::topDownToolPose(Eigen::Vector3d(0.56, -0.12, t + 0.15), -0.785));
   const Vector7d over_table = solve(planning::topDownToolPose(Eigen::Vector3d(0.62, -0.35, t + 0.10), -0.785));
   const Vector7d before_handle = solve(planning::forwardToolPose(Eigen::Vector3d(h.x() - 0.12, h.y(), h.z()), 0.0));

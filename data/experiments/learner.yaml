@@ -6,7 +6,7 @@ method: improved            # traditional | improved | improved-literal | random
 
 environment:
   kind: task                # task: the ODE/OMPL drawer task; toy: the 2-D stand-in (tests)
-  task: ../task.yaml        # task file, relative to this file
+  task: ../tasks/drawer_block.yaml  # task file (or shipped task), relative to this file
   toy:                      # only for kind: toy
     tolerance: 0.05
     travel: 0.2

@@ -84,6 +84,13 @@ randomization:
   block_y: [-0.22, -0.02]
   block_yaw: [-0.7853981634, 0.7853981634]
 
+# Cabinet placements whose handle line (closed to open) this arm reaches:
+# shared/facts/workspace.md 6.2 (all pull lines pass over this rectangle).
+# A task's drawers must keep their front_x and y ranges inside it.
+reach:
+  cabinet_front_x: [0.50, 0.96]
+  cabinet_y: [-0.72, -0.26]
+
 stages:
   drawer_open: 0.15
   drawer_closed: 0.01
@@ -91,3 +98,5 @@ stages:
   inside_margin: 0.002
   off_table_drop: 0.05
   rest_speed: 0.05       # m/s: stages 3 and 4 count only with the block at rest in the drawer
+  support_tolerance: 0.01  # on(b, b2) and at(b, region): the block's bottom within this of the face below
+  lift_from: table       # holding(b): lift_height above the table top (the paper's) | support (what it rests on)

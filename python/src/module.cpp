@@ -98,11 +98,11 @@ py::dict stagesDict(const world::StageFlags& f) {
 // Block, drawer, cabinet and arm state of a world, as nested dicts of arrays.
 py::dict worldState(const world::World& w) {
   const world::WorldState s = w.state();
-  py::dict block = pose(s.X_WBlock);
-  block["velocity"] = array(s.block_velocity);
-  py::dict drawer = pose(s.X_WDrawer);
-  drawer["opening"] = s.drawer_opening;
-  drawer["handle"] = array(s.handle);
+  py::dict block = pose(s.blocks[0].X_WB);
+  block["velocity"] = array(s.blocks[0].velocity);
+  py::dict drawer = pose(s.drawers[0].X_WDrawer);
+  drawer["opening"] = s.drawers[0].opening;
+  drawer["handle"] = array(s.drawers[0].handle);
   py::dict arm;
   arm["q"] = array(s.q);
   arm["qd"] = array(s.qd);
@@ -120,7 +120,7 @@ py::dict worldState(const world::World& w) {
   d["step"] = s.step;
   d["block"] = block;
   d["drawer"] = drawer;
-  d["cabinet"] = pose(s.X_WCabinet);
+  d["cabinet"] = pose(s.drawers[0].X_WCabinet);
   d["arm"] = arm;
   d["touching"] = touching;
   d["stages"] = stagesDict(w.stages());
