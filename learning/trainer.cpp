@@ -36,7 +36,11 @@ std::string sourcesHeader(int stages) {
   return "episode,env_steps," + perStage("theta_explored_", stages) + "," + perStage("skill_explored_", stages) + "\n";
 }
 std::string evalHeader(int stages) { return "env_steps,episode," + perStage("success_", stages) + ",mean_return,mean_steps\n"; }
-constexpr const char* kCheckpointFormat = "skillseq-checkpoint-1";
+/// One row per scene of every evaluation (eval.csv's rows are their means):
+/// seed-by-scene analyses and scene-level pairing read this.
+constexpr const char* kEvalScenesHeader = "env_steps,episode,scene_seed,stage,return,steps\n";
+/// 2: the checkpoint also records eval_scenes.csv's size (format 1 predates that file).
+constexpr const char* kCheckpointFormat = "skillseq-checkpoint-2";
 
 /// An append-only CSV file, flushed after every line, that knows its size.
 class CsvFile {
@@ -86,6 +90,7 @@ struct RunState {
   std::uint64_t episodes_bytes{0};
   std::uint64_t eval_bytes{0};
   std::uint64_t sources_bytes{0};
+  std::uint64_t eval_scenes_bytes{0};
 };
 
 void writeCheckpoint(const std::string& dir, const LearnerConfig& config, const TrainOptions& o, const RunState& s,
@@ -108,6 +113,7 @@ void writeCheckpoint(const std::string& dir, const LearnerConfig& config, const 
     w.u64("episodes_csv_bytes", s.episodes_bytes);
     w.u64("eval_csv_bytes", s.eval_bytes);
     w.u64("sources_csv_bytes", s.sources_bytes);
+    w.u64("eval_scenes_csv_bytes", s.eval_scenes_bytes);
     agent.save(w);
     out << "end\n";
     out.flush();
@@ -168,6 +174,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
   const std::string episodes_path = (dir / "episodes.csv").string();
   const std::string eval_path = (dir / "eval.csv").string();
   const std::string sources_path = (dir / "sources.csv").string();
+  const std::string eval_scenes_path = (dir / "eval_scenes.csv").string();
   const std::string ckpt_path = checkpointPath(o.out_dir);
 
   std::unique_ptr<Agent> agent = agents.make(config, env.spec(), agentStream(o.seed));
@@ -178,6 +185,9 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     std::ifstream in(ckpt_path, std::ios::binary);
     std::string format;
     std::getline(in, format);
+    if (format == "skillseq-checkpoint-1")
+      throw Error(ckpt_path + ": written by an older skillseq (checkpoint format 1, before eval_scenes.csv); "
+                              "start the run over (--overwrite, or --rerun-stale with --resume)");
     if (format != kCheckpointFormat) throw Error(ckpt_path + ": not a skillseq checkpoint");
     CheckpointReader r(in, ckpt_path);
     const std::string method = r.token("method");
@@ -192,6 +202,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     s.episodes_bytes = r.u64("episodes_csv_bytes");
     s.eval_bytes = r.u64("eval_csv_bytes");
     s.sources_bytes = r.u64("sources_csv_bytes");
+    s.eval_scenes_bytes = r.u64("eval_scenes_csv_bytes");
     agent->load(r);
     r.line("end");
     restored = true;
@@ -217,6 +228,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
   CsvFile episodes(episodes_path, s.episodes_bytes, episodesHeader(stages));
   CsvFile evals(eval_path, s.eval_bytes, evalHeader(stages));
   CsvFile sources(sources_path, s.sources_bytes, sourcesHeader(stages));
+  CsvFile eval_scenes(eval_scenes_path, s.eval_scenes_bytes, kEvalScenesHeader);
 
   const std::vector<std::uint64_t> eval_seeds = evalSeeds(config.eval.seed_base, config.eval.episodes);
   TrainResult result;
@@ -274,6 +286,11 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     field(num(e.mean_return));
     field(num(e.mean_steps));
     row += '\n';
+    std::string scenes;
+    for (const EpisodeOutcome& r : e.outcomes)
+      scenes += std::to_string(s.env_steps) + ',' + std::to_string(s.episode) + ',' + std::to_string(r.seed) + ',' +
+                std::to_string(r.stage) + ',' + num(r.ret) + ',' + std::to_string(r.steps) + '\n';
+    eval_scenes.write(scenes);
     evals.write(row);
     s.has_eval = true;
     s.last_eval_steps = s.env_steps;
@@ -350,6 +367,7 @@ TrainResult train(const LearnerConfig& config, const TrainOptions& o, Environmen
     s.episodes_bytes = episodes.size();
     s.eval_bytes = evals.size();
     s.sources_bytes = sources.size();
+    s.eval_scenes_bytes = eval_scenes.size();
     if (at_end || s.episode % static_cast<std::uint64_t>(config.checkpoint_every) == 0)
       writeCheckpoint(o.out_dir, config, o, s, *agent);
     if (at_end || s.episode % static_cast<std::uint64_t>(config.progress_every) == 0) progress_line(at_end);
@@ -392,7 +410,9 @@ LoadedRun loadRun(const std::string& dir, const EnvSpec& spec, const AgentRegist
   if (!in) throw Error(path + ": no checkpoint yet (the run has not reached checkpoint.every episodes)");
   std::string format;
   std::getline(in, format);
-  if (format != kCheckpointFormat) throw Error(path + ": not a skillseq checkpoint");
+  // Format 1 (no eval_scenes.csv) still loads: a policy is a policy.
+  const bool format1 = format == "skillseq-checkpoint-1";
+  if (format != kCheckpointFormat && !format1) throw Error(path + ": not a skillseq checkpoint");
   CheckpointReader r(in, path);
   r.token("method");
   const std::uint64_t seed = r.u64("seed");
@@ -402,6 +422,7 @@ LoadedRun loadRun(const std::string& dir, const EnvSpec& spec, const AgentRegist
   for (const char* key :
        {"next_eval", "has_eval", "last_eval_steps", "episodes_csv_bytes", "eval_csv_bytes", "sources_csv_bytes"})
     r.u64(key);
+  if (!format1) r.u64("eval_scenes_csv_bytes");
   run.agent = agents.make(run.info.config, spec, agentStream(seed));
   run.agent->load(r);
   r.line("end");

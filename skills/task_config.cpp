@@ -289,7 +289,7 @@ TaskConfig TaskConfig::load(const std::string& path, const ConfigMap* overrides)
 
 std::string tasksDir() { return world::dataDir() + "/tasks"; }
 
-std::string defaultTaskPath() { return tasksDir() + "/drawer_block.yaml"; }
+std::string defaultTaskPath() { return world::dataDir() + "/task.yaml"; }
 
 std::string resolveTaskPath(const std::string& path_or_name) {
   if (std::filesystem::is_regular_file(path_or_name)) return path_or_name;

@@ -90,10 +90,11 @@ struct PushConfig {
 struct PutConfig {
   double carry_height{0.2875};    ///< TCP above the table while carrying [m].
   double release_height{0.2175};  ///< TCP above the table when opening [m].
-  /// The carry to above (x, y) steps at this multiple of physics.dt (put's curve
-  /// equal to every-dt's at 2 and 3; the lowering stays at every dt: at 2 it
-  /// moved put at 8 cm by 0.10). In [1, 8].
-  int carry_step_multiple{3};
+  /// The carry to above (x, y) steps at this multiple of physics.dt; 1 (every
+  /// dt) by default: at 3 put's tolerance curve was unchanged, but the oracle's
+  /// stage 4 over 300 scenes fell from 0.993 to 0.980 (the block slipped onto the
+  /// gripper base in 2 of them). In [1, 8].
+  int carry_step_multiple{1};
   /// Put onto a block or a region: the held block's bottom is released this
   /// far above the face it goes on [m] (a drawer: release_height above the table).
   double place_clearance{0.005};
@@ -196,7 +197,9 @@ ParamBounds derivedBounds(const TaskConfig& config, SkillIndex i);
 /// @throws ConfigError for a missing base or a cycle.
 ConfigMap loadTaskMap(const std::string& path);
 
-/// $SKILLSEQ_DATA/tasks/drawer_block.yaml (or the source tree's).
+/// $SKILLSEQ_DATA/task.yaml (or the source tree's): the paper's task, whose
+/// objects, goal and skills are the defaults; tasks/drawer_block.yaml writes
+/// them out and loads to the same TaskConfig.
 std::string defaultTaskPath();
 /// $SKILLSEQ_DATA/tasks: the shipped task files.
 std::string tasksDir();

@@ -33,7 +33,7 @@ std::string text(const Rect& r) {
 
 const std::map<std::string, std::array<double, 3>>& namedColours() {
   static const std::map<std::string, std::array<double, 3>> kColours = {
-      {"red", {0.85, 0.25, 0.2}},   {"green", {0.25, 0.7, 0.3}},  {"blue", {0.2, 0.4, 0.85}},
+      {"red", {0.85, 0.25, 0.2}},   {"green", {0.12, 0.72, 0.28}},  {"blue", {0.2, 0.4, 0.85}},
       {"yellow", {0.95, 0.8, 0.2}}, {"orange", {0.95, 0.55, 0.15}}, {"purple", {0.6, 0.3, 0.75}},
       {"cyan", {0.2, 0.75, 0.8}},   {"white", {0.92, 0.92, 0.92}}, {"grey", {0.55, 0.55, 0.55}},
       {"black", {0.15, 0.15, 0.15}},

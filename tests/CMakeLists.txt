@@ -21,6 +21,10 @@ skillseq_add_test(planner_test)
 target_link_libraries(planner_test PRIVATE skillseq::planning ompl::ompl)
 skillseq_add_test(reachability_test)
 target_link_libraries(reachability_test PRIVATE skillseq::planning)
+
+# skills: task files, skill instances and the symbolic planner
+skillseq_add_test(task_definition_test)
+target_link_libraries(task_definition_test PRIVATE skillseq::skills)
 add_dependencies(determinism_test skillseq)
 
 # bench: episode recording and the replay viewer

@@ -365,7 +365,7 @@ BOOST_AUTO_TEST_CASE(fcl_agrees_with_ode_contacts_on_table_and_cabinet) {
     ++candidates;
     const Vector7d q = uniformQ(*robot, rng);
     const double ct = model.clearance(q, open, ids.table);
-    const double cc = model.clearance(q, open, ids.cabinet);
+    const double cc = model.clearance(q, open, ids.drawers[0].cabinet);
     // Keep the samples near the cabinet, half of those near the table, and a few far ones.
     const double keep = std::abs(cc) < 0.04 ? 1.0 : std::abs(ct) < 0.04 ? 0.5 : 0.05;
     if (!rng.bernoulli(keep)) continue;
@@ -379,7 +379,7 @@ BOOST_AUTO_TEST_CASE(fcl_agrees_with_ode_contacts_on_table_and_cabinet) {
     for (const sw::ContactRecord& c : world.contactLog()) {
       if (!world.isRobotPart(c.a) || world.isRobotPart(c.b)) continue;
       if (c.b == ids.table) ode_table = std::max(ode_table, c.max_depth);
-      if (c.b == ids.cabinet) ode_cabinet = std::max(ode_cabinet, c.max_depth);
+      if (c.b == ids.drawers[0].cabinet) ode_cabinet = std::max(ode_cabinet, c.max_depth);
     }
     auto tally = [&](Count& n, int part, double ode_depth, double clearance) {
       const bool fcl_hit = std::any_of(r.pairs.begin(), r.pairs.end(),
@@ -400,7 +400,7 @@ BOOST_AUTO_TEST_CASE(fcl_agrees_with_ode_contacts_on_table_and_cabinet) {
       }
     };
     tally(table, ids.table, ode_table, model.clearance(q, f, ids.table));
-    tally(cabinet, ids.cabinet, ode_cabinet, model.clearance(q, f, ids.cabinet));
+    tally(cabinet, ids.drawers[0].cabinet, ode_cabinet, model.clearance(q, f, ids.drawers[0].cabinet));
     ++samples;
   }
   for (const auto& [name, n] : {std::pair{"table", table}, std::pair{"cabinet", cabinet}}) {

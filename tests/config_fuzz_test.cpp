@@ -57,6 +57,7 @@ const char* kindName(Kind k) {
 // Which loader reads a shipped file (decided from the original, not the mutant).
 Kind kindOf(const fs::path& rel, const fs::path& abs) {
   if (rel.parent_path() == "scenes") return Kind::kScene;
+  if (rel.parent_path() == "tasks") return Kind::kTask;  // tasks/*.yaml: objects, init, goal, skills
   if (rel.filename().string().rfind("task", 0) == 0) return Kind::kTask;  // task.yaml, claims/task_shifted.yaml
   return skillseq::bench::isExperimentConfig(abs.string()) ? Kind::kExperiment : Kind::kLearner;
 }

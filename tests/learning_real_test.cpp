@@ -55,12 +55,15 @@ sl::AgentRegistry registry() { return skillseq::test::defaultRegistry(); }
 /// - four skill calls per episode: the two right ones leave two to spare.
 skillseq::skills::TaskConfig stage2Task() {
   skillseq::skills::TaskConfig t = skillseq::skills::TaskConfig::load(skillseq::skills::defaultTaskPath());
-  auto& r = t.scene.randomization;
-  r.cabinet_front_x = {0.765, 0.775};
-  r.cabinet_y = {-0.525, -0.515};
-  r.block_x = {0.555, 0.565};
-  r.block_y = {-0.125, -0.115};
-  r.block_yaw = {-0.2, 0.2};
+  // The world samples the task's objects (the scene's randomization: gave
+  // their ranges at load).
+  auto& drawer = t.scene.objects.drawers.at(0);
+  auto& block = t.scene.objects.blocks.at(0);
+  drawer.front_x = {0.765, 0.775};
+  drawer.y = {-0.525, -0.515};
+  block.x = {0.555, 0.565};
+  block.y = {-0.125, -0.115};
+  block.yaw = {-0.2, 0.2};
   t.bounds[static_cast<std::size_t>(SkillId::kPull)] = {{0.67, 0.75}, {-0.58, -0.46}};
   t.bounds[static_cast<std::size_t>(SkillId::kGrasp)] = {{0.53, 0.59}, {-0.15, -0.09}};
   t.env.max_steps = 4;
@@ -202,14 +205,14 @@ BOOST_AUTO_TEST_CASE(sampled_ranges_and_reference_points_match_the_real_scene) {
         BOOST_TEST(o[i] <= spec.sampled_high[i] + kSettle);
       }
       BOOST_TEST(o[3] >= spec.sampled_low[3] + task.scene.drawer.travel - kSettle);
-      for (SkillId s : skillseq::skills::kAllSkills) {
+      for (sl::SkillIndex s = 0; s < spec.num_skills; ++s) {
         const auto a = *env.expertParameters(s);
         const auto ref = spec.referenceOf(s).at(o);
         const auto& box = spec.relativeBoundsOf(s);
         const double dx = a.x - ref[0], dy = a.y - ref[1];
         BOOST_TEST((dx > box.x[0] && dx < box.x[1] && dy > box.y[0] && dy < box.y[1]),
-                   skillseq::skills::toString(s) << " oracle at " << dx << ", " << dy << " from its reference");
-        if (s != SkillId::kPush) BOOST_TEST(std::hypot(dx, dy) < 1e-9);
+                   spec.skillName(s) << " oracle at " << dx << ", " << dy << " from its reference");
+        if (spec.skillName(s) != "push:drawer") BOOST_TEST(std::hypot(dx, dy) < 1e-9);
       }
     }
   }
@@ -235,7 +238,7 @@ BOOST_AUTO_TEST_CASE(observe_block_yaw_appends_the_folded_yaw_and_changes_nothin
       const sl::Observation a = plain.reset(seed), b = yaw.reset(seed);
       BOOST_TEST_REQUIRE(b.size() == 7u);
       for (std::size_t i = 0; i < 6; ++i) BOOST_TEST(a[i] == b[i]);
-      const double layout = skillseq::world::layoutForSeed(task.scene, seed).block_yaw;
+      const double layout = skillseq::world::layoutForSeed(task.scene, seed).blocks[0].yaw;
       BOOST_TEST(std::abs(b[6] - layout) < 1e-3);  // bodies settle a little at reset
       BOOST_TEST((b[6] >= -std::acos(-1.0) / 4 && b[6] < std::acos(-1.0) / 4));
       turned += std::abs(layout) > 0.1;

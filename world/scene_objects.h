@@ -28,7 +28,7 @@ enum class BlockSupport { kTable, kRegion, kDrawer, kBlock };
 /// a drawer, relative to the block below on a block.
 struct BlockObject {
   std::string name;
-  std::array<double, 3> colour{0.85, 0.25, 0.2};  ///< RGB in [0, 1] (viewer only).
+  std::array<double, 3> colour{0.12, 0.72, 0.28};  ///< RGB in [0, 1] (viewer only); the paper's block is green.
   double size{0.04};                               ///< Edge [m].
   double mass{0.1};                                ///< [kg]
   std::array<double, 2> x{0.47, 0.65};             ///< [m]

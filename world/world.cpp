@@ -51,16 +51,19 @@ void World::Impl::defineParts() {
   ids.floor = static_cast<int>(parts.size());
   definePart(PartKind::kFloor, -1, -1, "floor");
   const SceneObjects& o = config.objects;
+  // One drawer: "cabinet", its name, "handle" (the paper's part names, which
+  // collision pairs and recordings print); several: NAME_cabinet, NAME_handle.
+  const bool one = o.drawers.size() == 1;
   for (std::size_t k = 0; k < o.drawers.size(); ++k) {
     const std::string& name = o.drawers[k].name;
     const int object = static_cast<int>(k);
     DrawerParts p;
     p.cabinet = static_cast<int>(parts.size());
-    definePart(PartKind::kCabinet, -1, object, name + "_cabinet");
+    definePart(PartKind::kCabinet, -1, object, one ? "cabinet" : name + "_cabinet");
     p.drawer = static_cast<int>(parts.size());
     definePart(PartKind::kDrawer, -1, object, name);
     p.handle = static_cast<int>(parts.size());
-    definePart(PartKind::kHandle, -1, object, name + "_handle");
+    definePart(PartKind::kHandle, -1, object, one ? "handle" : name + "_handle");
     ids.drawers.push_back(p);
   }
   for (std::size_t i = 0; i < o.blocks.size(); ++i) {

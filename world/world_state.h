@@ -20,7 +20,8 @@ struct Part {
   int link{-1};      ///< URDF link index for robot parts, else -1.
   int object{-1};    ///< Index of the drawer (cabinet, drawer, handle) or block, else -1.
   /// URDF link name, "table", "floor", the drawer's or block's name, or the
-  /// drawer's name + "_cabinet" / "_handle".
+  /// drawer's "cabinet" / "handle" (with several drawers: the drawer's name +
+  /// "_cabinet" / "_handle").
   std::string name;
 };
 

@@ -39,19 +39,6 @@ struct RecordOptions {
   double rate_hz = EpisodeRecorder::kDefaultRateHz;
 };
 
-/// The highest goal stage whose conjunction holds in the world now (0: none).
-StageFunction stageOf(std::vector<skills::Conjunction> stages) {
-  return [stages = std::move(stages)](const world::World& w) {
-    const world::WorldState s = w.state();
-    for (std::size_t k = stages.size(); k > 0; --k) {
-      const skills::Conjunction& c = stages[k - 1];
-      if (std::all_of(c.begin(), c.end(), [&](const world::Predicate& p) { return world::holds(p, s, w.config(), w.partIds()); }))
-        return static_cast<int>(k);
-    }
-    return 0;
-  };
-}
-
 /// The paper's stages for a scene with a drawer and a block, else none.
 StageFunction defaultStages(const world::World& w) {
   if (w.partIds().drawers.empty() || w.partIds().blocks.empty()) return {};

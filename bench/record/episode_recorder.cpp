@@ -29,6 +29,19 @@
 //   skills    [{name, x, y, t_start, t_end, reward, stage, status, reason}]
 
 namespace skillseq::bench {
+
+StageFunction stageOf(std::vector<std::vector<world::Predicate>> stages) {
+  return [stages = std::move(stages)](const world::World& w) {
+    const world::WorldState s = w.state();
+    for (std::size_t k = stages.size(); k > 0; --k) {
+      const std::vector<world::Predicate>& c = stages[k - 1];
+      if (std::all_of(c.begin(), c.end(),
+                      [&](const world::Predicate& p) { return world::holds(p, s, w.config(), w.partIds()); }))
+        return static_cast<int>(k);
+    }
+    return 0;
+  };
+}
 namespace {
 
 // Fixed-point with trailing zeros stripped: 5 decimals is 10 µm, far below

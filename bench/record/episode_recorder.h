@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include "world/predicates.h"
 #include "world/robot_model.h"
 
 namespace skillseq::world {
@@ -60,6 +61,10 @@ struct EpisodeSkill {
 
 /// The stage a frame shows, from the world (the task's goal, world::holds).
 using StageFunction = std::function<int(const world::World&)>;
+
+/// The highest goal stage whose conjunction (a list of predicates) holds in
+/// the world now, 0 if none.
+StageFunction stageOf(std::vector<std::vector<world::Predicate>> stages);
 
 /// Records one episode of a world. Attach after World::reset and before
 /// stepping (resetting while attached is not supported); the world must

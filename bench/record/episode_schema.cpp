@@ -312,14 +312,16 @@ void validateEpisode(const std::string& text, const std::string& origin) {
   if (const Value* v = meta.find("floor_z")) c.number(*v, "meta.floor_z");
   long long stages = kMaxInt;  // the task's goal stages, when the file says
   if (const Value* v = meta.find("stages")) stages = c.integer(*v, "meta.stages", 0, kMaxInt);
-  // Drawers and blocks: as many as the first frame has (every frame must agree).
-  long long n_drawers = -1, n_blocks = -1;
-  {
-    const Value& frames = c.array(c.field(doc, "", "frames"), "frames", 1);
-    const Value& f0 = c.object(frames.items[0], "frames[0]");
-    n_drawers = static_cast<long long>(c.array(c.field(f0, "frames[0]", "drawers"), "frames[0].drawers").items.size());
-    n_blocks = static_cast<long long>(c.array(c.field(f0, "frames[0]", "blocks"), "frames[0].blocks").items.size());
-  }
+  // Drawers and blocks: as many as the first frame lists (every frame must
+  // agree; a first frame without the lists fails below, in frame order).
+  long long n_drawers = kMaxInt, n_blocks = kMaxInt;
+  if (const Value* frames = doc.find("frames"); frames && frames->kind == Value::Kind::kArray && !frames->items.empty())
+    if (const Value& f0 = frames->items[0]; f0.kind == Value::Kind::kObject) {
+      if (const Value* d = f0.find("drawers"); d && d->kind == Value::Kind::kArray)
+        n_drawers = static_cast<long long>(d->items.size());
+      if (const Value* b = f0.find("blocks"); b && b->kind == Value::Kind::kArray)
+        n_blocks = static_cast<long long>(b->items.size());
+    }
 
   const Value& robot = c.object(c.field(doc, "", "robot"), "robot");
   c.string(c.field(robot, "robot", "name"), "robot.name");

@@ -84,14 +84,22 @@ py::dict pose(const Eigen::Isometry3d& X) {
   return d;
 }
 
-py::dict stagesDict(const world::StageFlags& f) {
+// The paper's stage flags of the first drawer and block (the drawer task's
+// names), from the predicates; empty for a scene without a drawer or a block.
+py::dict stagesDict(const world::World& w) {
   py::dict d;
-  d["drawer_open"] = f.drawer_open;
-  d["block_grasped"] = f.block_grasped;
-  d["block_in_drawer"] = f.block_in_drawer;
-  d["task_done"] = f.task_done;
-  d["block_off_table"] = f.block_off_table;
-  d["diverged"] = f.diverged;
+  const world::WorldState s = w.state();
+  const world::SceneConfig& c = w.config();
+  const world::PartIds& ids = w.partIds();
+  if (!ids.drawers.empty() && !ids.blocks.empty()) {
+    const bool in = world::blockIn(s, c, ids, 0, 0);
+    d["drawer_open"] = world::drawerOpen(s, c, 0);
+    d["block_grasped"] = world::holding(s, c, ids, 0);
+    d["block_in_drawer"] = in;
+    d["task_done"] = in && world::drawerClosed(s, c, 0);
+    d["block_off_table"] = world::blockOffTable(s, c, 0);
+  }
+  d["diverged"] = s.diverged;
   return d;
 }
 
@@ -123,7 +131,7 @@ py::dict worldState(const world::World& w) {
   d["cabinet"] = pose(s.drawers[0].X_WCabinet);
   d["arm"] = arm;
   d["touching"] = touching;
-  d["stages"] = stagesDict(w.stages());
+  d["stages"] = stagesDict(w);
   d["diverged"] = s.diverged;
   d["solver_messages"] = s.solver_messages;
   d["state_hash"] = learning::hashHex(w.stateHash());
@@ -131,11 +139,14 @@ py::dict worldState(const world::World& w) {
   return d;
 }
 
-SkillId skillAt(int index) {
-  if (index < 0 || index >= skills::kNumSkills)
-    throw py::value_error("unknown skill index " + std::to_string(index) +
-                          "; known: 0 pull, 1 grasp, 2 push, 3 put");
-  return static_cast<SkillId>(index);
+/// A skill instance index of `spec`. @throws py::value_error naming the known ones.
+learning::SkillIndex skillAt(const learning::EnvSpec& spec, int index) {
+  if (index < 0 || index >= spec.num_skills) {
+    std::string known;
+    for (int i = 0; i < spec.num_skills; ++i) known += (i ? ", " : "") + std::to_string(i) + " " + spec.skillName(i);
+    throw py::value_error("unknown skill index " + std::to_string(index) + "; known: " + known);
+  }
+  return index;
 }
 
 int skillIndex(const std::string& name) {
@@ -179,12 +190,12 @@ class TaskEnvBinding {
   }
 
   py::dict step(int skill_index, double x, double y) {
-    const SkillId skill = skillAt(skill_index);
+    const learning::SkillIndex skill = skillAt(env_->spec(), skill_index);
     requireFinite(x, "x");
     requireFinite(y, "y");
     double step_ms = 0.0;
     const skills::StepResult r = withoutGil([&] {
-      if (recorder_) recorder_->beginSkill(std::string(skills::toString(skill)), x, y);
+      if (recorder_) recorder_->beginSkill(env_->spec().skillName(skill), x, y);
       const Clock::time_point t0 = Clock::now();
       env_->step(skill, x, y);
       step_ms = msSince(t0);
@@ -224,7 +235,7 @@ class TaskEnvBinding {
     return py::make_tuple(static_cast<int>(a.skill), a.x, a.y);
   }
   py::tuple expertParameters(int skill_index) const {
-    const skills::Action a = skills::oracleParameters(env_->taskEnv(), skillAt(skill_index));
+    const skills::Action a = skills::oracleParameters(env_->taskEnv(), skillAt(env_->spec(), skill_index));
     return py::make_tuple(a.x, a.y);
   }
 
@@ -248,7 +259,8 @@ class TaskEnvBinding {
     rec->setMeta("policy", "python");
     rec->setMetaInteger("seed", e.seed());
     rec->setMeta("task", task_);
-    rec->attach(env_->taskEnv().world());
+    rec->setMetaInteger("stages", static_cast<std::uint64_t>(config_.task.numStages()));
+    rec->attach(env_->taskEnv().world(), bench::stageOf(config_.task.conjunctions()));
     recorder_ = std::move(rec);
     record_path_ = path;
     record_return_ = 0.0;
@@ -264,7 +276,7 @@ class TaskEnvBinding {
   py::dict spec() const {
     const learning::EnvSpec& s = env_->spec();
     py::list bounds;
-    for (SkillId k : skills::kAllSkills) {
+    for (learning::SkillIndex k = 0; k < s.num_skills; ++k) {
       const skills::ParamBounds& b = s.boundsOf(k);
       bounds.append(py::make_tuple(py::make_tuple(b.x[0], b.x[1]), py::make_tuple(b.y[0], b.y[1])));
     }

@@ -1,6 +1,6 @@
 // skillseq episode replay viewer. Reads the episode JSON embedded in the page
 // (<script id="episode-data" type="application/json">) and replays it with
-// three.js. Format: "skillseq-episode" version 1 (README.md, "Viewing episodes").
+// three.js. Format: "skillseq-episode" version 2 (README.md, "Viewing episodes").
 //
 // URL parameters (query or fragment, e.g. episode.html?t=2.5 or #t=2.5):
 //   t=SECONDS        start paused at that simulated time
@@ -119,8 +119,8 @@ function main() {
   const dataNode = document.getElementById('episode-data');
   if (!dataNode) throw new Error('no episode data in the page');
   const ep = JSON.parse(dataNode.textContent);
-  if (ep.format !== 'skillseq-episode' || ep.version !== 1) {
-    throw new Error(`not a skillseq-episode v1 file (format ${ep.format}, version ${ep.version})`);
+  if (ep.format !== 'skillseq-episode' || ep.version !== 2) {
+    throw new Error(`not a skillseq-episode v2 file (format ${ep.format}, version ${ep.version})`);
   }
   const frames = ep.frames;
   if (!frames.length) throw new Error('the episode has no frames');
@@ -180,9 +180,18 @@ function main() {
 
   // Geometry: one group per entry, posed per frame by its body.
   const links = [];   // [group, link index]
-  const drawerGroup = new THREE.Group();
-  const blockGroup = new THREE.Group();
-  scene.add(drawerGroup, blockGroup);
+  // One group per drawer and per block (geometry[].index), posed by
+  // frames[].drawers[index] and frames[].blocks[index].
+  const drawerGroups = [];
+  const blockGroups = [];
+  const bodyGroup = (list, index) => {
+    while (list.length <= index) {
+      const g = new THREE.Group();
+      list.push(g);
+      scene.add(g);
+    }
+    return list[index];
+  };
   let tableTop = -0.155;
   for (const g of ep.geometry) {
     const mat = material(g.rgba);
@@ -193,9 +202,9 @@ function main() {
       links.push([group, g.link]);
       scene.add(group);
     } else if (g.body === 'drawer') {
-      drawerGroup.add(group);
+      bodyGroup(drawerGroups, g.index).add(group);
     } else if (g.body === 'block') {
-      blockGroup.add(group);
+      bodyGroup(blockGroups, g.index).add(group);
     } else {
       scene.add(group);
     }
@@ -276,8 +285,8 @@ function main() {
     const b = frames[j];
     const s = j > i ? Math.min(Math.max((time - a.t) / (b.t - a.t), 0), 1) : 0;
     for (const [group, link] of links) lerpPose(group, a.links[link], b.links[link], s);
-    lerpPose(drawerGroup, a.drawer, b.drawer, s);
-    lerpPose(blockGroup, a.block, b.block, s);
+    drawerGroups.forEach((group, d) => lerpPose(group, a.drawers[d], b.drawers[d], s));
+    blockGroups.forEach((group, d) => lerpPose(group, a.blocks[d], b.blocks[d], s));
 
     const k = currentSkill(time);
     if (k !== lastSkill) {
@@ -296,7 +305,8 @@ function main() {
       hudOutcome.textContent = '';
     }
     const f = s < 0.5 ? a : b;
-    hudState.textContent = `drawer ${fmt(f.drawer_opening * 1000, 0)} mm · gripper ${fmt(f.gripper_opening * 1000, 0)} mm · stage ${f.stage}`;
+    const openings = f.drawer_openings.map((o) => fmt(o * 1000, 0)).join(' / ');
+    hudState.textContent = `drawer ${openings} mm · gripper ${fmt(f.gripper_opening * 1000, 0)} mm · stage ${f.stage}`;
     timeLabel.textContent = `${fmt(time, 2)} / ${fmt(t1, 2)} s`;
     scrub.value = String(time);
     cursor.style.left = `${(100 * (time - t0)) / span}%`;
