@@ -383,7 +383,9 @@ void checkReachable(ConfigMap& top, TaskDefinition& task, const world::SceneObje
                       std::to_string(plan.stages + 1) + " ('" + g.name +
                       "') cannot be reached from the initial state with the task's skills");
   }
-  if (static_cast<int>(plan.skills.size()) > max_steps)
+  // The paper's task without a goal: of its own keeps any step limit (as
+  // before task files: short limits are how step-limit behaviour is tested).
+  if (top.has("goal") && static_cast<int>(plan.skills.size()) > max_steps)
     throw ConfigError(top.where("goal") + ": the goal needs " + std::to_string(plan.skills.size()) +
                       " skills, more than env.max_steps (" + std::to_string(max_steps) + ")");
   task.plan = plan.skills;

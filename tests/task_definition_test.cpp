@@ -143,7 +143,7 @@ BOOST_AUTO_TEST_CASE(skill_instances_parse_over_the_objects) {
   BOOST_TEST((on.skill == sk::SkillId::kPut && on.target_kind == sk::TargetKind::kBlock && on.target == 0));
   const sk::SkillInstance region = sk::parseSkillInstance("put:left", o);
   BOOST_TEST((region.target_kind == sk::TargetKind::kRegion && region.target == 0));
-  BOOST_TEST(sk::parseSkillInstance("put:top", o).target_kind == sk::TargetKind::kDrawer);
+  BOOST_TEST((sk::parseSkillInstance("put:top", o).target_kind == sk::TargetKind::kDrawer));
   BOOST_TEST(region.name == "put:left");
   const auto message = [&](const std::string& text) -> std::string {
     try {
@@ -190,9 +190,11 @@ BOOST_AUTO_TEST_CASE(the_planner_finds_the_shortest_sequence_through_the_stages_
     const auto [r2, seq2] = plan({{p("on(blue, red)")}});
     BOOST_TEST((seq2 == std::vector<std::string>{"grasp:blue", "put:on:red"}));
   }
-  // Unreachable: a block on itself is never a state; the stages reached so far are reported.
+  // Unreachable: with red in the drawer nothing can put it back on the table
+  // (no region, no put on the table), so blue never stands on it; the stages
+  // reached so far are reported.
   {
-    const auto [r, seq] = plan({{p("open(drawer)")}, {p("on(red, red)")}});
+    const auto [r, seq] = plan({{p("in(red, drawer)")}, {p("on(blue, red)")}});
     BOOST_TEST(!r.found);
     BOOST_TEST(r.stages == 1);
     BOOST_TEST(seq.empty());
@@ -294,4 +296,28 @@ BOOST_AUTO_TEST_CASE(a_base_files_error_names_the_base_file) {
   // A cycle of base: files is an error, not a hang.
   std::ofstream(base) << "base: over_base.yaml\n";
   BOOST_TEST(loadError(top.string()).find("cycle") != std::string::npos, loadError(top.string()));
+}
+
+BOOST_AUTO_TEST_CASE(the_two_block_task_runs_in_physics_with_the_expert) {
+  // data/tasks/two_blocks.yaml: the real skills and ODE, no teleports; the
+  // oracle replans from the abstracted world state before every step.
+  // `skillseq oracle --task two_blocks --episodes 100`: 100/100 reach stage 6.
+  skillseq::planning::silenceOmplLogs();
+  const sk::TaskConfig t = sk::TaskConfig::load(sk::resolveTaskPath("two_blocks"));
+  BOOST_TEST(t.task.numStages() == 6);
+  sk::TaskEnv env(t);
+  for (std::uint64_t seed : {1u, 2u}) {
+    BOOST_TEST_CONTEXT("seed " << seed) {
+      env.reset(seed);
+      std::vector<int> ran;
+      while (!env.done()) {
+        const sk::Action a = sk::oracleAction(env);
+        ran.push_back(a.skill);
+        const sk::StepResult r = env.step(a.skill, a.x, a.y);
+        BOOST_TEST(r.new_stage > 0, t.task.skills[static_cast<std::size_t>(a.skill)].name << ": " << r.outcome.reason);
+      }
+      BOOST_TEST(env.stage() == 6);
+      BOOST_TEST((names(t.task, ran) == names(t.task, t.task.plan)));
+    }
+  }
 }

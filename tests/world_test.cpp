@@ -371,8 +371,8 @@ BOOST_AUTO_TEST_CASE(scene_shapes_name_every_environment_part) {
   BOOST_TEST(count(p.drawers[0].handle) == 3);
   BOOST_TEST(count(p.blocks[0]) == 1);
   BOOST_TEST(w.partIndex("block") == p.blocks[0]);
-  BOOST_TEST(w.partIndex("drawer_handle") == p.drawers[0].handle);
-  BOOST_TEST(w.partIndex("drawer_cabinet") == p.drawers[0].cabinet);
+  BOOST_TEST(w.partIndex("handle") == p.drawers[0].handle);
+  BOOST_TEST(w.partIndex("cabinet") == p.drawers[0].cabinet);
   BOOST_CHECK_THROW(w.partIndex("sofa"), skillseq::Error);
 }
 

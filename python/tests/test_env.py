@@ -180,7 +180,7 @@ def test_record_writes_an_episode_file_the_viewer_opens(tmp_path):
     assert not env._core.recording
     episode = json.loads(open(path).read())
     assert episode["format"] == "skillseq-episode" and len(episode["skills"]) == 1
-    assert episode["skills"][0]["name"] == "pull" and episode["meta"]["seed"] == 1
+    assert episode["skills"][0]["name"] == "pull:drawer" and episode["meta"]["seed"] == 1
     with pytest.raises(skillseq.Error, match="after reset"):
         env.record(tmp_path / "late.json")  # not at an episode's beginning
     if CLI is None:
