@@ -67,7 +67,7 @@ target_compile_definitions(learning_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:ski
 add_dependencies(learning_test skillseq)
 # every key of every shipped YAML mutated, and every subcommand with bad arguments
 skillseq_add_test(config_fuzz_test)
-target_link_libraries(config_fuzz_test PRIVATE skillseq_bench_experiment)
+target_link_libraries(config_fuzz_test PRIVATE skillseq_bench_experiment skillseq_bench_report)
 target_compile_definitions(config_fuzz_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:skillseq>"
                            SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(config_fuzz_test skillseq)
@@ -162,6 +162,21 @@ if(TARGET skillseq)
   add_test(NAME committed_results_check
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/committed_results_check.sh ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:skillseq> ${CMAKE_CURRENT_BINARY_DIR}/committed_results)
+endif()
+
+# The confirmatory claims study: its pre-registration was committed before any
+# of its runs and is unchanged since (git history; skipped outside a clone)
+add_test(NAME claims_confirm_check
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/claims_confirm_check.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(claims_confirm_check PROPERTIES SKIP_RETURN_CODE 77)
+
+# The confirmatory statistics recomputed with scipy and rliable from the
+# committed per-seed values (skipped where rliable is not installed)
+if(TARGET skillseq AND SKILLSEQ_TEST_PYTHON)
+  add_test(NAME claims_stats_check
+           COMMAND ${SKILLSEQ_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/claims_stats_check.py ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:skillseq> ${CMAKE_CURRENT_BINARY_DIR}/claims_stats)
+  set_tests_properties(claims_stats_check PROPERTIES SKIP_RETURN_CODE 77 LABELS python)
 endif()
 
 # docs/config-reference.md documents every key of the shipped scene, task and
