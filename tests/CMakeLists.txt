@@ -6,6 +6,7 @@ function(skillseq_add_test name)
 endfunction()
 
 skillseq_add_test(world_test)
+skillseq_add_test(predicates_test)
 skillseq_add_test(free_motion_test)
 skillseq_add_test(config_test)
 skillseq_add_test(determinism_test)
@@ -20,6 +21,10 @@ skillseq_add_test(planner_test)
 target_link_libraries(planner_test PRIVATE skillseq::planning ompl::ompl)
 skillseq_add_test(reachability_test)
 target_link_libraries(reachability_test PRIVATE skillseq::planning)
+
+# skills: task files, skill instances and the symbolic planner
+skillseq_add_test(task_definition_test)
+target_link_libraries(task_definition_test PRIVATE skillseq::skills)
 add_dependencies(determinism_test skillseq)
 
 # bench: episode recording and the replay viewer

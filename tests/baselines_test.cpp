@@ -27,9 +27,14 @@
 namespace sl = skillseq::learning;
 namespace fs = std::filesystem;
 using skillseq::Rng;
-using sl::SkillId;
 
 namespace {
+
+// The paper's four skill instances, as ToyEnv has them (instance i is skill i).
+namespace SkillId {
+constexpr sl::SkillIndex kPull = 0, kGrasp = 1, kPush = 2, kPut = 3;
+}
+const std::vector<std::string> kPaperSkillNames{"pull", "grasp", "push", "put"};
 
 using skillseq::test::slurp;
 
@@ -72,7 +77,14 @@ class BanditEnv final : public sl::Environment {
     spec_.observation_size = 2;
     spec_.observation_low = {0, 0};
     spec_.observation_high = {1, 1};
-    for (auto& b : spec_.bounds) b = {{0.0, 1.0}, {0.0, 1.0}};
+    spec_.task = "bandit";
+    spec_.num_skills = 4;
+    spec_.skill_names = kPaperSkillNames;
+    spec_.num_stages = 4;
+    spec_.stage_names = {"stage_1", "stage_2", "stage_3", "stage_4"};
+    spec_.bounds.assign(4, {{0.0, 1.0}, {0.0, 1.0}});
+    spec_.reference.assign(4, {});
+    spec_.relative_bounds.assign(4, {});
     spec_.max_steps = 1;
   }
   const sl::EnvSpec& spec() const override { return spec_; }
@@ -81,7 +93,7 @@ class BanditEnv final : public sl::Environment {
     c_ = {rng.uniform01(), rng.uniform01()};
     return {c_[0], c_[1]};
   }
-  sl::EnvStep step(SkillId skill, double x, double y) override {
+  sl::EnvStep step(sl::SkillIndex skill, double x, double y) override {
     sl::EnvStep s;
     if (skill == rightSkill()) {
       const auto p = target();
@@ -95,11 +107,11 @@ class BanditEnv final : public sl::Environment {
     s.end_reason = "step_limit";
     return s;
   }
-  std::optional<sl::Action> expertParameters(SkillId) const override { return std::nullopt; }
+  std::optional<sl::Action> expertParameters(sl::SkillIndex) const override { return std::nullopt; }
   std::optional<sl::Action> expertAction() const override { return std::nullopt; }
   int stage() const override { return 0; }
 
-  SkillId rightSkill() const { return c_[0] < 0.5 ? SkillId::kPull : SkillId::kPut; }
+  sl::SkillIndex rightSkill() const { return c_[0] < 0.5 ? SkillId::kPull : SkillId::kPut; }
   std::array<double, 2> target() const { return {0.2 + 0.6 * c_[1], 0.8 - 0.6 * c_[0]}; }
 
  private:
@@ -131,7 +143,7 @@ BOOST_AUTO_TEST_CASE(ppo_loss_gradient_equals_finite_differences_for_every_param
       c.hidden = {5, 7, 4};
       c.entropy_coef = 0.05;
       c.value_coef = 0.5;
-      sl::HybridPolicyModel model(3, c, schema_steps);
+      sl::HybridPolicyModel model(3, 4, c, schema_steps);
       Rng rng(5);
       model.initialize(rng);
       Eigen::VectorXd p = model.flatParameters();
@@ -238,16 +250,16 @@ BOOST_AUTO_TEST_CASE(the_schema_learns_a_sequence_that_solves_the_toy_task) {
   const sl::TrainResult r = sl::train(c, o, env, registry());
   const sl::LoadedRun run = sl::loadRun(o.out_dir, env.spec(), registry());
   const auto& agent = dynamic_cast<const sl::HybridPpoAgent&>(*run.agent);
-  const std::vector<SkillId> schema = sl::greedySchema(agent.model());
+  const std::vector<sl::SkillIndex> schema = sl::greedySchema(agent.model());
   std::ostringstream text;
-  for (SkillId s : schema) text << skillseq::skills::toString(s) << ' ';
+  for (sl::SkillIndex s : schema) text << kPaperSkillNames[static_cast<std::size_t>(s)] << ' ';
   const sl::EvalResult& e = *r.last_eval;
   BOOST_TEST_MESSAGE("toy schema: " << text.str() << "; eval " << e.stage_success[0] << ' ' << e.stage_success[1]
                                     << ' ' << e.stage_success[2] << ' ' << e.stage_success[3]);
   BOOST_REQUIRE(schema.size() == 10u);
-  const SkillId order[] = {SkillId::kPull, SkillId::kGrasp, SkillId::kPut, SkillId::kPush};
+  const sl::SkillIndex order[] = {SkillId::kPull, SkillId::kGrasp, SkillId::kPut, SkillId::kPush};
   std::size_t next = 0;
-  for (SkillId s : schema)
+  for (sl::SkillIndex s : schema)
     if (next < 4 && s == order[next]) ++next;
   BOOST_TEST(next == 4u);  // pull, grasp, put, push appear in order
   BOOST_TEST((schema[0] == SkillId::kPull));

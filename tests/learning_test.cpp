@@ -37,9 +37,23 @@
 namespace sl = skillseq::learning;
 namespace fs = std::filesystem;
 using skillseq::Rng;
-using sl::SkillId;
 
 namespace {
+
+// The paper's four skill instances: ToyEnv's and the default task's instance i
+// is skill i (pull, grasp, push, put).
+namespace SkillId {
+constexpr sl::SkillIndex kPull = 0, kGrasp = 1, kPush = 2, kPut = 3;
+}
+constexpr int kPaperSkills = 4;
+constexpr std::array<sl::SkillIndex, kPaperSkills> kAllSkills{SkillId::kPull, SkillId::kGrasp, SkillId::kPush,
+                                                              SkillId::kPut};
+const std::vector<std::string> kPaperSkillNames{"pull", "grasp", "push", "put"};
+sl::History extend(const sl::History& h, sl::SkillIndex s, int n, bool finished = false) {
+  return sl::extendHistory(h, s, n, kPaperSkills, finished);
+}
+std::string describe(const sl::History& h) { return sl::describeHistory(h, kPaperSkillNames); }
+sl::History parse(std::string_view text) { return sl::parseHistory(text, kPaperSkills); }
 
 using skillseq::test::slurp;
 
@@ -93,9 +107,9 @@ void expectLearnerConfigError(const std::string& text, const std::vector<std::st
 BOOST_AUTO_TEST_CASE(q_update_is_equation_1_on_a_hand_worked_case) {
   // Q(h,a) = 2, r = 60, lr = 0.5, gamma = 0.9, Q(h',.) = (1, 5, -3, 0):
   // 2 + 0.5 * (60 + 0.9 * 5 - 2) = 33.25; without the max term 2 + 0.5 * 58 = 31.
-  sl::QTable q;
-  const sl::History h = sl::extendHistory({}, SkillId::kPull, 0);
-  const sl::History next = sl::extendHistory(h, SkillId::kGrasp, 0);
+  sl::QTable q(kPaperSkills);
+  const sl::History h = extend({}, SkillId::kPull, 0);
+  const sl::History next = extend(h, SkillId::kGrasp, 0);
   q.set(h, SkillId::kGrasp, 2.0);
   q.set(next, SkillId::kPull, 1.0);
   q.set(next, SkillId::kGrasp, 5.0);
@@ -111,28 +125,28 @@ BOOST_AUTO_TEST_CASE(q_update_is_equation_1_on_a_hand_worked_case) {
 
 BOOST_AUTO_TEST_CASE(histories_keep_the_last_n_skills_and_start_empty) {
   sl::History h;
-  BOOST_TEST(sl::describeHistory(h) == "<start>");
-  h = sl::extendHistory(h, SkillId::kPull, 2);
-  h = sl::extendHistory(h, SkillId::kGrasp, 2);
-  h = sl::extendHistory(h, SkillId::kPut, 2);
-  BOOST_TEST(sl::describeHistory(h) == "grasp>put");
+  BOOST_TEST(describe(h) == "<start>");
+  h = extend(h, SkillId::kPull, 2);
+  h = extend(h, SkillId::kGrasp, 2);
+  h = extend(h, SkillId::kPut, 2);
+  BOOST_TEST(describe(h) == "grasp>put");
   sl::History all;
-  for (SkillId s : {SkillId::kPull, SkillId::kGrasp, SkillId::kPut, SkillId::kPush}) all = sl::extendHistory(all, s, 0);
-  BOOST_TEST(sl::describeHistory(all) == "pull>grasp>put>push");
-  BOOST_TEST(sl::parseHistory(sl::historyToken({})).empty());
-  BOOST_TEST(sl::parseHistory(sl::historyToken(all)) == all);
-  BOOST_CHECK_THROW(sl::parseHistory("08"), skillseq::Error);
-  const sl::History marked = sl::extendHistory(sl::extendHistory({}, SkillId::kPull, 0, true), SkillId::kGrasp, 0);
+  for (sl::SkillIndex s : {SkillId::kPull, SkillId::kGrasp, SkillId::kPut, SkillId::kPush}) all = extend(all, s, 0);
+  BOOST_TEST(describe(all) == "pull>grasp>put>push");
+  BOOST_TEST(parse(sl::historyToken({})).empty());
+  BOOST_TEST(parse(sl::historyToken(all)) == all);
+  BOOST_CHECK_THROW(parse("08"), skillseq::Error);
+  const sl::History marked = extend(extend({}, SkillId::kPull, 0, true), SkillId::kGrasp, 0);
   BOOST_TEST(marked == "41");
-  BOOST_TEST(sl::describeHistory(marked) == "pull+>grasp");
-  BOOST_TEST(sl::parseHistory(sl::historyToken(marked)) == marked);
+  BOOST_TEST(describe(marked) == "pull+>grasp");
+  BOOST_TEST(parse(sl::historyToken(marked)) == marked);
 }
 
 BOOST_AUTO_TEST_CASE(epsilon_greedy_rates_hold) {
   // 200000 draws at epsilon 0.15 with a unique best skill: P(explore) = 0.15 and
   // P(non-greedy skill) = 0.15 * 3/4 = 0.1125; the binomial standard deviations
   // are 8e-4 and 7e-4, the tolerance 0.004 is about 5 of them.
-  sl::QTable q;
+  sl::QTable q(kPaperSkills);
   q.set({}, SkillId::kPut, 1.0);
   Rng rng(11);
   const int n = 200000;
@@ -140,7 +154,7 @@ BOOST_AUTO_TEST_CASE(epsilon_greedy_rates_hold) {
   std::array<int, 4> counts{};
   for (int i = 0; i < n; ++i) {
     bool e = false;
-    const SkillId s = q.epsilonGreedy({}, 0.15, rng, &e);
+    const sl::SkillIndex s = q.epsilonGreedy({}, 0.15, rng, &e);
     explored += e;
     non_greedy += s != SkillId::kPut;
     ++counts[static_cast<std::size_t>(s)];
@@ -295,7 +309,7 @@ BOOST_AUTO_TEST_CASE(parameter_policy_normalizes_and_clips) {
   BOOST_TEST(in[1] == 0.0);
   BOOST_TEST(in[2] == 1.0);
   BOOST_TEST(in[3] == -0.5);
-  BOOST_TEST((in.tail(4) == Eigen::Vector4d(0, 0, 0, 1)));  // one-hot of put (SkillId 3)
+  BOOST_TEST((in.tail(4) == Eigen::Vector4d(0, 0, 0, 1)));  // one-hot of put (instance 3)
   const auto& b = env.spec().boundsOf(SkillId::kPut);
   const Eigen::Vector2d t = low.normalizeTheta(SkillId::kPut, b.x[1], b.y[0]);
   BOOST_TEST(t[0] == 1.0);
@@ -317,15 +331,15 @@ namespace {
 /// theta = target(env, o, skill) for `skills` in scenes 1..scenes, and returns
 /// the mean inf-norm error of its predictions in scenes 1000..1049.
 template <typename Target>
-double toyFitError(const sl::LowLevelConfig& lc, const std::vector<SkillId>& skills, std::uint64_t scenes,
+double toyFitError(const sl::LowLevelConfig& lc, const std::vector<sl::SkillIndex>& skills, std::uint64_t scenes,
                    Target target) {
   sl::ToyEnv env;
   Rng init(2), train(3);
   sl::ParameterPolicy low(lc, env.spec(), init);
-  sl::Dataset data;
+  sl::Dataset data(4);
   for (std::uint64_t seed = 1; seed <= scenes; ++seed) {
     const sl::Observation o = env.reset(seed);
-    for (SkillId s : skills) {
+    for (sl::SkillIndex s : skills) {
       const std::array<double, 2> a = target(env, o, s);
       data.add({s == SkillId::kPull ? 1 : 2, s, o, a[0], a[1], seed});
     }
@@ -335,7 +349,7 @@ double toyFitError(const sl::LowLevelConfig& lc, const std::vector<SkillId>& ski
   int n = 0;
   for (std::uint64_t seed = 1000; seed < 1050; ++seed) {
     const sl::Observation o = env.reset(seed);
-    for (SkillId s : skills) {
+    for (sl::SkillIndex s : skills) {
       const std::array<double, 2> a = target(env, o, s);
       const auto p = low.predict(o, s);
       err += std::max(std::abs(p[0] - a[0]), std::abs(p[1] - a[1]));
@@ -355,7 +369,7 @@ BOOST_AUTO_TEST_CASE(parameter_policy_learns_the_toy_targets) {
   lc.adam.learning_rate = 3e-3;
   lc.epochs = 150;
   const double err = toyFitError(lc, {SkillId::kPull, SkillId::kGrasp}, 100,
-                                 [](const sl::ToyEnv& env, const sl::Observation&, SkillId s) {
+                                 [](const sl::ToyEnv& env, const sl::Observation&, sl::SkillIndex s) {
                                    const auto a = *env.expertParameters(s);
                                    return std::array<double, 2>{a.x, a.y};
                                  });
@@ -366,11 +380,11 @@ BOOST_AUTO_TEST_CASE(parameter_policy_learns_the_toy_targets) {
 // ---------------------------------------------------------------- data
 
 BOOST_AUTO_TEST_CASE(undersampling_balances_the_classes_and_is_seeded) {
-  sl::Dataset data;
+  sl::Dataset data(4);
   const std::array<int, 4> sizes{100, 20, 5, 0};
   for (int stage = 1; stage <= 4; ++stage)
     for (int i = 0; i < sizes[static_cast<std::size_t>(stage - 1)]; ++i)
-      data.add({stage, sl::skillAt(stage - 1), {double(i)}, 0.0, 0.0, 1});
+      data.add({stage, (stage - 1), {double(i)}, 0.0, 0.0, 1});
   BOOST_TEST(data.counts()[0] == 100u);
   BOOST_TEST(data.counts()[3] == 0u);
 
@@ -398,7 +412,7 @@ BOOST_AUTO_TEST_CASE(undersampling_balances_the_classes_and_is_seeded) {
   for (int k : kept) BOOST_TEST(std::abs(k - 200) < 70);
 
   BOOST_TEST(sl::allIndices(data).size() == 125u);
-  sl::Dataset empty;
+  sl::Dataset empty(4);
   BOOST_TEST(sl::undersample(empty, rng).empty());
 
   // A floor of 12: classes above it are cut to 12, the class of 5 is kept whole;
@@ -548,7 +562,7 @@ BOOST_AUTO_TEST_CASE(positive_steps_save_the_pre_step_observation_and_parameters
   marked.observe(before, d, win);
   marked.observe(win.observation, d, lose);
   BOOST_TEST(marked.history() == "40");
-  BOOST_TEST(sl::describeHistory(marked.history()) == "pull+>pull");
+  BOOST_TEST(describe(marked.history()) == "pull+>pull");
   marked.endEpisode(false);
   BOOST_TEST(marked.qTable().entries().count("4") == 1u);  // Q(pull+, pull) was updated
   BOOST_TEST(marked.qTable().entries().count("0") == 0u);
@@ -901,7 +915,7 @@ BOOST_FIXTURE_TEST_CASE(gaussian_exploration_is_centred_on_the_network_and_clipp
   lc.exploration = "gaussian";
   lc.noise = 0.1;
   const sl::ParameterPolicy low = makePolicy(lc, env.spec());
-  const SkillId skill = SkillId::kGrasp;
+  const sl::SkillIndex skill = SkillId::kGrasp;
   const Eigen::VectorXd out = low.network(0).forward(low.input(kToyObs, skill));
   // The draws below need the mean 4 std inside the box to be unclipped.
   BOOST_REQUIRE(std::abs(out[0]) < 0.6);
@@ -949,8 +963,8 @@ BOOST_FIXTURE_TEST_CASE(object_frame_round_trips_to_world_and_explores_in_the_re
   BOOST_TEST((low.origin(kToyObs, SkillId::kPull) == std::array<double, 2>{0.7, 0.3}));
   BOOST_TEST((low.origin(kToyObs, SkillId::kGrasp) == std::array<double, 2>{0.3, 0.7}));
   BOOST_TEST((low.origin(kToyObs, SkillId::kPut) == std::array<double, 2>{0.7 + 0.1, 0.3}));
-  for (SkillId s : skillseq::skills::kAllSkills) {
-    BOOST_TEST_CONTEXT("skill " << skillseq::skills::toString(s)) {
+  for (sl::SkillIndex s : kAllSkills) {
+    BOOST_TEST_CONTEXT("skill " << kPaperSkillNames[static_cast<std::size_t>(s)]) {
       const auto rel = low.toFrame(kToyObs, s, 0.61, 0.42);
       const auto back = low.toWorld(kToyObs, s, rel[0], rel[1]);
       BOOST_TEST(std::abs(back[0] - 0.61) < 1e-15);
@@ -997,7 +1011,7 @@ BOOST_AUTO_TEST_CASE(object_frame_learns_a_constant_offset_from_the_object) {
   lc.parameter_frame = "object";
   lc.adam.learning_rate = 3e-3;
   lc.epochs = 100;
-  const double err = toyFitError(lc, {SkillId::kGrasp}, 60, [](const sl::ToyEnv&, const sl::Observation& o, SkillId) {
+  const double err = toyFitError(lc, {SkillId::kGrasp}, 60, [](const sl::ToyEnv&, const sl::Observation& o, sl::SkillIndex) {
     return std::array<double, 2>{o[0] + 0.03, o[1] - 0.02};
   });
   BOOST_TEST_MESSAGE("object frame, constant offset: mean inf-norm error " << err);
@@ -1030,7 +1044,7 @@ BOOST_FIXTURE_TEST_CASE(randomization_input_bounds_map_the_sampled_ranges_to_uni
 
 BOOST_AUTO_TEST_CASE(steps_per_update_takes_exactly_k_adam_steps) {
   sl::ToyEnv env;
-  sl::Dataset data;
+  sl::Dataset data(4);
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const sl::Observation o = env.reset(seed);
     data.add({1, SkillId::kPull, o, o[3], o[4], seed});
@@ -1061,9 +1075,9 @@ BOOST_AUTO_TEST_CASE(steps_per_update_takes_exactly_k_adam_steps) {
     Rng init(1), rng(2);
     sl::ParameterPolicy low(lc, env.spec(), init);
     low.train(data, sl::allIndices(data), rng);
-    BOOST_TEST(low.optimizer(sl::skillIndex(SkillId::kPull)).steps() == 7u);
-    BOOST_TEST(low.optimizer(sl::skillIndex(SkillId::kGrasp)).steps() == 7u);
-    BOOST_TEST(low.optimizer(sl::skillIndex(SkillId::kPut)).steps() == 0u);
+    BOOST_TEST(low.optimizer(SkillId::kPull).steps() == 7u);
+    BOOST_TEST(low.optimizer(SkillId::kGrasp).steps() == 7u);
+    BOOST_TEST(low.optimizer(SkillId::kPut).steps() == 0u);
     lc.shared = true;
   }
   {
@@ -1168,9 +1182,9 @@ BOOST_AUTO_TEST_CASE(positive_samples_record_where_their_theta_and_skill_came_fr
   BOOST_TEST((s[2].theta_explored && s[2].skill_explored));
   BOOST_TEST((!s[3].theta_explored && !s[3].skill_explored));
   const sl::SampleCounts counts = agent.positiveSampleSources();
-  BOOST_TEST((counts.total == std::array<std::uint64_t, 4>{1, 1, 1, 1}));
-  BOOST_TEST((counts.theta_explored == std::array<std::uint64_t, 4>{1, 0, 1, 0}));
-  BOOST_TEST((counts.skill_explored == std::array<std::uint64_t, 4>{0, 1, 1, 0}));
+  BOOST_TEST((counts.total == sl::StageCounts{1, 1, 1, 1}));
+  BOOST_TEST((counts.theta_explored == sl::StageCounts{1, 0, 1, 0}));
+  BOOST_TEST((counts.skill_explored == sl::StageCounts{0, 1, 1, 0}));
   // The flags survive a checkpoint.
   std::stringstream ck;
   sl::CheckpointWriter w(ck);
@@ -1333,7 +1347,7 @@ BOOST_AUTO_TEST_CASE(claims_task_shifted_is_task_yaml_but_for_the_relative_boxes
   const skillseq::skills::TaskConfig a = skillseq::skills::TaskConfig::load((data / "task.yaml").string());
   const skillseq::skills::TaskConfig b = skillseq::skills::TaskConfig::load(shifted.string());
   BOOST_TEST(a.scene.drawer.travel == b.scene.drawer.travel);
-  for (SkillId s : skillseq::skills::kAllSkills) {
+  for (sl::SkillIndex s : kAllSkills) {
     const auto& ra = a.relative_bounds[static_cast<std::size_t>(s)];
     const auto& rb = b.relative_bounds[static_cast<std::size_t>(s)];
     // Same size, shifted by a quarter of the width.

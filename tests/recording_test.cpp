@@ -29,6 +29,21 @@
 
 namespace {
 
+// The paper's stages in the world now (skills::defaultTaskDefinition's
+// conjunctions, from world's predicates): 4 block in and drawer closed, 3 block
+// in, 2 holding it, 1 drawer open, 0 none.
+int stageReached(const skillseq::world::World& w) {
+  namespace sw = skillseq::world;
+  const sw::WorldState s = w.state();
+  const sw::SceneConfig& c = w.config();
+  const sw::PartIds& ids = w.partIds();
+  const bool in = sw::blockIn(s, c, ids, 0, 0);
+  if (in && sw::drawerClosed(s, c, 0)) return 4;
+  if (in) return 3;
+  if (sw::holding(s, c, ids, 0)) return 2;
+  return sw::drawerOpen(s, c, 0) ? 1 : 0;
+}
+
 using skillseq::bench::EpisodeRecorder;
 using skillseq::world::Vector7d;
 using skillseq::world::World;
@@ -196,7 +211,7 @@ struct Fixture {
     for (int i = 0; i < steps; ++i) {
       const double t = i * config.physics.dt;
       if (rec && seg + 1 < script.size() && t >= seg_end) {
-        rec->endSkill(0.25 * static_cast<double>(seg), skillseq::bench::stageReached(w), "succeeded");
+        rec->endSkill(0.25 * static_cast<double>(seg), stageReached(w), "succeeded");
         ++seg;
         seg_end += script[seg].duration;
         rec->beginSkill("sweep " + std::to_string(seg + 1), 0.5 + 0.01 * seg, -0.3);
@@ -206,7 +221,7 @@ struct Fixture {
       if (close) w.closeGripper(); else w.openGripper();
       w.step();
     }
-    if (rec) rec->endSkill(1.0, skillseq::bench::stageReached(w), "execution_failed", "a \"quoted\" reason");
+    if (rec) rec->endSkill(1.0, stageReached(w), "execution_failed", "a \"quoted\" reason");
     return w.stateHash();
   }
 
@@ -239,7 +254,7 @@ BOOST_AUTO_TEST_CASE(written_file_follows_the_schema) {
   for (const char* key : {"format", "version", "meta", "robot", "geometry", "frames", "skills"})
     BOOST_TEST(ep.has(key), "top-level key " << key);
   BOOST_TEST(ep["format"].string == "skillseq-episode");
-  BOOST_TEST(ep["version"].number == 1.0);
+  BOOST_TEST(ep["version"].number == 2.0);
   const Value& meta = ep["meta"];
   for (const char* key : {"policy", "seed", "dt", "stride", "rate_hz", "steps", "sim_time", "hash", "floor_z"})
     BOOST_TEST(meta.has(key), "meta key " << key);
@@ -261,7 +276,10 @@ BOOST_AUTO_TEST_CASE(written_file_follows_the_schema) {
   BOOST_TEST(ep["robot"]["links"].size() == links.size());
   std::map<std::string, std::string> body_of;
   for (const Value& g : geometry.array) {
-    for (const char* key : {"name", "body", "link", "rgba", "shapes"}) BOOST_TEST(g.has(key), "geometry key " << key);
+    for (const char* key : {"name", "body", "link", "index", "rgba", "shapes"})
+      BOOST_TEST(g.has(key), "geometry key " << key);
+    const std::string& body = g["body"].string;
+    BOOST_TEST(g["index"].number == (body == "drawer" || body == "block" ? 0.0 : -1.0), g["name"].string);
     body_of[g["name"].string] = g["body"].string;
     BOOST_TEST(g["rgba"].size() == 4u);
     BOOST_TEST(g["shapes"].size() > 0u, g["name"].string);
@@ -295,7 +313,7 @@ BOOST_AUTO_TEST_CASE(written_file_follows_the_schema) {
   double t_prev = -1.0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Value& f = frames[i];
-    for (const char* key : {"t", "step", "links", "drawer", "block", "drawer_opening", "gripper_opening", "stage"})
+    for (const char* key : {"t", "step", "links", "drawers", "blocks", "drawer_openings", "gripper_opening", "stage"})
       BOOST_TEST(f.has(key), "frame key " << key);
     BOOST_TEST(f["t"].number > t_prev);
     if (i + 1 < frames.size()) {
@@ -305,8 +323,11 @@ BOOST_AUTO_TEST_CASE(written_file_follows_the_schema) {
     t_prev = f["t"].number;
     BOOST_TEST_REQUIRE(f["links"].size() == links.size());
     for (const Value& pose : f["links"].array) checkPose(pose, "frame " + std::to_string(i) + " link");
-    checkPose(f["drawer"], "drawer");
-    checkPose(f["block"], "block");
+    BOOST_TEST_REQUIRE(f["drawers"].size() == 1u);
+    BOOST_TEST_REQUIRE(f["blocks"].size() == 1u);
+    BOOST_TEST(f["drawer_openings"].size() == 1u);
+    checkPose(f["drawers"][0], "drawer");
+    checkPose(f["blocks"][0], "block");
   }
   BOOST_TEST(frames[0]["t"].number == 0.0);
   BOOST_TEST(std::abs(frames[frames.size() - 1]["t"].number - sim_time) < 1e-9);
@@ -351,7 +372,7 @@ BOOST_AUTO_TEST_CASE(moving_parts_are_stored_relative_to_their_body) {
   w.reset(2);
   EpisodeRecorder rec;
   rec.attach(w);
-  w.applyForce(w.partIds().drawer, Eigen::Vector3d(-30, 0, 0));  // move the drawer a little
+  w.applyForce(w.partIds().drawers[0].drawer, Eigen::Vector3d(-30, 0, 0));  // move the drawer a little
   w.step(300);
   rec.detach();
   // Body pose of the last frame times the stored shape pose = the world's shape pose now.
@@ -360,8 +381,8 @@ BOOST_AUTO_TEST_CASE(moving_parts_are_stored_relative_to_their_body) {
   for (const auto& g : rec.geometry()) {
     for (const auto& s : g.shapes) {
       Eigen::Isometry3d X = s.X_LS;
-      if (g.body == "drawer") X = last.X_WDrawer * X;
-      if (g.body == "block") X = last.X_WBlock * X;
+      if (g.body == "drawer") X = last.drawers[0] * X;
+      if (g.body == "block") X = last.blocks[0] * X;
       if (g.body == "link") X = last.links.at(static_cast<std::size_t>(g.link)) * X;
       stored[g.name].push_back(X);
     }
@@ -405,6 +426,7 @@ BOOST_AUTO_TEST_CASE(viewer_schema_accepts_recordings_and_names_the_first_bad_fi
   w.reset(3);
   EpisodeRecorder rec;
   rec.setMeta("policy", "sim");
+  rec.setMetaInteger("stages", 4);  // frames[].stage and skills[].stage in [0, 4]
   rec.attach(w);
   sweep(w, static_cast<int>(std::lround(1.0 / config.physics.dt)), &rec);
   rec.detach();
@@ -429,22 +451,25 @@ BOOST_AUTO_TEST_CASE(viewer_schema_accepts_recordings_and_names_the_first_bad_fi
     std::string text;
     const char* expect;
   } cases[] = {
-      {R"({"format":"skillseq-episode","version":1,"frames":[{"t":"x"}]})", "ep.json:1: meta: required field is missing"},
-      {R"({"format":"skillseq-episode","version":1,"meta":{},"robot":{"name":"r","links":[]},"geometry":[],)"
+      {R"({"format":"skillseq-episode","version":2,"frames":[{"t":"x"}]})", "ep.json:1: meta: required field is missing"},
+      {R"({"format":"skillseq-episode","version":2,"meta":{},"robot":{"name":"r","links":[]},"geometry":[],)"
        R"("frames":[{"t":"x"}],"skills":[]})",
        "ep.json:1: frames[0].t: expected a number (got a string \"x\")"},
       {R"({"format":"other","version":1})", "format: expected \"skillseq-episode\""},
-      {R"({"format":"skillseq-episode","version":2})", "version: expected an integer in [1, 1] (got a number 2)"},
+      {R"({"format":"skillseq-episode","version":1})", "version: expected an integer in [2, 2] (got a number 1)"},
       {"[1, 2]", "(top level): expected an object"},
-      {"{\"format\":\"skillseq-episode\",\n\"version\":1,", "ep.json:2: malformed JSON"},
+      {"{\"format\":\"skillseq-episode\",\n\"version\":2,", "ep.json:2: malformed JSON"},
       {R"({"format":"skillseq-episode","format":"x"})", "duplicate key"},
       {replaced("\"stage\":0}", "\"stage\":7}"), "frames[0].stage: expected an integer in [0, 4]"},
-      {replaced(",\"drawer_opening\":", ",\"drawer_openin\":"), "frames[0].drawer_opening: required field is missing"},
+      {replaced(",\"drawer_openings\":", ",\"drawer_openin\":"), "frames[0].drawer_openings: required field is missing"},
+      {replaced("\"blocks\":[[", "\"blocks\":[[0,0,0,1,0,0,0],["), "frames[1].blocks: expected 2 poses (as frames[0]), got 1"},
+      {replaced("\"body\":\"block\",\"link\":-1,\"index\":0", "\"body\":\"block\",\"link\":-1,\"index\":1"),
+       "index: expected an integer in [0, 0]"},
       {replaced("\"step\":0,", "\"step\":0.5,"), "frames[0].step: expected an integer"},
       {replaced("\"body\":\"link\"", "\"body\":\"limb\""), "geometry[0].body: expected one of link, world, drawer, block"},
       {replaced("\"type\":", "\"kind\":"), "geometry[0].shapes[0].type: required field is missing"},
       {replaced("\"t_start\":0,", "\"t_start\":true,"), "skills[0].t_start: expected a number (got a boolean)"},
-      {replaced("\"drawer\":[", "\"drawer\":[1,"), "frames[0].drawer: expected 7 numbers (got 8)"},
+      {replaced("\"drawers\":[[", "\"drawers\":[[1,"), "frames[0].drawers[0]: expected 7 numbers (got 8)"},
   };
   for (const auto& c : cases) {
     const std::string m = message(c.text);
@@ -467,7 +492,7 @@ BOOST_AUTO_TEST_CASE(viewer_schema_accepts_recordings_and_names_the_first_bad_fi
   const std::string dir = tempPath("viewer_cli");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  std::ofstream(dir + "/bad.json") << R"({"format":"skillseq-episode","version":1,"frames":[{"t":"x"}]})";
+  std::ofstream(dir + "/bad.json") << R"({"format":"skillseq-episode","version":2,"frames":[{"t":"x"}]})";
   const int rc = std::system((std::string(SKILLSEQ_CLI) + " viewer " + dir + "/bad.json --out " + dir +
                               "/bad.html > " + dir + "/log 2>&1").c_str());
   BOOST_TEST(WIFEXITED(rc));

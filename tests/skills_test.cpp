@@ -20,6 +20,16 @@ using sk::SkillId;
 
 namespace {
 
+// The task's one instance of `skill` (the paper's task: instance i is skill i).
+sk::SkillIndex instanceOf(const sk::TaskEnv& e, SkillId skill) {
+  const int i = e.config().task.uniqueInstanceOf(skill);
+  BOOST_REQUIRE(i >= 0);
+  return i;
+}
+SkillId skillOf(const sk::TaskEnv& e, sk::SkillIndex i) {
+  return e.config().task.skills[static_cast<std::size_t>(i)].skill;
+}
+
 struct EnvFixture {
   EnvFixture() { skillseq::planning::silenceOmplLogs(); }
   sk::TaskConfig config = sk::TaskConfig::load(sk::defaultTaskPath());
@@ -34,8 +44,8 @@ struct EnvFixture {
     BOOST_REQUIRE(env.stage() == stage);
   }
   sk::StepResult oracleStep(SkillId skill, double dx = 0.0, double dy = 0.0) {
-    const sk::Action a = sk::oracleParameters(env, skill);
-    return env.step(skill, a.x + dx, a.y + dy);
+    const sk::Action a = sk::oracleParameters(env, instanceOf(env, skill));
+    return env.step(a.skill, a.x + dx, a.y + dy);
   }
 };
 
@@ -50,14 +60,14 @@ BOOST_AUTO_TEST_CASE(each_skill_succeeds_with_oracle_parameters) {
       const sk::StepResult pull = oracleStep(SkillId::kPull);
       BOOST_TEST(pull.outcome.completed(), pull.outcome.reason);
       BOOST_TEST(pull.new_stage == 1);
-      BOOST_TEST(env.world().state().drawer_opening >= config.scene.stages.drawer_open);
+      BOOST_TEST(env.world().state().drawers[0].opening >= config.scene.stages.drawer_open);
       const sk::StepResult grasp = oracleStep(SkillId::kGrasp);
       BOOST_TEST(grasp.new_stage == 2, grasp.outcome.reason);
       const sk::StepResult put = oracleStep(SkillId::kPut);
       BOOST_TEST(put.new_stage == 3, put.outcome.reason);
       const sk::StepResult push = oracleStep(SkillId::kPush);
       BOOST_TEST(push.new_stage == 4, push.outcome.reason);
-      BOOST_TEST(env.world().state().drawer_opening <= config.scene.stages.drawer_closed);
+      BOOST_TEST(env.world().state().drawers[0].opening <= config.scene.stages.drawer_closed);
       BOOST_TEST(push.done);
       BOOST_TEST(push.end_reason == "task_done");
     }
@@ -72,9 +82,9 @@ BOOST_AUTO_TEST_CASE(a_gripper_action_ends_once_the_fingers_are_still) {
     c.motion.gripper_settle = settle;
     sk::TaskEnv e(c);
     e.reset(2);
-    const sk::Action pull = sk::oracleParameters(e, SkillId::kPull);
+    const sk::Action pull = sk::oracleParameters(e, instanceOf(e, SkillId::kPull));
     e.step(SkillId::kPull, pull.x, pull.y);
-    const sk::Action a = sk::oracleParameters(e, SkillId::kGrasp);
+    const sk::Action a = sk::oracleParameters(e, instanceOf(e, SkillId::kGrasp));
     const sk::StepResult r = e.step(SkillId::kGrasp, a.x, a.y);
     BOOST_TEST(r.new_stage == 2, r.outcome.reason);
     opening = skillseq::world::gripperOpening(e.world().state());
@@ -103,7 +113,7 @@ BOOST_AUTO_TEST_CASE(guarded_moves_get_the_whole_arm_and_other_contact_only_the_
   env.reset(2);
   while (!env.done()) {
     const sk::Action a = sk::oracleAction(env);
-    running = a.skill;
+    running = skillOf(env, a.skill);
     env.step(a.skill, a.x, a.y);
   }
   env.world().setStepObserver({});
@@ -135,7 +145,7 @@ BOOST_AUTO_TEST_CASE(contact_motions_step_at_their_multiple_of_dt) {
     std::uint64_t sim_steps = 0;
     while (!e.done()) {
       const sk::Action a = sk::oracleAction(e);
-      running = a.skill;
+      running = skillOf(e, a.skill);
       sim_steps += e.step(a.skill, a.x, a.y).outcome.sim_steps;
       BOOST_TEST(e.world().stepMultiple() == 1);
     }
@@ -166,7 +176,7 @@ BOOST_AUTO_TEST_CASE(pull_and_grasp_fail_with_far_off_parameters) {
   BOOST_TEST(pull.new_stage == 0);
   BOOST_TEST(pull.invalid);
   BOOST_TEST(pull.reward == config.env.rewards.invalid);
-  BOOST_TEST(env.world().state().drawer_opening < config.scene.stages.drawer_open);
+  BOOST_TEST(env.world().state().drawers[0].opening < config.scene.stages.drawer_open);
   oracleTo(1);
   const sk::StepResult grasp = oracleStep(SkillId::kGrasp, 0.0, 0.08);  // beside the block
   BOOST_TEST(grasp.new_stage == 0);
@@ -178,12 +188,13 @@ BOOST_AUTO_TEST_CASE(put_and_push_fail_with_far_off_parameters) {
   oracleTo(2);
   const sk::StepResult put = oracleStep(SkillId::kPut, -0.25, 0.30);  // over the table, not the drawer
   BOOST_TEST(put.new_stage == 0);
-  BOOST_TEST(!env.world().stages().block_in_drawer);
+  const skillseq::world::World& w = env.world();
+  BOOST_TEST(!skillseq::world::blockIn(w.state(), w.config(), w.partIds(), 0, 0));
   env.reset(5);
   oracleTo(3);
   const sk::StepResult push = oracleStep(SkillId::kPush, 0.0, 0.25);  // beside the cabinet
   BOOST_TEST(push.new_stage == 0);
-  BOOST_TEST(env.world().state().drawer_opening > config.scene.stages.drawer_closed);
+  BOOST_TEST(env.world().state().drawers[0].opening > config.scene.stages.drawer_closed);
 }
 
 BOOST_AUTO_TEST_CASE(an_oracle_episode_earns_exactly_the_stage_rewards) {
@@ -249,8 +260,8 @@ BOOST_AUTO_TEST_CASE(attach_mode_binds_the_block_only_while_grasped) {
   sk::TaskEnv e(attach);
   e.reset(2);
   auto step = [&](SkillId s) {
-    const sk::Action a = sk::oracleParameters(e, s);
-    return e.step(s, a.x, a.y);
+    const sk::Action a = sk::oracleParameters(e, instanceOf(e, s));
+    return e.step(a.skill, a.x, a.y);
   };
   BOOST_TEST(step(SkillId::kPull).new_stage == 1);
   BOOST_TEST(!e.world().graspAttached());
@@ -290,7 +301,7 @@ BOOST_AUTO_TEST_CASE(a_disallowed_contact_is_reported_as_a_collision) {
 BOOST_AUTO_TEST_CASE(a_block_knocked_off_the_table_is_a_collision_and_ends_the_episode) {
   sk::TaskConfig edge = config;
   // Scenes whose block starts half over the table's near edge: it falls.
-  edge.scene.randomization.block_x = {edge.scene.table.x[0] - 0.005, edge.scene.table.x[0] - 0.005};
+  edge.scene.objects.blocks.at(0).x = {edge.scene.table.x[0] - 0.005, edge.scene.table.x[0] - 0.005};
   sk::TaskEnv e(edge);
   e.reset(1);
   const sk::StepResult r = e.step(SkillId::kPush, 0.5, -0.5);

@@ -178,7 +178,7 @@ def scene_points(episode, t):
         elif g["name"] == "block":
             s = g["shapes"][0]
             centre = transform(s["pose"], (0.0, 0.0, s["size"][2] / 2))  # top face centre
-            block = transform(f["block"], centre)
+            block = transform(f["blocks"][g["index"]], centre)
     return robot, cabinet, block
 
 

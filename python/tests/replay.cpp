@@ -53,7 +53,7 @@ int run(const std::string& task) {
         int k = 0;
         std::string x, y;
         in >> k >> x >> y;
-        a = {static_cast<skills::SkillId>(k), std::strtod(x.c_str(), nullptr), std::strtod(y.c_str(), nullptr)};
+        a = {k, std::strtod(x.c_str(), nullptr), std::strtod(y.c_str(), nullptr)};
       }
       const auto t0 = std::chrono::steady_clock::now();
       const learning::EnvStep s = env.step(a.skill, a.x, a.y);
