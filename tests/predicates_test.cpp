@@ -23,6 +23,11 @@ struct SceneFixture {
 };
 
 // A state with the drawer of the default layout at `opening`, the block at `p`.
+/// Height of drawer 0's floor in `s` (its centre, less half its height, plus the bottom's thickness).
+double drawerFloorZ(const sw::WorldState& s, const sw::SceneConfig& c) {
+  return s.drawers[0].X_WDrawer.translation().z() - c.drawer.height / 2 + c.drawer.bottom;
+}
+
 sw::WorldState stateWith(const sw::World& w, double opening, const Eigen::Vector3d& p) {
   sw::WorldState s = w.state();
   const Eigen::Vector3d shift(-opening - s.drawers[0].opening, 0, 0);
@@ -92,7 +97,7 @@ BOOST_AUTO_TEST_CASE(holding_from_the_support_needs_a_lift_off_the_drawer_floor)
   sw::World w(robot, config);
   const sw::PartIds& p = w.partIds();
   sw::WorldState s = stateWith(w, 0.2, Eigen::Vector3d::Zero());
-  const double floor_z = s.drawers[0].X_WDrawer.translation().z() - config.drawer.height / 2 + config.drawer.bottom;
+  const double floor_z = drawerFloorZ(s, config);
   s.blocks[0].X_WB.translation() = s.drawers[0].X_WDrawer.translation();
   s.blocks[0].X_WB.translation().z() = floor_z + config.block.size / 2 - 0.0005;  // sunk into the contact
   s.X_WT.translation() = s.blocks[0].X_WB.translation();
@@ -113,7 +118,7 @@ BOOST_AUTO_TEST_CASE(block_in_drawer_needs_every_corner_inside_and_rest) {
   sw::World w(robot, config);
   const sw::PartIds& p = w.partIds();
   sw::WorldState open = stateWith(w, 0.2, Eigen::Vector3d::Zero());
-  const double floor_z = open.drawers[0].X_WDrawer.translation().z() - config.drawer.height / 2 + config.drawer.bottom;
+  const double floor_z = drawerFloorZ(open, config);
   open.blocks[0].X_WB.translation() = open.drawers[0].X_WDrawer.translation();
   open.blocks[0].X_WB.translation().z() = floor_z + config.block.size / 2;
   BOOST_TEST(sw::blockIn(open, config, p, 0, 0));
@@ -324,7 +329,7 @@ BOOST_AUTO_TEST_CASE(blocks_start_in_a_drawer_and_on_each_other) {
   sw::World w(robot, c);
   const sw::WorldState s = w.state();
   const Eigen::Vector3d d = s.drawers[0].X_WDrawer.translation();
-  const double floor_z = d.z() - c.drawer.height / 2 + c.drawer.bottom;
+  const double floor_z = drawerFloorZ(s, c);
   BOOST_TEST(s.blocks[0].X_WB.translation().x() == d.x(), boost::test_tools::tolerance(1e-12));
   BOOST_TEST(s.blocks[0].X_WB.translation().z() == floor_z + 0.02, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(s.blocks[2].X_WB.translation().x() == s.blocks[1].X_WB.translation().x(), boost::test_tools::tolerance(1e-12));

@@ -8,6 +8,7 @@
 
 #include "learning/learner_config.h"
 #include "planning/planner_registry.h"
+#include "bench/report/yaml_checks.h"
 #include "world/config_reader.h"
 #include "world/error.h"
 
@@ -15,24 +16,6 @@ namespace fs = std::filesystem;
 
 namespace skillseq::bench {
 namespace {
-
-[[noreturn]] void failAt(const std::string& file, const YAML::Node& n, const std::string& msg) {
-  const YAML::Mark m = n.Mark();
-  throw ConfigError(file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": " + msg);
-}
-
-void checkKeys(const std::string& file, const YAML::Node& map, const std::string& where,
-               const std::set<std::string>& known) {
-  if (!map.IsMap()) failAt(file, map, where + ": expected a mapping");
-  for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
-    if (!known.count(k)) {
-      std::string list;
-      for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;
-      failAt(file, kv.first, "unknown key '" + (where.empty() ? "" : where + ".") + k + "'; known: " + list);
-    }
-  }
-}
 
 template <typename T>
 T scalar(const std::string& file, const YAML::Node& n, const std::string& key) {
@@ -89,14 +72,7 @@ std::vector<std::uint64_t> Experiment::allSeeds() const {
 Experiment loadExperiment(const std::string& path, const learning::AgentRegistry& agents) {
   Experiment x;
   x.path = fs::absolute(path).lexically_normal().string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path + ": cannot open");
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = loadYamlFile(path, "cannot open");
   rejectDuplicateKeys(path, root);
   checkKeys(path, root, "", {"learner", "steps", "seeds", "eval", "methods", "figures", "jobs"});
   const fs::path dir = fs::path(x.path).parent_path();

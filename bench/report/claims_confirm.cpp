@@ -16,6 +16,7 @@
 #include "bench/report/aggregate.h"
 #include "bench/report/claims.h"
 #include "bench/report/plots.h"
+#include "bench/report/yaml_checks.h"
 #include "world/error.h"
 
 namespace fs = std::filesystem;
@@ -24,23 +25,6 @@ namespace skillseq::bench {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-[[noreturn]] void failAt(const std::string& file, const YAML::Node& n, const std::string& msg) {
-  const YAML::Mark m = n.Mark();
-  throw ConfigError(file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": " + msg);
-}
-
-void onlyKeys(const std::string& file, const YAML::Node& map, const std::string& where,
-              const std::set<std::string>& known) {
-  if (!map.IsMap()) failAt(file, map, (where.empty() ? "the file" : where) + ": expected a mapping");
-  for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
-    if (known.count(k)) continue;
-    std::string list;
-    for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;
-    failAt(file, kv.first, "unknown key '" + (where.empty() ? "" : where + ".") + k + "'; known: " + list);
-  }
-}
 
 YAML::Node need(const std::string& file, const YAML::Node& map, const std::string& key,
                        const std::string& where) {
@@ -144,15 +128,8 @@ ConfirmLeg leg(const VariantRuns& a, const VariantRuns& b, const std::string& me
 }  // namespace
 
 Prereg readPrereg(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path + ": cannot read the pre-registration");
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
-  onlyKeys(path, root, "", {"study", "alpha", "sequence", "test", "intervals", "hypotheses"});
+  const YAML::Node root = loadYamlFile(path, "cannot read the pre-registration");
+  checkKeys(path, root, "", {"study", "alpha", "sequence", "test", "intervals", "hypotheses"});
   Prereg p;
   p.path = path;
   p.study = (fs::path(path).parent_path() / as<std::string>(path, need(path, root, "study", ""), "study: expected a file name")).string();
@@ -161,7 +138,7 @@ Prereg readPrereg(const std::string& path) {
   const std::string test = as<std::string>(path, need(path, root, "test", ""), "test: expected a name");
   if (test != "sign_flip_one_sided") failAt(path, root["test"], "test: the only test is 'sign_flip_one_sided'");
   const YAML::Node iv = need(path, root, "intervals", "");
-  onlyKeys(path, iv, "intervals", {"difference", "iqm", "improvement", "bootstrap_seed"});
+  checkKeys(path, iv, "intervals", {"difference", "iqm", "improvement", "bootstrap_seed"});
   const std::map<std::string, std::string> fixed = {
       {"difference", "paired_t"}, {"iqm", "stratified_bootstrap"}, {"improvement", "wilson"}};
   for (const auto& [key, value] : fixed)
@@ -173,7 +150,7 @@ Prereg readPrereg(const std::string& path) {
   if (!hs.IsSequence() || hs.size() == 0) failAt(path, hs, "hypotheses: expected a non-empty list");
   std::set<int> claims;
   for (const YAML::Node& h : hs) {
-    onlyKeys(path, h, "hypotheses[]", {"claim", "figure", "statement", "metric", "a", "b", "direction", "sesoi", "status"});
+    checkKeys(path, h, "hypotheses[]", {"claim", "figure", "statement", "metric", "a", "b", "direction", "sesoi", "status"});
     PreregHypothesis x;
     x.claim = as<int>(path, need(path, h, "claim", "hypotheses[]"), "hypotheses[].claim: expected 1..5");
     if (x.claim < 1 || x.claim > 5 || !claims.insert(x.claim).second)
