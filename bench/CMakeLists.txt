@@ -17,6 +17,7 @@ add_library(skillseq_bench_report STATIC
   report/claims.cpp
   report/claims_confirm.cpp
   report/verdict.cpp
+  report/report_text.cpp
   report/yaml_checks.cpp
 )
 target_link_libraries(skillseq_bench_report PUBLIC skillseq::world yaml-cpp)

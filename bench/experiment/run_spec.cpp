@@ -24,27 +24,6 @@ namespace fs = std::filesystem;
 
 namespace skillseq::bench {
 
-void writeText(const std::string& path, const std::string& text) {
-  // Unchanged files are left alone (a resumed compare rewrites the same bytes).
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (in) {
-      std::stringstream ss;
-      ss << in.rdbuf();
-      if (ss.str() == text) return;
-    }
-  }
-  // Whole or not at all, under a name of this process's own: another compare
-  // or sweep on the same OUT may be reading or writing the same file.
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) throw Error(tmp + ": write failed");
-  }
-  fs::rename(tmp, path);
-}
-
 std::string selfExe() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/experiment/experiment_config.h"
+#include "bench/report/report_text.h"
 #include "learning/agent.h"
 
 namespace skillseq::bench {
@@ -45,7 +46,5 @@ std::uint64_t runSteps(const std::string& dir);
 std::string selfExe();
 /// selfExe() as a user would type it here: relative when under the working directory.
 std::string displayExe();
-/// Writes `text` to `path` unless the file already holds exactly it.
-void writeText(const std::string& path, const std::string& text);
 
 }  // namespace skillseq::bench

@@ -14,6 +14,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "bench/report/report_text.h"
 #include "world/error.h"
 
 namespace fs = std::filesystem;
@@ -24,13 +25,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kAlpha = 0.05;
-
-std::string fmt(double v, int prec = 4) {
-  if (std::isnan(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-  return buf;
-}
 
 bool isOurs(const std::string& m) { return m == "improved" || m == "improved-literal" || m == "traditional"; }
 bool isBaseline(const std::string& m) { return m == "ppo" || m == "schema" || m == "random"; }
@@ -167,14 +161,14 @@ ClaimRow notApplicable(int claim, const std::string& dir, const std::string& why
 
 void decide(ClaimRow& row) {
   if (!row.applicable) return;
-  const std::string ci = "[" + fmt(row.ci.lo) + ", " + fmt(row.ci.hi) + "]";
+  const std::string ci = "[" + formatG(row.ci.lo) + ", " + formatG(row.ci.hi) + "]";
   if (row.n_a < 2 || row.n_b < 2) {
     // One seed has no spread: its bootstrap "interval" is the value itself.
     row.verdict = "inconclusive";
     row.reason = "fewer than 2 seeds in a variant: no test";
   } else if (row.holm_p < kAlpha && row.effect > 0.0) {
     row.verdict = "holds";
-    row.reason = "Holm p = " + fmt(row.holm_p, 3) + " < 0.05, effect > 0";
+    row.reason = "Holm p = " + formatG(row.holm_p, 3) + " < 0.05, effect > 0";
   } else if (row.ci.hi <= 0.0) {
     row.verdict = "does not hold";
     row.reason = row.ci.lo == 0.0 && row.ci.hi == 0.0 ? "no difference in any seed (CI " + ci + ")"
@@ -184,7 +178,7 @@ void decide(ClaimRow& row) {
     row.reason = "effect in the wrong direction (CI " + ci + " still reaches the claimed side: not a significant reversal)";
   } else {
     row.verdict = "inconclusive";
-    row.reason = "Holm p = " + fmt(row.holm_p, 3) + (row.effect > 0.0 ? " >= 0.05" : ", effect 0");
+    row.reason = "Holm p = " + formatG(row.holm_p, 3) + (row.effect > 0.0 ? " >= 0.05" : ", effect 0");
   }
 }
 
@@ -246,8 +240,8 @@ void claimsOfDir(const std::string& dir, const ResultsRuns& res, std::vector<Cla
             row.note = std::string(row.mean_a > 0.0 ? "" : "the method never reaches stage 4; ") +
                        (row.mean_b == 0.0 ? "the baseline never does" : "the baseline reaches stage 4 too");
           else
-            row.note = "final mean return " + fmt(moments(finalValues(a, 4)).mean) + " vs " +
-                       fmt(moments(finalValues(b, 4)).mean);
+            row.note = "final mean return " + formatG(moments(finalValues(a, 4)).mean) + " vs " +
+                       formatG(moments(finalValues(b, 4)).mean);
         } else if (claim == 2 && (a.method == "improved" || a.method == "improved-literal") &&
                    b.method == "traditional" && startsWith(a.name, "improved") && startsWith(b.name, "traditional") &&
                    a.name.substr(8) == b.name.substr(11)) {
@@ -258,7 +252,7 @@ void claimsOfDir(const std::string& dir, const ResultsRuns& res, std::vector<Cla
               return r.episodes.empty() ? 0.0 : r.episodes.back().samples[static_cast<std::size_t>(k)];
             };
             stages += std::string(k > 1 ? ", " : "") + "s" + std::to_string(k + 1) + " " +
-                      fmt(moments(perSeed(a, stage)).mean) + " vs " + fmt(moments(perSeed(b, stage)).mean);
+                      formatG(moments(perSeed(a, stage)).mean) + " vs " + formatG(moments(perSeed(b, stage)).mean);
           }
           std::vector<std::string> other;
           for (const auto& k : diff)
@@ -267,14 +261,14 @@ void claimsOfDir(const std::string& dir, const ResultsRuns& res, std::vector<Cla
         } else if (claim == 4 && diff.size() == 1 && diff[0] == "low_level.undersample" &&
                    configs[i].at("low_level.undersample") == "true") {
           row = compareVariants(claim, dir, a, b, meanReturnArea);
-          row.note = "final mean return " + fmt(moments(finalValues(a, 4)).mean) + " vs " +
-                     fmt(moments(finalValues(b, 4)).mean);
+          row.note = "final mean return " + formatG(moments(finalValues(a, 4)).mean) + " vs " +
+                     formatG(moments(finalValues(b, 4)).mean);
         } else if (claim == 5 && a.method == "schema" && b.method == "ppo") {
           row = compareVariants(claim, dir, a, b, finalSuccess234);
           std::string stages;
           for (int k = 1; k < 4; ++k)
             stages += std::string(k > 1 ? ", " : "") + "s" + std::to_string(k + 1) + " " +
-                      fmt(moments(finalValues(a, k)).mean) + " vs " + fmt(moments(finalValues(b, k)).mean);
+                      formatG(moments(finalValues(a, k)).mean) + " vs " + formatG(moments(finalValues(b, k)).mean);
           row.note = "per stage " + stages;
         } else {
           continue;
@@ -302,23 +296,10 @@ void claimsOfDir(const std::string& dir, const ResultsRuns& res, std::vector<Cla
   }
 }
 
-std::string csvCell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 std::string seedList(const std::vector<double>& v) {
   std::string s;
-  for (double x : v) s += (s.empty() ? "" : ";") + fmt(x, 6);
+  for (double x : v) s += (s.empty() ? "" : ";") + formatG(x, 6);
   return s;
-}
-
-void writeText(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out.flush()) throw Error(path + ": write failed");
 }
 
 }  // namespace
@@ -403,9 +384,9 @@ void writeClaims(const ClaimsTable& t, const std::string& out_dir) {
   for (const ClaimRow& r : t.rows)
     csv << r.claim << "," << csvCell(claimFigure(r.claim)) << "," << csvCell(claimText(r.claim)) << ","
         << csvCell(r.results_dir) << "," << r.variant_a << "," << r.method_a << "," << r.variant_b << "," << r.method_b
-        << "," << csvCell(claimMetric(r.claim)) << "," << r.n_a << "," << r.n_b << "," << fmt(r.mean_a, 6) << ","
-        << fmt(r.mean_b, 6) << "," << fmt(r.effect, 6) << "," << fmt(r.ci.lo, 6) << "," << fmt(r.ci.hi, 6) << ","
-        << r.test << "," << fmt(r.p, 6) << "," << fmt(r.holm_p, 6) << "," << t.holm_m << "," << r.verdict << ","
+        << "," << csvCell(claimMetric(r.claim)) << "," << r.n_a << "," << r.n_b << "," << formatG(r.mean_a, 6) << ","
+        << formatG(r.mean_b, 6) << "," << formatG(r.effect, 6) << "," << formatG(r.ci.lo, 6) << "," << formatG(r.ci.hi, 6) << ","
+        << r.test << "," << formatG(r.p, 6) << "," << formatG(r.holm_p, 6) << "," << t.holm_m << "," << r.verdict << ","
         << csvCell(r.reason) << "," << csvCell(r.note) << "," << seedList(r.per_seed_a) << "," << seedList(r.per_seed_b)
         << "\n";
 
@@ -437,9 +418,9 @@ void writeClaims(const ClaimsTable& t, const std::string& out_dir) {
     md << "| " << r.claim << " | " << claimFigure(r.claim) << " | `" << r.results_dir << "`";
     if (r.applicable)
       md << ": " << r.variant_a << " (" << r.method_a << ") vs " << r.variant_b << " (" << r.method_b << ") | "
-         << claimMetric(r.claim) << " | " << r.n_a << " / " << r.n_b << " | " << fmt(r.mean_a) << " | " << fmt(r.mean_b)
-         << " | " << fmt(r.effect) << " [" << fmt(r.ci.lo) << ", " << fmt(r.ci.hi) << "] | " << r.test << " | "
-         << fmt(r.p, 3) << " | " << fmt(r.holm_p, 3) << " | **" << r.verdict << "** | " << r.reason << " | " << r.note
+         << claimMetric(r.claim) << " | " << r.n_a << " / " << r.n_b << " | " << formatG(r.mean_a) << " | " << formatG(r.mean_b)
+         << " | " << formatG(r.effect) << " [" << formatG(r.ci.lo) << ", " << formatG(r.ci.hi) << "] | " << r.test << " | "
+         << formatG(r.p, 3) << " | " << formatG(r.holm_p, 3) << " | **" << r.verdict << "** | " << r.reason << " | " << r.note
          << " |\n";
     else
       md << " | " << claimMetric(r.claim) << " | | | | | | | | n/a | " << r.reason << " | |\n";

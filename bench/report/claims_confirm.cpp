@@ -16,6 +16,7 @@
 #include "bench/report/aggregate.h"
 #include "bench/report/claims.h"
 #include "bench/report/plots.h"
+#include "bench/report/report_text.h"
 #include "bench/report/yaml_checks.h"
 #include "world/error.h"
 
@@ -64,28 +65,6 @@ double metricOf(const RunData& r, const std::string& metric) {
   if (metric == "return_area") return meanReturnArea(r);
   const int k = metric.back() - '1';  // samples_2 .. samples_4
   return r.episodes.empty() ? 0.0 : r.episodes.back().samples[static_cast<std::size_t>(k)];
-}
-
-std::string fmt(double v, int prec = 4) {
-  if (std::isnan(v)) return "n/a";
-  std::ostringstream s;
-  s.precision(prec);
-  s << v;
-  return s.str();
-}
-
-std::string pfmt(double p) {
-  if (std::isnan(p)) return "n/a";
-  std::ostringstream s;
-  s.precision(3);
-  s << p;
-  return s.str();
-}
-
-void writeFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out.flush()) throw Error(path.string() + ": write failed");
 }
 
 ConfirmLeg leg(const VariantRuns& a, const VariantRuns& b, const std::string& metric, double sesoi,
@@ -234,7 +213,7 @@ ConfirmTable evaluateConfirm(const Prereg& prereg, const std::string& results_di
     ConfirmRow& r = *rows.at(claim);
     if (stopped_at == 0 && r.p_superiority <= prereg.alpha) {
       r.verdict = "holds";
-      r.reason = "one-sided sign-flip p " + pfmt(r.p_superiority) + " <= " + fmt(prereg.alpha) +
+      r.reason = "one-sided sign-flip p " + formatG(r.p_superiority, 3) + " <= " + formatG(prereg.alpha) +
                  (r.legs.size() > 1 ? " in every one of its " + std::to_string(r.legs.size()) + " tests" : "");
       continue;
     }
@@ -252,15 +231,15 @@ ConfirmTable evaluateConfirm(const Prereg& prereg, const std::string& results_di
     r.tested_not = true;
     r.holm_p_not = holm[i];
     const std::string gate = r.h.claim == stopped_at
-                                 ? "superiority p " + pfmt(r.p_superiority) + " > " + fmt(prereg.alpha)
+                                 ? "superiority p " + formatG(r.p_superiority, 3) + " > " + formatG(prereg.alpha)
                                  : "the sequence stopped at claim " + std::to_string(stopped_at);
     if (r.holm_p_not <= prereg.alpha) {
       r.verdict = "does not hold";
-      r.reason = gate + "; reversal or equivalence within +-" + fmt(r.h.sesoi) + ": Holm p " + pfmt(r.holm_p_not);
+      r.reason = gate + "; reversal or equivalence within +-" + formatG(r.h.sesoi) + ": Holm p " + formatG(r.holm_p_not, 3);
     } else {
       r.verdict = "inconclusive";
-      r.reason = gate + "; neither a reversal nor equivalence within +-" + fmt(r.h.sesoi) + " (Holm p " +
-                 pfmt(r.holm_p_not) + ")";
+      r.reason = gate + "; neither a reversal nor equivalence within +-" + formatG(r.h.sesoi) + " (Holm p " +
+                 formatG(r.holm_p_not, 3) + ")";
     }
   }
   for (ConfirmRow& r : t.rows) {
@@ -281,7 +260,7 @@ void writeConfirm(const ConfirmTable& t, const std::string& out_dir, bool plots)
      << "every variant at every seed on the same evaluation scenes, so every test pairs. Superiority: exact one-sided "
      << "sign-flip tests in the fixed order";
   for (std::size_t i = 0; i < t.prereg.sequence.size(); ++i) md << (i ? ", " : " ") << t.prereg.sequence[i];
-  md << " at alpha " << fmt(t.prereg.alpha) << " each (a claim with several tests holds only if every one does); "
+  md << " at alpha " << formatG(t.prereg.alpha) << " each (a claim with several tests holds only if every one does); "
      << "*does not hold*: a significant reversal or equivalence within the smallest effect of interest (TOST), Holm "
      << "over the claims that did not hold. Intervals: paired t (95 %); IQM with a bootstrap over seeds "
      << "(seed " << t.prereg.bootstrap_seed << ", 10 000 resamples); P(improvement): the share of seeds where A is "
@@ -292,9 +271,9 @@ void writeConfirm(const ConfirmTable& t, const std::string& out_dir, bool plots)
     std::string effect;
     for (const ConfirmLeg& l : r.legs)
       effect += (effect.empty() ? "" : "; ") + (r.legs.size() > 1 ? l.metric + " vs " + l.b + " " : std::string()) +
-                fmt(l.effect) + " [" + fmt(l.t_ci.lo) + ", " + fmt(l.t_ci.hi) + "]";
+                formatG(l.effect) + " [" + formatG(l.t_ci.lo) + ", " + formatG(l.t_ci.hi) + "]";
     md << "| " << r.h.claim << " (" << r.h.figure << ") | " << r.h.statement << " | **" << r.verdict << "** | " << effect
-       << " | " << r.n << " | " << pfmt(r.p_superiority) << " |\n";
+       << " | " << r.n << " | " << formatG(r.p_superiority, 3) << " |\n";
   }
   md << "\np: the claim's superiority p (the largest of its tests). Reasons:\n\n";
   for (const ConfirmRow& r : t.rows) md << "- claim " << r.h.claim << ": " << r.verdict << ": " << r.reason << "\n";
@@ -305,36 +284,30 @@ void writeConfirm(const ConfirmTable& t, const std::string& out_dir, bool plots)
          "improvement_lo,improvement_hi,seeds,per_seed_a,per_seed_b\n";
   const auto list = [](const auto& v) {
     std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ";") + fmt(static_cast<double>(x), 10);
+    for (const auto& x : v) s += (s.empty() ? "" : ";") + formatG(static_cast<double>(x), 10);
     return s;
-  };
-  const auto quote = [](const std::string& s) {
-    if (s.find_first_of(",\"") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
   };
   for (const ConfirmRow& r : t.rows)
     for (const ConfirmLeg& l : r.legs) {
-      md << "| " << r.h.claim << " | " << r.h.a << " | " << l.b << " | " << l.metric << " | " << fmt(l.mean_a) << " | "
-         << fmt(l.mean_b) << " | " << fmt(l.effect) << " [" << fmt(l.t_ci.lo) << ", " << fmt(l.t_ci.hi) << "] | "
-         << pfmt(l.p_greater) << " | " << pfmt(l.p_less) << " | " << pfmt(l.p_tost) << " | " << fmt(l.iqm_a) << " ["
-         << fmt(l.iqm_a_ci.lo) << ", " << fmt(l.iqm_a_ci.hi) << "] | " << fmt(l.iqm_b) << " [" << fmt(l.iqm_b_ci.lo)
-         << ", " << fmt(l.iqm_b_ci.hi) << "] | " << fmt(l.improvement, 3) << " [" << fmt(l.improvement_ci.lo, 3) << ", "
-         << fmt(l.improvement_ci.hi, 3) << "] |\n";
+      md << "| " << r.h.claim << " | " << r.h.a << " | " << l.b << " | " << l.metric << " | " << formatG(l.mean_a) << " | "
+         << formatG(l.mean_b) << " | " << formatG(l.effect) << " [" << formatG(l.t_ci.lo) << ", " << formatG(l.t_ci.hi) << "] | "
+         << formatG(l.p_greater, 3) << " | " << formatG(l.p_less, 3) << " | " << formatG(l.p_tost, 3) << " | " << formatG(l.iqm_a) << " ["
+         << formatG(l.iqm_a_ci.lo) << ", " << formatG(l.iqm_a_ci.hi) << "] | " << formatG(l.iqm_b) << " [" << formatG(l.iqm_b_ci.lo)
+         << ", " << formatG(l.iqm_b_ci.hi) << "] | " << formatG(l.improvement, 3) << " [" << formatG(l.improvement_ci.lo, 3) << ", "
+         << formatG(l.improvement_ci.hi, 3) << "] |\n";
       std::vector<double> seeds(r.seeds.begin(), r.seeds.end());
-      csv << r.h.claim << ',' << quote(r.h.figure) << ',' << quote(r.h.statement) << ',' << r.verdict << ','
-          << quote(r.reason) << ',' << r.h.a << ',' << l.b << ',' << l.metric << ',' << r.n << ',' << fmt(l.mean_a, 10)
-          << ',' << fmt(l.mean_b, 10) << ',' << fmt(l.effect, 10) << ',' << fmt(l.t_ci.lo, 10) << ','
-          << fmt(l.t_ci.hi, 10) << ',' << fmt(l.p_greater, 10) << ',' << fmt(l.p_less, 10) << ',' << fmt(l.p_tost, 10)
-          << ',' << fmt(r.p_superiority, 10) << ',' << fmt(r.p_not, 10) << ',' << fmt(r.holm_p_not, 10) << ','
-          << fmt(l.iqm_a, 10) << ',' << fmt(l.iqm_a_ci.lo, 10) << ',' << fmt(l.iqm_a_ci.hi, 10) << ','
-          << fmt(l.iqm_b, 10) << ',' << fmt(l.iqm_b_ci.lo, 10) << ',' << fmt(l.iqm_b_ci.hi, 10) << ','
-          << fmt(l.improvement, 10) << ',' << fmt(l.improvement_ci.lo, 10) << ',' << fmt(l.improvement_ci.hi, 10)
+      csv << r.h.claim << ',' << csvCell(r.h.figure) << ',' << csvCell(r.h.statement) << ',' << r.verdict << ','
+          << csvCell(r.reason) << ',' << r.h.a << ',' << l.b << ',' << l.metric << ',' << r.n << ',' << formatG(l.mean_a, 10)
+          << ',' << formatG(l.mean_b, 10) << ',' << formatG(l.effect, 10) << ',' << formatG(l.t_ci.lo, 10) << ','
+          << formatG(l.t_ci.hi, 10) << ',' << formatG(l.p_greater, 10) << ',' << formatG(l.p_less, 10) << ',' << formatG(l.p_tost, 10)
+          << ',' << formatG(r.p_superiority, 10) << ',' << formatG(r.p_not, 10) << ',' << formatG(r.holm_p_not, 10) << ','
+          << formatG(l.iqm_a, 10) << ',' << formatG(l.iqm_a_ci.lo, 10) << ',' << formatG(l.iqm_a_ci.hi, 10) << ','
+          << formatG(l.iqm_b, 10) << ',' << formatG(l.iqm_b_ci.lo, 10) << ',' << formatG(l.iqm_b_ci.hi, 10) << ','
+          << formatG(l.improvement, 10) << ',' << formatG(l.improvement_ci.lo, 10) << ',' << formatG(l.improvement_ci.hi, 10)
           << ',' << list(seeds) << ',' << list(l.a_values) << ',' << list(l.b_values) << '\n';
     }
-  writeFile(out / "confirm.md", md.str());
-  writeFile(out / "confirm.csv", csv.str());
+  writeText((out / "confirm.md").string(), md.str());
+  writeText((out / "confirm.csv").string(), csv.str());
 
   // Figures: each claim's per-seed values (A and each B; the dots), and the
   // performance profile of final stage-4 success (share of runs >= tau).
@@ -345,29 +318,29 @@ void writeConfirm(const ConfirmTable& t, const std::string& out_dir, bool plots)
     for (std::size_t li = 0; li < r.legs.size(); ++li) {
       const ConfirmLeg& l = r.legs[li];
       for (std::size_t i = 0; i < l.a_values.size(); ++i)
-        dots << r.h.claim << ',' << li << ',' << r.seeds[i] << ',' << fmt(l.a_values[i], 10) << ','
-             << fmt(l.b_values[i], 10) << '\n';
+        dots << r.h.claim << ',' << li << ',' << r.seeds[i] << ',' << formatG(l.a_values[i], 10) << ','
+             << formatG(l.b_values[i], 10) << '\n';
       if (l.metric == "success_4") {
         final4[r.h.a] = l.a_values;
         final4[l.b] = l.b_values;
       }
     }
-  writeFile(out / "figures" / "per_seed.csv", dots.str());
+  writeText((out / "figures" / "per_seed.csv").string(), dots.str());
   std::ostringstream prof, gp;
   prof << "tau";
   for (const auto& [name, v] : final4) prof << ',' << name;
   prof << '\n';
   for (int k = 0; k <= 50; ++k) {
     const double tau = k / 50.0;
-    prof << fmt(tau, 4);
+    prof << formatG(tau, 4);
     for (const auto& [name, v] : final4) {
       int above = 0;
       for (double x : v) above += x >= tau - 1e-12 ? 1 : 0;
-      prof << ',' << fmt(static_cast<double>(above) / static_cast<double>(v.size()), 6);
+      prof << ',' << formatG(static_cast<double>(above) / static_cast<double>(v.size()), 6);
     }
     prof << '\n';
   }
-  writeFile(out / "figures" / "profile_success_4.csv", prof.str());
+  writeText((out / "figures" / "profile_success_4.csv").string(), prof.str());
   gp << "# Performance profile of final stage-4 success (share of runs at or above tau), per variant.\n"
      << "set terminal pngcairo size 800,500\nset output 'profile_success_4.png'\nset datafile separator ','\n"
      << "set key outside right\nset xlabel 'final stage-4 success tau'\nset ylabel 'share of runs >= tau'\n"
@@ -378,7 +351,7 @@ void writeConfirm(const ConfirmTable& t, const std::string& out_dir, bool plots)
     ++col;
   }
   gp << "\n";
-  writeFile(out / "figures" / "profile_success_4.gp", gp.str());
+  writeText((out / "figures" / "profile_success_4.gp").string(), gp.str());
   std::ostringstream dp;
   dp << "# Per-seed values of each claim's tests (A filled, B open), one panel per claim.\n"
      << "set terminal pngcairo size 1000," << 260 * t.rows.size() << "\nset output 'per_seed.png'\n"
@@ -392,7 +365,7 @@ void writeConfirm(const ConfirmTable& t, const std::string& out_dir, bool plots)
     dp << "\n";
   }
   dp << "unset multiplot\n";
-  writeFile(out / "figures" / "per_seed.gp", dp.str());
+  writeText((out / "figures" / "per_seed.gp").string(), dp.str());
   if (!plots) return;
   runGnuplot((out / "figures").string(), "profile_success_4");
   runGnuplot((out / "figures").string(), "per_seed");
