@@ -1,29 +1,58 @@
 #include "skills/oracle.h"
 
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
 
 #include "skills/symbolic_planner.h"
 
 namespace skillseq::skills {
 namespace {
 
-// Where Put aims in drawer d: the first of the centre and spots 6 cm to either
-// side along y (the put window is +-7 cm) that no block in the drawer covers.
+std::array<double, 2> toWorld(const Eigen::Isometry3d& X_WD, const Eigen::Vector2d& spot) {
+  const Eigen::Vector3d w = X_WD * Eigen::Vector3d(spot.x(), spot.y(), 0.0);
+  return {w.x(), w.y()};
+}
+
+// Where Put aims in drawer d: the centre while no block lies in the drawer;
+// else the first spot of a grid over the put window (centre first, then along
+// y, where the window is +-7 cm, then 4 cm toward the drawer's front) that keeps 1.5 block sizes
+// from every block inside, or failing that the spot farthest from them. A
+// dropped block lands a few cm from where it was released, so the grid, not
+// fixed slots, finds the room that is left.
 std::array<double, 2> drawerSpot(const world::WorldState& s, const world::SceneConfig& c, int d) {
   const Eigen::Isometry3d& X_WD = s.drawers[static_cast<std::size_t>(d)].X_WDrawer;
-  for (const double dy : {0.0, 0.06, -0.06}) {
-    const Eigen::Vector3d spot = X_WD * Eigen::Vector3d(0.0, dy, 0.0);
-    bool free = true;
-    for (std::size_t b = 0; b < s.blocks.size() && free; ++b) {
-      const Eigen::Vector3d v = X_WD.inverse() * s.blocks[b].X_WB.translation();
-      const bool inside = std::abs(v.x()) < c.drawer.depth / 2 && std::abs(v.y()) < c.drawer.width / 2 &&
-                          std::abs(v.z()) < c.drawer.height / 2;
-      if (inside && std::hypot(v.x(), v.y() - dy) < 1.5 * c.objects.blocks[b].size) free = false;
-    }
-    if (free) return {spot.x(), spot.y()};
+  std::vector<std::pair<Eigen::Vector2d, double>> inside;  // drawer-frame (x, y), wanted clearance
+  for (std::size_t b = 0; b < s.blocks.size(); ++b) {
+    const Eigen::Vector3d v = X_WD.inverse() * s.blocks[b].X_WB.translation();
+    if (std::abs(v.x()) < c.drawer.depth / 2 && std::abs(v.y()) < c.drawer.width / 2 &&
+        std::abs(v.z()) < c.drawer.height / 2)
+      inside.push_back({v.head<2>(), 1.5 * c.objects.blocks[b].size});
   }
-  return {X_WD.translation().x(), X_WD.translation().y()};
+  // The smallest (distance - wanted clearance) from `spot` to the blocks inside.
+  const auto margin = [&](const Eigen::Vector2d& spot) {
+    double m = std::numeric_limits<double>::infinity();
+    for (const auto& [at, clearance] : inside) m = std::min(m, (spot - at).norm() - clearance);
+    return m;
+  };
+  Eigen::Vector2d best = Eigen::Vector2d::Zero();
+  double best_margin = -std::numeric_limits<double>::infinity();
+  // Toward the front (the handle side); deeper in, the cabinet's top is in the way.
+  const double front = (X_WD.inverse() * s.drawers[static_cast<std::size_t>(d)].handle).x() < 0.0 ? -1.0 : 1.0;
+  for (const double dx : {0.0, 0.04 * front})
+    for (const double dy : {0.0, 0.06, -0.06, 0.03, -0.03}) {
+      const Eigen::Vector2d spot(dx, dy);
+      const double m = margin(spot);
+      if (m > best_margin) {
+        best = spot;
+        best_margin = m;
+      }
+      if (m >= 0.0) return toWorld(X_WD, best);
+    }
+  return toWorld(X_WD, best);
 }
 
 }  // namespace

@@ -291,16 +291,20 @@ std::string tasksDir() { return world::dataDir() + "/tasks"; }
 
 std::string defaultTaskPath() { return world::dataDir() + "/task.yaml"; }
 
+std::vector<std::string> shippedTaskNames() {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(tasksDir()))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 std::string resolveTaskPath(const std::string& path_or_name) {
   if (std::filesystem::is_regular_file(path_or_name)) return path_or_name;
   const std::string named = tasksDir() + "/" + path_or_name + ".yaml";
   if (path_or_name.find('/') == std::string::npos && std::filesystem::is_regular_file(named)) return named;
   std::string known;
-  std::vector<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator(tasksDir()))
-    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  for (const auto& n : shippedTaskNames()) known += (known.empty() ? "" : ", ") + n;
   throw ConfigError("no task file or shipped task '" + path_or_name + "'; shipped: " + known);
 }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "planning/cartesian_path.h"
 #include "planning/collision_model.h"
@@ -203,6 +204,8 @@ ConfigMap loadTaskMap(const std::string& path);
 std::string defaultTaskPath();
 /// $SKILLSEQ_DATA/tasks: the shipped task files.
 std::string tasksDir();
+/// The shipped tasks: the stems of tasksDir()/*.yaml, sorted.
+std::vector<std::string> shippedTaskNames();
 /// A task by file path, or by name (a file NAME.yaml in tasksDir()).
 /// @throws ConfigError naming the shipped tasks when neither exists.
 std::string resolveTaskPath(const std::string& path_or_name);

@@ -164,6 +164,14 @@ if(TARGET skillseq)
                    $<TARGET_FILE:skillseq> ${CMAKE_CURRENT_BINARY_DIR}/committed_results)
 endif()
 
+# The task family: >= 10 shipped tasks, 1 to >= 8 skills, the expert >= 0.99
+# on 100 scenes of each (about a minute)
+if(TARGET skillseq)
+  add_test(NAME tasks_expert_check
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tasks_expert_check.py $<TARGET_FILE:skillseq>)
+  set_tests_properties(tasks_expert_check PROPERTIES TIMEOUT 600 LABELS heavy)
+endif()
+
 # The confirmatory claims study: its pre-registration was committed before any
 # of its runs and is unchanged since (git history; skipped outside a clone)
 add_test(NAME claims_confirm_check

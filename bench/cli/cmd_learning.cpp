@@ -85,9 +85,14 @@ void runTrain(const TrainCli& c) {
               static_cast<unsigned long long>(r.episodes), static_cast<unsigned long long>(r.steps), r.wall_seconds,
               r.wall_seconds > 0 ? static_cast<double>(r.steps) / r.wall_seconds : 0.0, c.out.c_str());
   if (r.last_eval) {
-    const auto& s = r.last_eval->stage_success;
-    std::printf("  last eval (%d scenes): stage success %.3f %.3f %.3f %.3f, mean return %.2f, mean steps %.2f\n",
-                r.last_eval->episodes, s[0], s[1], s[2], s[3], r.last_eval->mean_return, r.last_eval->mean_steps);
+    std::string stages;
+    for (const double s : r.last_eval->stage_success) {
+      char cell[16];
+      std::snprintf(cell, sizeof cell, " %.3f", s);
+      stages += cell;
+    }
+    std::printf("  last eval (%d scenes): stage success%s, mean return %.2f, mean steps %.2f\n", r.last_eval->episodes,
+                stages.c_str(), r.last_eval->mean_return, r.last_eval->mean_steps);
   }
 }
 

@@ -1,4 +1,4 @@
-// `skillseq oracle` and `skillseq tolerance`: the skills and the task on their own.
+// `skillseq oracle`, `skillseq tasks` and `skillseq tolerance`: the skills and the tasks on their own.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,66 +36,79 @@ struct OracleOptions {
   bool verbose = false;
 };
 
-void runOracle(const OracleOptions& o) {
-  planning::silenceOmplLogs();
-  const skills::TaskConfig config = skills::TaskConfig::load(skills::resolveTaskPath(o.task));
+// The expert's episodes on one task: per-stage success, returns, skill times.
+struct ExpertSummary {
+  std::vector<double> success;  ///< Per stage: the fraction of episodes that reached it.
+  double mean_return{0.0};
+  double best_return{0.0};
+  int skill_count{0};
+  double wall_s{0.0};
+  std::vector<double> skill_ms, ik_ms, plan_ms, physics_ms;
+  std::map<std::string, int> failures;  ///< "instance: reason" -> count (ordered: deterministic output).
+};
+
+ExpertSummary runExpert(const skills::TaskConfig& config, int episodes, std::uint64_t first_seed, bool verbose) {
   skills::TaskEnv env(config);
   const int stages = env.numStages();
   std::vector<int> reached(static_cast<std::size_t>(stages), 0);
+  ExpertSummary sum;
   double total_return = 0.0;
-  std::vector<double> skill_ms, ik_ms, plan_ms, physics_ms;
-  std::map<std::string, int> failures;
   const auto t0 = std::chrono::steady_clock::now();
-  int skill_count = 0;
-  for (int e = 0; e < o.episodes; ++e) {
-    const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(e);
+  for (int e = 0; e < episodes; ++e) {
+    const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(e);
     env.reset(seed);
-    double ret = 0.0;
     while (!env.done()) {
       const skills::Action a = skills::oracleAction(env);
       const skills::StepResult r = env.step(a.skill, a.x, a.y);
-      ret += r.reward;
-      ++skill_count;
-      skill_ms.push_back(r.outcome.totalMs());
-      ik_ms.push_back(r.outcome.ik_ms);
-      plan_ms.push_back(r.outcome.plan_ms);
-      physics_ms.push_back(r.outcome.physics_ms);
+      total_return += r.reward;
+      ++sum.skill_count;
+      sum.skill_ms.push_back(r.outcome.totalMs());
+      sum.ik_ms.push_back(r.outcome.ik_ms);
+      sum.plan_ms.push_back(r.outcome.plan_ms);
+      sum.physics_ms.push_back(r.outcome.physics_ms);
       if (r.invalid || r.collision) {
         const std::string key = config.task.skills[static_cast<std::size_t>(a.skill)].name + ": " +
                                 (r.outcome.completed() ? (r.collision ? "collision " + r.outcome.collision_pair
                                                                       : std::string("no stage"))
                                                        : r.outcome.reason);
-        ++failures[key];
+        ++sum.failures[key];
       }
-      if (o.verbose)
+      if (verbose)
         std::fprintf(stderr, "seed %llu step %d %s(%.3f, %.3f): reward %g stage %d %s %s\n",
                      static_cast<unsigned long long>(seed), env.steps(), config.task.skills[static_cast<std::size_t>(a.skill)].name.c_str(),
                      a.x, a.y, r.reward, r.stage, std::string(skills::toString(r.outcome.status)).c_str(),
                      (r.outcome.reason + (r.collision ? " collision " + r.outcome.collision_pair : "")).c_str());
     }
     for (int s = 0; s < env.stage(); ++s) ++reached[static_cast<std::size_t>(s)];
-    total_return += ret;
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::vector<double> success;
-  for (int s = 0; s < stages; ++s) success.push_back(static_cast<double>(reached[static_cast<std::size_t>(s)]) / o.episodes);
-  double best = 0.0;
-  for (const skills::GoalStage& g : config.task.stages) best += g.reward;
-  const double skills_per_s = wall > 0 ? skill_count / wall : 0.0;
+  sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (int s = 0; s < stages; ++s)
+    sum.success.push_back(episodes > 0 ? static_cast<double>(reached[static_cast<std::size_t>(s)]) / episodes : 0.0);
+  sum.mean_return = episodes > 0 ? total_return / episodes : 0.0;
+  for (const skills::GoalStage& g : config.task.stages) sum.best_return += g.reward;
+  return sum;
+}
+
+void runOracle(const OracleOptions& o) {
+  planning::silenceOmplLogs();
+  const skills::TaskConfig config = skills::TaskConfig::load(skills::resolveTaskPath(o.task));
+  const ExpertSummary sum = runExpert(config, o.episodes, o.seed, o.verbose);
+  const int stages = static_cast<int>(sum.success.size());
+  const double skills_per_s = sum.wall_s > 0 ? sum.skill_count / sum.wall_s : 0.0;
   if (o.json) {
     Json fails = Json::object();
-    for (const auto& [k, n] : failures) fails.set(k, n);
+    for (const auto& [k, n] : sum.failures) fails.set(k, n);
     Json out = Json::object();
     out.set("episodes", o.episodes)
         .set("seed", o.seed)
-        .set("stage_success", success)
-        .set("mean_return", total_return / o.episodes)
-        .set("median_skill_ms", median(skill_ms))
-        .set("median_ik_ms", median(ik_ms))
-        .set("median_plan_ms", median(plan_ms))
-        .set("median_physics_ms", median(physics_ms))
+        .set("stage_success", sum.success)
+        .set("mean_return", sum.mean_return)
+        .set("median_skill_ms", median(sum.skill_ms))
+        .set("median_ik_ms", median(sum.ik_ms))
+        .set("median_plan_ms", median(sum.plan_ms))
+        .set("median_physics_ms", median(sum.physics_ms))
         .set("skills_per_s", skills_per_s)
-        .set("skill_executions", skill_count)
+        .set("skill_executions", sum.skill_count)
         .set("failures", fails);
     std::printf("%s\n", out.dump().c_str());
     return;
@@ -103,12 +116,78 @@ void runOracle(const OracleOptions& o) {
   std::printf("oracle: %d episodes from seed %llu (%s)\n", o.episodes, static_cast<unsigned long long>(o.seed),
               o.task.c_str());
   std::printf("  stage success  ");
-  for (int s = 0; s < stages; ++s) std::printf(" %d: %.3f ", s + 1, success[static_cast<std::size_t>(s)]);
-  std::printf("\n  mean return     %.2f (best %g)\n", total_return / o.episodes, best);
+  for (int s = 0; s < stages; ++s) std::printf(" %d: %.3f ", s + 1, sum.success[static_cast<std::size_t>(s)]);
+  std::printf("\n  mean return     %.2f (best %g)\n", sum.mean_return, sum.best_return);
   std::printf("  median skill    %.1f ms = IK %.2f + planning %.1f + physics %.1f (medians of each part)\n",
-              median(skill_ms), median(ik_ms), median(plan_ms), median(physics_ms));
-  std::printf("  skill executions %d, %.1f per second\n", skill_count, skills_per_s);
-  for (const auto& [k, n] : failures) std::printf("  failure  %4d x  %s\n", n, k.c_str());
+              median(sum.skill_ms), median(sum.ik_ms), median(sum.plan_ms), median(sum.physics_ms));
+  std::printf("  skill executions %d, %.1f per second\n", sum.skill_count, skills_per_s);
+  for (const auto& [k, n] : sum.failures) std::printf("  failure  %4d x  %s\n", n, k.c_str());
+}
+
+Json stringArray(const std::vector<std::string>& v) {
+  Json a = Json::array();
+  for (const std::string& x : v) a.push(x);
+  return a;
+}
+
+struct TasksOptions {
+  int episodes = 100;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+// Every shipped task: its stages, skill instances, the expert's skill sequence
+// from the first scene's start (the symbolic plan) and its success on
+// `episodes` scenes. The expert's success is the task family's must-hold
+// (>= 0.99 on 100 scenes; tests/tasks_expert_check.py reads --json).
+void runTasks(const TasksOptions& o) {
+  planning::silenceOmplLogs();
+  Json rows = Json::array();
+  if (!o.json) {
+    std::printf("%-22s %6s %6s %5s %5s  %-8s  %s\n", "task", "stages", "skills", "plan", "steps", "expert", "description");
+  }
+  for (const std::string& name : skills::shippedTaskNames()) {
+    const skills::TaskConfig config = skills::TaskConfig::load(skills::resolveTaskPath(name));
+    skills::TaskEnv env(config);
+    env.reset(o.seed);
+    std::string plan_text;
+    for (const skills::SkillIndex k : skills::oraclePlan(env))
+      plan_text += (plan_text.empty() ? "" : ", ") + config.task.skills[static_cast<std::size_t>(k)].name;
+    const int plan_length = static_cast<int>(skills::oraclePlan(env).size());
+    const ExpertSummary sum = runExpert(config, o.episodes, o.seed, false);
+    const double final_success = sum.success.empty() ? 0.0 : sum.success.back();
+    std::vector<std::string> stage_names;
+    for (const skills::GoalStage& g : config.task.stages) stage_names.push_back(g.name);
+    std::vector<std::string> instance_names;
+    for (const skills::SkillInstance& k : config.task.skills) instance_names.push_back(k.name);
+    if (o.json) {
+      rows.push(Json::object()
+                    .set("task", name)
+                    .set("description", config.task.description)
+                    .set("stages", stringArray(stage_names))
+                    .set("skills", stringArray(instance_names))
+                    .set("expert_plan", plan_text)
+                    .set("plan_length", plan_length)
+                    .set("max_steps", config.env.max_steps)
+                    .set("episodes", o.episodes)
+                    .set("stage_success", sum.success)
+                    .set("expert_success", final_success));
+      continue;
+    }
+    char expert[32];
+    std::snprintf(expert, sizeof expert, "%.3f", final_success);
+    std::printf("%-22s %6zu %6zu %5d %5d  %-8s  %s\n", name.c_str(), stage_names.size(), instance_names.size(),
+                plan_length, config.env.max_steps, o.episodes > 0 ? expert : "-", config.task.description.c_str());
+    std::printf("%-22s   plan: %s\n", "", plan_text.c_str());
+    std::fflush(stdout);
+  }
+  if (o.json) {
+    std::printf("%s\n", Json::object().set("seed", o.seed).set("episodes", o.episodes).set("tasks", rows).dump().c_str());
+    return;
+  }
+  std::printf("expert: the share of %d scenes from seed %llu in which the expert reaches the last stage; plan: its skill "
+              "sequence from seed %llu's start\n",
+              o.episodes, static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.seed));
 }
 
 struct ToleranceOptions {
@@ -189,6 +268,13 @@ void addSkillCommands(CLI::App& app) {
   oracle->add_flag("--json", o->json, "One JSON object on stdout");
   oracle->add_flag("-v,--verbose", o->verbose, "A line per step on stderr");
   oracle->callback([o] { runOracle(*o); });
+
+  auto k = std::make_shared<TasksOptions>();
+  CLI::App* tasks = app.add_subcommand("tasks", "Every shipped task: stages, skills, the expert's plan and its success");
+  tasks->add_option("--episodes", k->episodes, "Expert episodes per task (0: list only)")->check(CLI::NonNegativeNumber);
+  tasks->add_option("--seed", k->seed, "First scene seed")->check(CLI::NonNegativeNumber);
+  tasks->add_flag("--json", k->json, "One JSON object on stdout");
+  tasks->callback([k] { runTasks(*k); });
 
   auto t = std::make_shared<ToleranceOptions>();
   CLI::App* tol = app.add_subcommand("tolerance", "A skill's success rate against its parameter error");
