@@ -77,6 +77,8 @@ void LearnerConfig::validate() const {
               l.parameter_frame, "must be world or object");
   requireThat(l.input_bounds == "workspace" || l.input_bounds == "randomization", "low_level.input_bounds",
               l.input_bounds, "must be workspace or randomization");
+  requireThat(l.input == "observation" || l.input == "target", "low_level.input", l.input,
+              "must be observation or target");
   requireThat(exploration.coin >= 0.0 && exploration.coin <= 1.0, "exploration.coin", exploration.coin,
               "must be in [0, 1]");
   requireThat(exploration.high_updates == "paper" || exploration.high_updates == "always",
@@ -99,9 +101,16 @@ LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const 
   ConfigMap env = top.section("environment");
   env.readChoice("kind", c.environment.kind, {"task", "toy"});
   env.read("task", c.environment.task);
-  if (!c.environment.task.empty()) c.environment.task = resolve(dir, c.environment.task);
+  if (!c.environment.task.empty()) {
+    // A file relative to this config, else a shipped task's name (`skillseq tasks`).
+    const std::string file = resolve(dir, c.environment.task);
+    const std::string shipped = skills::tasksDir() + "/" + c.environment.task + ".yaml";
+    const bool named = c.environment.task.find('/') == std::string::npos && !std::filesystem::is_regular_file(file) &&
+                       std::filesystem::is_regular_file(shipped);
+    c.environment.task = named ? shipped : file;
+  }
   if (c.environment.kind == "task" && !c.environment.task.empty() && !std::filesystem::is_regular_file(c.environment.task))
-    env.fail("task", "no such task file '" + c.environment.task + "'");
+    env.fail("task", "no such task file or shipped task '" + c.environment.task + "'");
   ConfigMap toy = env.section("toy");
   c.environment.toy = ToyConfig::read(toy);
 
@@ -140,6 +149,7 @@ LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const 
   l.read("noise", c.low_level.noise, 1e-12, 10.0);
   l.readChoice("parameter_frame", c.low_level.parameter_frame, {"world", "object"});
   l.readChoice("input_bounds", c.low_level.input_bounds, {"workspace", "randomization"});
+  l.readChoice("input", c.low_level.input, {"observation", "target"});
 
   ConfigMap x = top.section("exploration");
   x.read("coin", c.exploration.coin, 0.0, 1.0);
@@ -249,6 +259,9 @@ std::string LearnerConfig::toYaml() const {
   o << "  noise: " << num(low_level.noise) << "\n";
   o << "  parameter_frame: " << low_level.parameter_frame << "\n";
   o << "  input_bounds: " << low_level.input_bounds << "\n";
+  // Written only when set, so that every run made before the key existed keeps
+  // its config.yaml byte for byte (committed studies, docs/results/quick).
+  if (low_level.input != "observation") o << "  input: " << low_level.input << "\n";
   o << "exploration:\n";
   o << "  coin: " << num(exploration.coin) << "\n";
   o << "  high_updates: " << exploration.high_updates << "\n";

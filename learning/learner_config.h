@@ -64,6 +64,12 @@ struct LowLevelConfig {
   /// Network input normalisation: "workspace" (the table's extents) or
   /// "randomization" (the ranges the scene samples; EnvSpec::sampled_low/high).
   std::string input_bounds{"workspace"};
+  /// Network input: "observation" (the paper's: every object's state, plus a
+  /// one-hot of the skill instance when shared) or "target" (the three
+  /// coordinates of the instance's target, read where its reference point is,
+  /// plus a one-hot of the skill, pull, grasp, push or put, when shared): the
+  /// network's size then does not depend on how many objects the task has.
+  std::string input{"observation"};
 };
 
 /// `exploration:` Algorithm 2's coin (methods improved and improved-literal).

@@ -1,17 +1,27 @@
 #include "learning/parameter_policy.h"
 
 #include <algorithm>
+#include <string_view>
 
 #include "world/error.h"
 
 namespace skillseq::learning {
+namespace {
+
+// "put:on:blue" -> "put": an instance's skill.
+std::string_view skillKindName(const std::string& instance) {
+  return std::string_view(instance).substr(0, instance.find(':'));
+}
+
+}  // namespace
 
 ParameterPolicy::ParameterPolicy(const LowLevelConfig& config, const EnvSpec& spec, Rng& init)
     : config_(config),
       spec_(spec),
       object_frame_(config.parameter_frame == "object"),
       gaussian_(config.exploration == "gaussian"),
-      sampled_inputs_(config.input_bounds == "randomization") {
+      sampled_inputs_(config.input_bounds == "randomization"),
+      target_inputs_(config.input == "target") {
   SKILLSEQ_DEMAND(static_cast<int>(spec_.observation_low.size()) == spec_.observation_size &&
                   static_cast<int>(spec_.observation_high.size()) == spec_.observation_size);
   if (sampled_inputs_ && (static_cast<int>(spec_.sampled_low.size()) != spec_.observation_size ||
@@ -28,9 +38,16 @@ ParameterPolicy::ParameterPolicy(const LowLevelConfig& config, const EnvSpec& sp
       const ParamBounds& b = spec_.relativeBoundsOf(s);
       SKILLSEQ_DEMAND(b.x[0] < b.x[1] && b.y[0] < b.y[1]);
     }
+  if (target_inputs_)
+    for (SkillIndex s = 0; s < spec_.num_skills; ++s) {
+      const ReferencePoint& r = spec_.referenceOf(s);
+      SKILLSEQ_DEMAND(r.x_index == -1 || (r.x_index >= 0 && r.x_index + 2 < spec_.observation_size));
+      skill_kinds_.push_back(static_cast<int>(skills::skillFromString(skillKindName(spec_.skillName(s)))));
+    }
   const Activation act = activationFromString(config_.activation);
   const int count = config_.shared ? 1 : spec_.num_skills;
-  const int inputs = spec_.observation_size + (config_.shared ? spec_.num_skills : 0);
+  const int inputs = target_inputs_ ? kTargetInputs + (config_.shared ? skills::kNumSkills : 0)
+                                    : spec_.observation_size + (config_.shared ? spec_.num_skills : 0);
   for (int i = 0; i < count; ++i) {
     Mlp net(inputs, config_.hidden, 2, act);
     net.initialize(init);
@@ -43,6 +60,23 @@ Eigen::VectorXd ParameterPolicy::input(const Observation& obs, SkillIndex skill)
   SKILLSEQ_DEMAND(static_cast<int>(obs.size()) == spec_.observation_size);
   const std::vector<double>& low = sampled_inputs_ ? spec_.sampled_low : spec_.observation_low;
   const std::vector<double>& high = sampled_inputs_ ? spec_.sampled_high : spec_.observation_high;
+  if (target_inputs_) {
+    // The target's x, y, z at its reference point's observation entries; a
+    // region (no entries) is its fixed centre on the table top, scaled by the
+    // workspace bounds of the first entries (every object's are the table's).
+    const ReferencePoint& r = spec_.referenceOf(skill);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(kTargetInputs + (config_.shared ? skills::kNumSkills : 0));
+    for (int i = 0; i < kTargetInputs; ++i) {
+      const bool fixed = r.x_index < 0;
+      const std::size_t at = static_cast<std::size_t>(fixed ? i : r.x_index + i);
+      const double lo = fixed ? spec_.observation_low[at] : low[at];
+      const double hi = fixed ? spec_.observation_high[at] : high[at];
+      const double v = fixed ? (i == 0 ? r.dx : i == 1 ? r.dy : spec_.observation_low[at]) : obs[at];
+      x[i] = 2.0 * (v - lo) / (hi - lo) - 1.0;
+    }
+    if (config_.shared) x[kTargetInputs + skill_kinds_[static_cast<std::size_t>(skill)]] = 1.0;
+    return x;
+  }
   const int n = spec_.observation_size;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n + (config_.shared ? spec_.num_skills : 0));
   for (int i = 0; i < n; ++i) {

@@ -13,15 +13,20 @@
 
 namespace skillseq::learning {
 
-/// Inputs: the observation mapped to [-1, 1] by the env's observation bounds
-/// (low_level.input_bounds: the workspace or the sampled ranges), plus a one-hot
-/// of the skill instance for the shared network. Outputs: (x, y) in the network's frame
+/// Inputs (low_level.input: observation): the observation mapped to [-1, 1] by
+/// the env's observation bounds (low_level.input_bounds: the workspace or the
+/// sampled ranges), plus a one-hot of the skill instance for the shared
+/// network; (input: target) the instance's target (3 entries, same bounds) plus
+/// a one-hot of its skill, sized independently of the task's objects. Outputs: (x, y) in the network's frame
 /// (low_level.parameter_frame: world, or relative to the skill's reference
 /// point) mapped to [-1, 1] by that frame's box, so J is the paper's cost with
 /// each coordinate scaled by 2 / (box width); actions are clipped to the box.
 /// Every returned theta is in the world frame, which is what the skill receives.
 class ParameterPolicy {
  public:
+  /// input: target: the target's x, y, z.
+  static constexpr int kTargetInputs = 3;
+
   /// Initializes the network(s) from `init` (shared: one; else one per skill instance, in order).
   ParameterPolicy(const LowLevelConfig& config, const EnvSpec& spec, Rng& init);
 
@@ -74,6 +79,8 @@ class ParameterPolicy {
   bool object_frame_{false};
   bool gaussian_{false};
   bool sampled_inputs_{false};  ///< input_bounds: randomization (spec_.sampled_low/high).
+  bool target_inputs_{false};   ///< input: target (the instance's target, a skill one-hot).
+  std::vector<int> skill_kinds_;  ///< input: target; per instance, its skill (SkillId) for the one-hot.
   std::vector<Mlp> nets_;
   std::vector<Adam> adams_;
 };

@@ -20,11 +20,13 @@
 #include <vector>
 
 #include "learning/agent.h"
+#include "learning/parameter_policy.h"
 #include "learning/task_environment.h"
 #include "learning/trainer.h"
 #include "planning/motion_planner.h"
 #include "skills/task_config.h"
 #include "world/config_reader.h"
+#include "world/error.h"
 #include "world/fnv_hash.h"
 #include "world/scene.h"
 #include "world/scene_config.h"
@@ -251,6 +253,45 @@ BOOST_AUTO_TEST_CASE(observe_block_yaw_appends_the_folded_yaw_and_changes_nothin
     }
   }
   BOOST_TEST(turned >= 3);  // the yaw is not trivially zero
+}
+
+BOOST_AUTO_TEST_CASE(target_inputs_size_the_network_independently_of_the_objects) {
+  // low_level.input: target: every task's network has 3 + 4 inputs (the
+  // target's x, y, z and a one-hot of the skill), whatever its objects; each
+  // instance reads its own target's entries of the observation (grasp:blue the
+  // blue block's, put:drawer the handle's) and its skill's one-hot.
+  sl::LowLevelConfig c;
+  c.input = "target";
+  skillseq::Rng init(7);
+  const sl::TaskEnvironment one(skillseq::skills::TaskConfig::load(skillseq::skills::resolveTaskPath("drawer_block")));
+  sl::TaskEnvironment three(skillseq::skills::TaskConfig::load(skillseq::skills::resolveTaskPath("three_blocks")));
+  const sl::ParameterPolicy p1(c, one.spec(), init), p3(c, three.spec(), init);
+  BOOST_TEST(p1.network(0).inputs() == 7);
+  BOOST_TEST(p3.network(0).inputs() == 7);
+  const sl::EnvSpec& spec = three.spec();
+  const sl::Observation o = three.reset(3);
+  const auto index = [&](const std::string& name) {
+    for (sl::SkillIndex s = 0; s < spec.num_skills; ++s)
+      if (spec.skillName(s) == name) return s;
+    BOOST_FAIL("no instance " << name);
+    return -1;
+  };
+  const auto expect = [&](const std::string& name, std::size_t first, int skill) {
+    const Eigen::VectorXd x = p3.input(o, index(name));
+    BOOST_TEST_REQUIRE(x.size() == 7);
+    for (std::size_t i = 0; i < 3; ++i)
+      BOOST_TEST(x[static_cast<Eigen::Index>(i)] == 2.0 * (o[first + i] - spec.observation_low[first + i]) /
+                                                           (spec.observation_high[first + i] - spec.observation_low[first + i]) -
+                                                       1.0);
+    for (int k = 0; k < 4; ++k) BOOST_TEST(x[3 + k] == (k == skill ? 1.0 : 0.0));
+  };
+  expect("grasp:blue", 3, 1);    // blocks red, blue, yellow: blue's x at 3
+  expect("grasp:yellow", 6, 1);
+  expect("put:drawer", 9, 3);    // then the handle
+  expect("pull:drawer", 9, 0);
+  sl::LearnerConfig bad;
+  bad.low_level.input = "objects";
+  BOOST_CHECK_THROW(bad.validate(), skillseq::ConfigError);
 }
 
 BOOST_AUTO_TEST_CASE(a_short_run_reaches_stage_2_and_matches_the_golden_values) {
