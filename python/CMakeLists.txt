@@ -88,6 +88,7 @@ if(SKILLSEQ_BUILD_TESTS)
   skillseq_add_pytest(test_train)
   skillseq_add_pytest(test_examples)
   skillseq_add_pytest(test_gymnasium)
+  skillseq_add_pytest(test_task_family)
   skillseq_add_pytest(test_sb3)
 
   # pip install ./python into a fresh venv, imported from another directory

@@ -45,25 +45,46 @@ def override_list(overrides):
     return out
 
 
-def _skill_of(skill):
+def resolve_task(task):
+    """None -> the default task; a shipped task's name ("two_blocks": no path
+    separator, no such file here) -> its file; else a path as resolve_path."""
+    if task is None:
+        return _core.default_task_path()
+    text = os.fspath(task)
+    if os.sep not in text and not text.endswith(".yaml") and not os.path.exists(text):
+        return _core.resolve_task_path(text)
+    return resolve_path(text, _core.default_task_path())
+
+
+def _skill_of(skill, names=None):
+    """An index, a skill instance's name of `names` ("grasp:red"), or a skill
+    ("grasp") the task has exactly one instance of -> the index."""
     if isinstance(skill, str):
-        return _core.skill_index(skill)
+        if names is None:
+            return _core.skill_index(skill)
+        if skill in names:
+            return names.index(skill)
+        of_kind = [i for i, n in enumerate(names) if n.split(":")[0] == skill]
+        if len(of_kind) == 1:
+            return of_kind[0]
+        raise ValueError(f"unknown skill {skill!r} for this task; its skill instances: {', '.join(names)}")
     if isinstance(skill, (bool, np.bool_)):
-        raise ValueError(f"action skill must be an int in [0, 4) or a name (got {skill!r})")
+        raise ValueError(f"action skill must be an int index or a name (got {skill!r})")
     if isinstance(skill, (float, np.floating)) and float(skill).is_integer():
         return int(skill)  # a flat float array (skill, x, y)
     try:
         index = operator.index(skill)
     except TypeError:
-        raise ValueError(f"action skill must be an int in [0, 4) or a name of {_core.skill_names} "
+        raise ValueError(f"action skill must be an int index or a name of {names or _core.skill_names} "
                          f"(got {skill!r})") from None
     if not -2**31 <= index < 2**31:  # beyond a C int: the C++ check's message, not pybind11's TypeError
         raise ValueError(f"unknown skill index {index}; known: 0 pull, 1 grasp, 2 push, 3 put")
     return index
 
 
-def parse_action(action):
-    """(skill, x, y), (skill, [x, y]) or an array [skill, x, y] -> (int, float, float).
+def parse_action(action, names=None):
+    """(skill, x, y), (skill, [x, y]) or an array [skill, x, y] -> (int, float, float);
+    a skill name is looked up in `names` (a task's skill instances) when given.
 
     Bounds are not enforced (a parameter outside them usually fails the skill);
     NaN and infinite parameters are rejected by the C++ layer.
@@ -94,7 +115,7 @@ def parse_action(action):
         x, y = float(x), float(y)
     except (TypeError, ValueError):
         raise shape_error from None
-    return _skill_of(skill), x, y
+    return _skill_of(skill, names), x, y
 
 
 class TaskEnv(_Base):
@@ -131,9 +152,13 @@ class TaskEnv(_Base):
     skill_names = _core.skill_names
 
     def __init__(self, task=None, overrides=None, *, info_timing=False, normalize_actions=False):
-        self.task = resolve_path(task, _core.default_task_path())
+        self.task = resolve_task(task)
         self._core = _core.TaskEnvCore(self.task, override_list(overrides))
         self._spec = self._core.spec()
+        #: The task's skill instances ("pull:drawer", "grasp:red", ...): the discrete actions, in index order.
+        self.skill_names = tuple(self._spec["skill_names"])
+        #: The task's goal stages, in order.
+        self.stage_names = tuple(self._spec["stage_names"])
         self.normalize_actions = bool(normalize_actions)
         self.observation_space = _spaces.observation_space(self._spec)
         self.action_space = _spaces.action_space(self._spec, normalized=self.normalize_actions)
@@ -185,7 +210,7 @@ class TaskEnv(_Base):
         Raises ValueError for a malformed action and skillseq.Error after the
         episode ended (reset first).
         """
-        skill, x, y = parse_action(action)
+        skill, x, y = parse_action(action, self.skill_names)
         if self.normalize_actions:
             x, y = self.to_metres(skill, x, y)
         r = self._core.step(skill, x, y)
@@ -193,7 +218,7 @@ class TaskEnv(_Base):
         self.last_timing = {"ik_ms": r["ik_ms"], "plan_ms": r["plan_ms"], "physics_ms": r["physics_ms"],
                             "skill_ms": r["ik_ms"] + r["plan_ms"] + r["physics_ms"], "step_ms": r["step_ms"]}
         info = {
-            "skill": _core.skill_names[skill],
+            "skill": self.skill_names[skill],
             "stage": r["stage"],
             "new_stage": r["new_stage"],
             "invalid": r["invalid"],
@@ -230,7 +255,7 @@ class TaskEnv(_Base):
 
     def expert_parameters(self, skill):
         """The oracle's (x, y) for `skill` (index or name) in the current state, in the env's form."""
-        skill = _skill_of(skill)
+        skill = _skill_of(skill, self.skill_names)
         x, y = self._core.expert_parameters(skill)
         return self.to_normalized(skill, x, y) if self.normalize_actions else (x, y)
 
@@ -246,12 +271,12 @@ class TaskEnv(_Base):
     def to_metres(self, skill, u, v):
         """Normalized parameters (u, v) of `skill` -> (x, y) [m]: [-1, 1] spans the
         skill's box; beyond it the map goes on linearly (bounds are not enforced)."""
-        (x_lo, x_hi), (y_lo, y_hi) = self.param_bounds[_skill_of(skill)]
+        (x_lo, x_hi), (y_lo, y_hi) = self.param_bounds[_skill_of(skill, self.skill_names)]
         return x_lo + (float(u) + 1.0) * 0.5 * (x_hi - x_lo), y_lo + (float(v) + 1.0) * 0.5 * (y_hi - y_lo)
 
     def to_normalized(self, skill, x, y):
         """(x, y) [m] of `skill` -> its normalized parameters (the inverse of to_metres)."""
-        (x_lo, x_hi), (y_lo, y_hi) = self.param_bounds[_skill_of(skill)]
+        (x_lo, x_hi), (y_lo, y_hi) = self.param_bounds[_skill_of(skill, self.skill_names)]
         return 2.0 * (float(x) - x_lo) / (x_hi - x_lo) - 1.0, 2.0 * (float(y) - y_lo) / (y_hi - y_lo) - 1.0
 
     def state(self):

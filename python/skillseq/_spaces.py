@@ -215,8 +215,8 @@ if gymnasium is not None:  # pragma: no cover - depends on the machine
 
 
 def observation_space(spec):
-    """Box of the observation entries (block xyz, handle xyz) [m], float64, and
-    with env.observe_block_yaw the block's folded yaw [rad] after them.
+    """Box of the observation entries (each block's xyz, then each handle's) [m],
+    float64, and with env.observe_block_yaw each block's folded yaw [rad] after them.
 
     The learners' normalization box (the table's extent, z from the table top to
     0.5 m above it) widened by 0.5 m in x and y and down to 1 m below the table
@@ -225,14 +225,15 @@ def observation_space(spec):
     """
     low = np.asarray(spec["observation_low"], dtype=np.float64)
     high = np.asarray(spec["observation_high"], dtype=np.float64)
-    extra = len(low) - 6
-    low = low - np.array([0.5, 0.5, 1.0] * 2 + [0.0] * extra)
-    high = high + np.array([0.5, 0.5, 0.0] * 2 + [0.0] * extra)
+    objects = spec["position_entries"] // 3  # blocks and handles; folded yaws follow
+    extra = len(low) - 3 * objects
+    low = low - np.array([0.5, 0.5, 1.0] * objects + [0.0] * extra)
+    high = high + np.array([0.5, 0.5, 0.0] * objects + [0.0] * extra)
     return Box(low, high, dtype=np.float64)
 
 
 def action_space(spec, normalized=False):
-    """Tuple(Discrete(4) skill, Box(2) parameter (x, y) [m]); the box spans every
+    """Tuple(Discrete(skill instances), Box(2) parameter (x, y) [m]); the box spans every
     skill's bounds. normalized: Box(-1, 1, (2,)), each skill's box mapped onto it."""
     bounds = np.asarray(spec["bounds"], dtype=np.float64)  # (skill, axis, lo/hi)
     if normalized:

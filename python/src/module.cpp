@@ -284,6 +284,11 @@ class TaskEnvBinding {
     d["observation_low"] = array(s.observation_low);
     d["observation_high"] = array(s.observation_high);
     d["bounds"] = bounds;
+    d["skill_names"] = s.skill_names;
+    d["stage_names"] = s.stage_names;
+    // Entries that are positions (3 per block, then 3 per drawer handle); any
+    // after them are folded yaws (env.observe_block_yaw).
+    d["position_entries"] = skills::observationSize(config_.scene.objects);
     d["max_steps"] = s.max_steps;
     d["table_x"] = py::make_tuple(config_.scene.table.x[0], config_.scene.table.x[1]);
     d["table_y"] = py::make_tuple(config_.scene.table.y[0], config_.scene.table.y[1]);
@@ -427,6 +432,9 @@ PYBIND11_MODULE(_skillseq, m) {
   m.attr("__version__") = SKILLSEQ_VERSION;
   m.attr("skill_names") = py::make_tuple("pull", "grasp", "push", "put");
   m.def("skill_index", &skillIndex, "Skill name -> index; ValueError naming the known ones.");
+  m.def("shipped_tasks", &skills::shippedTaskNames, "Names of the shipped tasks (data/tasks/*.yaml), sorted.");
+  m.def("resolve_task_path", &skills::resolveTaskPath,
+        "A task file's path, or a shipped task's name -> its path; ConfigError naming the shipped ones.");
   m.def("planners", [] { return planning::defaultPlannerRegistry().names(); },
         "Names of the planner registry (task key planner.planner).");
   m.def("methods", [] {
