@@ -52,10 +52,16 @@ def close(a, b, what, rel=1e-9, abs_=1e-12):
 
 
 def exact_p(d, alternative):
-    # Paired permutation test on the differences against zero.
+    # Paired permutation test on the differences against zero. The CSV keeps 10
+    # significant digits, which splits sign patterns whose sums tie exactly
+    # (success rates are multiples of 1/300: 2 x 0.003333333333 != 0.006666666667);
+    # skillseq, on full doubles, counts them as ties. The statistic is snapped to
+    # 1e-8 of the mean |difference|, far coarser than that rounding and far
+    # finer than any real gap between sums, so scipy sees the same ties.
+    scale = float(np.mean(np.abs(d))) or 1.0
     res = scipy.stats.permutation_test(
-        (d, np.zeros_like(d)), lambda x, y, axis: np.mean(x - y, axis=axis), permutation_type="samples",
-        alternative=alternative, n_resamples=np.inf, vectorized=True)
+        (d, np.zeros_like(d)), lambda x, y, axis: np.round(np.mean(x - y, axis=axis) / scale, 8),
+        permutation_type="samples", alternative=alternative, n_resamples=np.inf, vectorized=True)
     return res.pvalue
 
 
