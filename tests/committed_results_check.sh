@@ -1,5 +1,7 @@
 #!/bin/bash
-# The committed tables regenerate from the committed runs: `skillseq claims`
+# The committed tables regenerate from the committed runs: `skillseq claims --confirm`
+# reproduces docs/results/claims_confirm's confirm.csv and confirm.md, whose
+# verdicts the README's claims table states; `skillseq claims`
 # over the results directories that docs/results/claims_all/claims.csv names
 # reproduces claims.csv and claims.md byte for byte, and every table row that
 # docs/results/mapping_tables.py prints appears verbatim in docs/results.md, and
@@ -32,6 +34,28 @@ if "$exe" claims "${dirs[@]}" --out "$work/claims_all" > "$work/claims.log" 2>&1
   done
 else
   bad "skillseq claims ${dirs[*]} failed:"; tail -5 "$work/claims.log"
+fi
+
+# The confirmatory study: its one analysis regenerates byte for byte, and the
+# README's claims table quotes its verdicts.
+confirm=docs/results/claims_confirm
+if "$exe" claims --confirm data/experiments/claims/confirm_prereg.yaml "$confirm" --out "$work/claims_confirm" \
+    --no-plots > "$work/confirm.log" 2>&1; then
+  for f in confirm.csv confirm.md; do
+    cmp -s "$confirm/$f" "$work/claims_confirm/$f" \
+      || { bad "$confirm/$f differs from \`skillseq claims --confirm\`:"; diff "$confirm/$f" "$work/claims_confirm/$f" | head -20; }
+  done
+  while IFS=, read -r claim verdict; do
+    grep -q "^| $claim (Fig.*| \*\*$verdict\*\*" README.md || bad "README.md's claims table lacks claim $claim: $verdict"
+  done < <(/usr/bin/python3 -c '
+import csv, sys
+seen = set()
+for r in csv.DictReader(open(sys.argv[1], newline="")):
+    if r["claim"] not in seen:
+        seen.add(r["claim"])
+        print(r["claim"] + "," + r["verdict"])' "$confirm/confirm.csv")
+else
+  bad "skillseq claims --confirm failed:"; tail -5 "$work/confirm.log"
 fi
 
 rows=0
