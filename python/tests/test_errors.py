@@ -17,7 +17,7 @@ def started():
 
 
 @pytest.mark.parametrize("action, message", [
-    (("lift", 0.6, -0.5), r"unknown skill 'lift'; known: pull, grasp, push, put"),
+    (("lift", 0.6, -0.5), r"unknown skill 'lift' for this task; its skill instances: pull:drawer, grasp:block, push:drawer, put:drawer"),
     ((7, 0.6, -0.5), r"unknown skill index 7"),
     ((-1, 0.6, -0.5), r"unknown skill index -1"),
     ((2**40, 0.6, -0.5), r"unknown skill index 1099511627776"),

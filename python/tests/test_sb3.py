@@ -49,7 +49,7 @@ def test_sb3_ppo_trains_seeded_through_the_wrappers():
         action, _ = model.predict(obs, deterministic=True)
         assert env.action_space.contains(np.clip(action, -1, 1))
         obs, reward, terminated, truncated, info = env.step(action)
-        assert info["skill"] in skillseq.skill_names
+        assert info["skill"] in env.unwrapped.skill_names  # the task's instances ("grasp:block")
         if terminated or truncated:
             break
     assert truncated or terminated
