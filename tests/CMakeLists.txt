@@ -172,6 +172,14 @@ if(TARGET skillseq)
   set_tests_properties(tasks_expert_check PROPERTIES TIMEOUT 600 LABELS heavy)
 endif()
 
+# A three-stage task from a temporary directory, no C++: compare (train and
+# aggregate), eval, record and viewer on it (a few seconds)
+if(TARGET skillseq)
+  add_test(NAME task_family_e2e_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/task_family_e2e_test.sh $<TARGET_FILE:skillseq> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/task_family_e2e)
+endif()
+
 # The confirmatory claims study: its pre-registration was committed before any
 # of its runs and is unchanged since (git history; skipped outside a clone)
 add_test(NAME claims_confirm_check

@@ -165,7 +165,7 @@ BOOST_AUTO_TEST_CASE(training_success_and_sample_source_curves) {
   BOOST_TEST(explored[2] == 1.0);
   BOOST_TEST(std::isnan(net[4]));
   // A run without sources.csv has no split.
-  for (auto& e : r.episodes) e.theta_explored.fill(std::numeric_limits<double>::quiet_NaN());
+  for (auto& e : r.episodes) e.theta_explored.assign(4, std::numeric_limits<double>::quiet_NaN());
   BOOST_TEST(std::isnan(sourceCurve(r, grid, 0, true)[2]));
   BOOST_TEST(std::isnan(sourceCurve(r, grid, 0, true)[0]));
 }

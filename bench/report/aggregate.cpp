@@ -95,15 +95,24 @@ RunData readRun(const std::string& dir) {
     throw Error(cfg + ": " + e.what());
   }
   const std::string eval_path = dir + "/eval.csv", ep_path = dir + "/episodes.csv", src_path = dir + "/sources.csv";
-  if (fs::exists(eval_path))
-    for (const auto& f : readCsv(eval_path)) {
-      if (f.size() < 8) throw Error(eval_path + ": short row");
+  if (fs::exists(eval_path)) {
+    // env_steps, episode, success_1..K, mean_return, mean_steps: K from the header.
+    std::vector<std::string> header;
+    const auto rows = readCsv(eval_path, &header);
+    while (2 + r.num_stages < static_cast<int>(header.size()) &&
+           header[static_cast<std::size_t>(2 + r.num_stages)] == "success_" + std::to_string(r.num_stages + 1))
+      ++r.num_stages;
+    if (r.num_stages == 0) throw Error(eval_path + ": no success_1 column");
+    const std::size_t stages = static_cast<std::size_t>(r.num_stages);
+    for (const auto& f : rows) {
+      if (f.size() < stages + 4) throw Error(eval_path + ": short row");
       RunData::Eval e{};
       e.env_steps = static_cast<std::uint64_t>(toD(f[0], eval_path));
-      for (int k = 0; k < 4; ++k) e.success[static_cast<std::size_t>(k)] = toD(f[2 + k], eval_path);
-      e.mean_return = toD(f[6], eval_path);
+      for (std::size_t k = 0; k < stages; ++k) e.success.push_back(toD(f[2 + k], eval_path));
+      e.mean_return = toD(f[2 + stages], eval_path);
       r.evals.push_back(e);
     }
+  }
   if (fs::exists(ep_path)) {
     // Columns by name (others may be added); the physics ones are optional (older runs).
     std::vector<std::string> header;
@@ -115,8 +124,10 @@ RunData readRun(const std::string& dir) {
       return -1;
     };
     const int c_steps = column("env_steps", true), c_ret = column("return", true), c_stage = column("stage", true);
-    int c_samples[4];
-    for (int k = 0; k < 4; ++k) c_samples[k] = column("samples_" + std::to_string(k + 1), true);
+    if (r.num_stages == 0)  // no eval.csv: the stages from episodes.csv's samples_K
+      while (column("samples_" + std::to_string(r.num_stages + 1), false) >= 0) ++r.num_stages;
+    std::vector<int> c_samples;
+    for (int k = 0; k < r.num_stages; ++k) c_samples.push_back(column("samples_" + std::to_string(k + 1), true));
     const int c_msgs = column("solver_messages", false), c_div = column("diverged", false);
     r.has_physics_columns = c_msgs >= 0 && c_div >= 0;
     for (const auto& f : rows) {
@@ -124,12 +135,11 @@ RunData readRun(const std::string& dir) {
       RunData::Episode e{};
       e.env_steps = static_cast<std::uint64_t>(toD(f[static_cast<std::size_t>(c_steps)], ep_path));
       e.ret = toD(f[static_cast<std::size_t>(c_ret)], ep_path);
-      for (int k = 0; k < 4; ++k)
-        e.samples[static_cast<std::size_t>(k)] = toD(f[static_cast<std::size_t>(c_samples[k])], ep_path);
+      for (const int c : c_samples) e.samples.push_back(toD(f[static_cast<std::size_t>(c)], ep_path));
       if (c_msgs >= 0) e.solver_messages = static_cast<int>(toD(f[static_cast<std::size_t>(c_msgs)], ep_path));
       if (c_div >= 0) e.diverged = toD(f[static_cast<std::size_t>(c_div)], ep_path) != 0.0;
       e.stage = static_cast<int>(toD(f[static_cast<std::size_t>(c_stage)], ep_path));
-      e.theta_explored.fill(kNaN);
+      e.theta_explored.assign(c_samples.size(), kNaN);
       r.episodes.push_back(e);
     }
   }
@@ -138,8 +148,10 @@ RunData readRun(const std::string& dir) {
     const auto rows = readCsv(src_path);
     if (rows.size() != r.episodes.size()) throw Error(src_path + ": row count differs from episodes.csv");
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (rows[i].size() < 10) throw Error(src_path + ": short row");
-      for (int k = 0; k < 4; ++k) r.episodes[i].theta_explored[static_cast<std::size_t>(k)] = toD(rows[i][2 + k], src_path);
+      // episode, env_steps, theta_explored_1..K, skill_explored_1..K
+      const std::size_t stages = static_cast<std::size_t>(r.num_stages);
+      if (rows[i].size() < 2 + 2 * stages) throw Error(src_path + ": short row");
+      for (std::size_t k = 0; k < stages; ++k) r.episodes[i].theta_explored[k] = toD(rows[i][2 + k], src_path);
     }
   }
   r.finished = !r.evals.empty() && r.evals.back().env_steps >= r.steps;
@@ -157,7 +169,7 @@ std::vector<double> evalCurve(const RunData& run, const std::vector<std::uint64_
   double held = kNaN;
   for (std::size_t g = 0; g < grid.size(); ++g) {
     while (i < run.evals.size() && nominalEvalStep(run.evals[i].env_steps, run.eval_every, run.steps) <= grid[g]) {
-      held = what < 4 ? run.evals[i].success[static_cast<std::size_t>(what)] : run.evals[i].mean_return;
+      held = what < run.num_stages ? run.evals[i].success[static_cast<std::size_t>(what)] : run.evals[i].mean_return;
       ++i;
     }
     out[g] = held;
@@ -336,6 +348,26 @@ double readWall(const std::string& marker) {
 
 std::string cell(double v, int prec = 3) { return std::isnan(v) ? "n/a" : fmt(v, prec); }
 
+// " stage 1 | stage 2 |..." for `stages` columns (each cell: prefix, number, " |").
+std::string stageCells(int stages, const std::string& prefix) {
+  std::string out;
+  for (int k = 1; k <= stages; ++k) out += prefix + std::to_string(k) + " |";
+  return out;
+}
+
+std::string repeatCell(const std::string& cell, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += cell;
+  return out;
+}
+
+// "s1/s2/s3/s4".
+std::string stageList(int stages) {
+  std::string out;
+  for (int k = 1; k <= stages; ++k) out += (k > 1 ? "/s" : "s") + std::to_string(k);
+  return out;
+}
+
 }  // namespace
 
 ResultsRuns readFinishedRuns(const std::string& results_dir) {
@@ -393,8 +425,16 @@ bool sameDesign(const VariantRuns& a, const VariantRuns& b) {
 std::vector<double> finalValues(const VariantRuns& v, int what) {
   std::vector<double> x;
   for (const RunData& r : v.runs)
-    x.push_back(what < 4 ? r.evals.back().success[static_cast<std::size_t>(what)] : r.evals.back().mean_return);
+    x.push_back(what < r.num_stages ? r.evals.back().success[static_cast<std::size_t>(what)] : r.evals.back().mean_return);
   return x;
+}
+
+void requireStages(const ResultsRuns& runs, int stages, const std::string& dir, const std::string& why) {
+  for (const VariantRuns& v : runs.variants)
+    for (const RunData& r : v.runs)
+      if (r.num_stages != stages)
+        throw Error(dir + ": runs/" + r.variant + "/seed" + std::to_string(r.seed) + " has " +
+                    std::to_string(r.num_stages) + " stages, expected " + std::to_string(stages) + ": " + why);
 }
 
 int aggregate(const std::string& results_dir, const AggregateOptions& options, ResultsRuns* runs) {
@@ -402,6 +442,19 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
   const ExperimentIndex& index = loaded.index;
   std::vector<VariantRuns>& variants = loaded.variants;
   const int used = loaded.used, skipped = loaded.skipped;
+  // One task's stage count per results directory (aggregate tasks separately).
+  const int S = variants.front().runs.front().num_stages;
+  for (const VariantRuns& v : variants)
+    for (const RunData& r : v.runs)
+      if (r.num_stages != S)
+        throw Error(results_dir + ": runs/" + r.variant + "/seed" + std::to_string(r.seed) + " has " +
+                    std::to_string(r.num_stages) + " stages, runs/" + variants.front().runs.front().variant + "/seed" +
+                    std::to_string(variants.front().runs.front().seed) + " " + std::to_string(S) +
+                    "; aggregate the runs of one task at a time");
+  const std::string last = std::to_string(S);  // the last stage's number, in texts
+  // Per-stage panels: 2 x 2 for four stages, up to 3 or 4 columns for more.
+  const int cols = S <= 1 ? 1 : S <= 4 ? 2 : S <= 9 ? 3 : 4;
+  const int rows = (S + cols - 1) / cols;
   std::uint64_t budget = index.steps, every = 0;
   for (const VariantRuns& v : variants)
     for (const RunData& r : v.runs) {
@@ -466,7 +519,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
     Table e(eval_grid);
     PlotPanel pe{"Greedy evaluation return", "mean return", {}};
     for (const auto& v : variants) {
-      e.add(v.name, perRun(v, [&](const RunData& r) { return evalCurve(r, eval_grid, 4); }));
+      e.add(v.name, perRun(v, [&](const RunData& r) { return evalCurve(r, eval_grid, S); }));
       pe.series.push_back({v.name, e.meanCol(e.names.size() - 1), e.meanCol(e.names.size() - 1) + 1});
     }
     e.write(fd + "/fig4_eval_return.csv");
@@ -481,8 +534,8 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
                                 const std::vector<const VariantRuns*>& vs, const std::vector<std::uint64_t>& grid,
                                 const auto& curve) {
     Table t(grid);
-    std::vector<PlotPanel> panels(4);
-    for (int k = 0; k < 4; ++k) {
+    std::vector<PlotPanel> panels(static_cast<std::size_t>(S));
+    for (int k = 0; k < S; ++k) {
       panels[static_cast<std::size_t>(k)] = {"Stage " + std::to_string(k + 1) + " success", "success rate", {}, 0.0, 1.05, 0.0, 1.0};
       for (const VariantRuns* v : vs) {
         t.add(v->name + "_s" + std::to_string(k + 1), perRun(*v, [&](const RunData& r) { return curve(r, k); }));
@@ -491,7 +544,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
       }
     }
     t.write(fd + "/" + name + ".csv");
-    writePlotScript(fd, {name, name + ".csv", title, "environment steps", 2, 2, panels});
+    writePlotScript(fd, {name, name + ".csv", title, "environment steps", rows, cols, panels});
   };
   const auto success_figure = [&](const std::string& name, const std::string& title,
                                   const std::vector<const VariantRuns*>& vs) {
@@ -521,8 +574,8 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
     const auto vs = pick(role("samples", {"improved", "traditional"}));
     if (!vs.empty()) {
       Table t(train_grid);
-      std::vector<PlotPanel> panels(4);
-      for (int k = 0; k < 4; ++k) {
+      std::vector<PlotPanel> panels(static_cast<std::size_t>(S));
+      for (int k = 0; k < S; ++k) {
         panels[static_cast<std::size_t>(k)] = {"Stage " + std::to_string(k + 1) + " positive samples", "cumulative samples", {}};
         panels[static_cast<std::size_t>(k)].band_min = 0.0;
         for (const VariantRuns* v : vs) {
@@ -534,7 +587,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
       }
       t.write(fd + "/fig6.csv");
       writePlotScript(fd, {"fig6", "fig6.csv", "Fig. 6: cumulative positive samples per stage (mean over seeds, band +- 1 std)",
-                           "environment steps", 2, 2, panels});
+                           "environment steps", rows, cols, panels});
       figures.push_back("fig6");
       // The same samples split by where their theta came from (runs with sources.csv).
       const auto has_sources = [](const VariantRuns* v) {
@@ -544,8 +597,8 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
       };
       if (std::all_of(vs.begin(), vs.end(), has_sources)) {
         Table ts(train_grid);
-        std::vector<PlotPanel> split(4);
-        for (int k = 0; k < 4; ++k) {
+        std::vector<PlotPanel> split(static_cast<std::size_t>(S));
+        for (int k = 0; k < S; ++k) {
           split[static_cast<std::size_t>(k)] = {"Stage " + std::to_string(k + 1) + " positive samples by theta source",
                                                 "cumulative samples", {}};
           split[static_cast<std::size_t>(k)].band_min = 0.0;
@@ -561,7 +614,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
         ts.write(fd + "/fig6_sources.csv");
         writePlotScript(fd, {"fig6_sources", "fig6_sources.csv",
                              "Fig. 6 by source: positive samples whose theta came from the network or an exploratory draw",
-                             "environment steps", 2, 2, split});
+                             "environment steps", rows, cols, split});
         figures.push_back("fig6_sources");
       }
     }
@@ -596,17 +649,17 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
 
   std::ostringstream csv, md, wall;
   csv << "variant,method,seeds";
-  for (int k = 1; k <= 4; ++k)
+  for (int k = 1; k <= S; ++k)
     csv << ",success_" << k << ",success_" << k << "_ci_lo,success_" << k << "_ci_hi,success_" << k << "_t_lo,success_"
         << k << "_t_hi,success_" << k << "_pooled_k,success_" << k << "_pooled_n,success_" << k << "_wilson_lo,success_"
         << k << "_wilson_hi";
   csv << ",mean_return,mean_return_ci_lo,mean_return_ci_hi,mean_return_t_lo,mean_return_t_hi,steps_to_50,steps_to_80";
   for (std::uint64_t m : sample_marks)
-    for (int k = 1; k <= 4; ++k) csv << ",samples_" << k << "_at_" << m;
+    for (int k = 1; k <= S; ++k) csv << ",samples_" << k << "_at_" << m;
   csv << ",welch_t_vs_" << reference->name << ",welch_df,welch_p,paired,paired_n,paired_mean_diff,signflip_p,paired_t,"
       << "paired_t_p,test,test_p,holm_p,holm_m,train_episodes,solver_message_episodes,solver_messages,diverged_episodes,"
       << "seed_list";
-  for (int k = 1; k <= 4; ++k) csv << ",success_" << k << "_per_seed";
+  for (int k = 1; k <= S; ++k) csv << ",success_" << k << "_per_seed";
   csv << "\n";
 
   md << "# Summary: " << results_dir << "\n\n"
@@ -619,8 +672,8 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
      << "With few seeds the percentile bootstrap is too narrow (about 85 % coverage at 5 seeds), so summary.csv also "
         "has the t-interval over seeds, mean ± t(0.975, n−1)·s/√n, clipped to [0, 1] for rates "
         "(`success_K_t_lo/hi`).\n\n"
-     << "| variant | method | seeds | stage 1 | stage 2 | stage 3 | stage 4 | mean return |\n"
-     << "|---|---|---|---|---|---|---|---|\n";
+     << "| variant | method | seeds |" << stageCells(S, " stage ") << " mean return |\n"
+     << "|---|---|---|" << repeatCell("---|", S) << "---|\n";
   std::ostringstream md_pool, md2, md3, md4, md_phys;
   md_phys << "\nPhysics warnings during training (episodes.csv `solver_messages`: ODE solver messages such as "
              "Dantzig's LCP errors, counted per episode; `diverged`: NaN, runaway speed or more than "
@@ -630,17 +683,18 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
   md_pool << "\nPooled per-episode success of the final evaluation: k successes of N = seeds × scenes episodes with a "
              "95 % Wilson score interval (always inside [0, 1]). It treats every episode as independent and so ignores "
              "the spread between seeds; read it as per-episode, not as a between-seed interval.\n\n"
-          << "| variant | N | stage 1 | stage 2 | stage 3 | stage 4 |\n|---|---|---|---|---|---|\n";
-  md2 << "\nEnvironment steps until the mean (over seeds) stage-4 success of the evaluation curve first reaches a threshold:\n\n"
+          << "| variant | N |" << stageCells(S, " stage ") << "\n|---|---|" << repeatCell("---|", S) << "\n";
+  md2 << "\nEnvironment steps until the mean (over seeds) stage-" << last
+      << " success of the evaluation curve first reaches a threshold:\n\n"
       << "| variant | 50 % | 80 % | wall time per run (mean) |\n|---|---|---|---|\n";
-  md3 << "\nCumulative positive samples per stage, s1/s2/s3/s4, mean over seeds (\"beyond budget\": the mark is past "
+  md3 << "\nCumulative positive samples per stage, " << stageList(S) << ", mean over seeds (\"beyond budget\": the mark is past "
          "the runs' step budget; the last column is the budget):\n\n| variant |";
   for (std::uint64_t m : sample_marks) md3 << " at " << m << " |";
   md3 << "\n|---|";
   for (std::size_t i = 0; i < sample_marks.size(); ++i) md3 << "---|";
   md3 << "\n";
 
-  // Tests of `reference` against every other variant on final stage-4 success.
+  // Tests of `reference` against every other variant on final success of the last stage.
   // Paired when both have the same training seeds and the same evaluation scenes
   // (the pairs share the scene list and the seed's training-scene sequence):
   // exact sign-flip permutation test on the per-seed differences. Otherwise
@@ -661,7 +715,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
     if (&v == reference) continue;
     Comparison c;
     c.v = &v;
-    const std::vector<double> a = final_of(*reference, 3), b = final_of(v, 3);
+    const std::vector<double> a = final_of(*reference, S - 1), b = final_of(v, S - 1);
     if (a.size() >= 2 && b.size() >= 2) {
       c.welch = welchTTest(a, b);
       c.has_welch = true;
@@ -691,7 +745,8 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
   }
   int holm_m = 0;
   for (const Comparison& c : comparisons) holm_m += c.test.empty() ? 0 : 1;
-  md4 << "\nTests of `" << reference->name << "` against each other variant on final stage-4 success (two-sided). "
+  md4 << "\nTests of `" << reference->name << "` against each other variant on final stage-" << last
+      << " success (two-sided). "
       << "Where both variants ran the same training seeds on the same evaluation scenes the comparison is paired by seed: "
          "an exact sign-flip permutation test on the per-seed differences (all 2^n sign patterns; with n seeds the "
          "smallest possible p is 2/2^n), with the paired t-test beside it. Otherwise Welch's unequal-variance t-test. "
@@ -706,14 +761,14 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
     md_pool << "| " << v.name << " |";
     std::uint64_t pooled_n_shown = 0;
     std::ostringstream pool_cells;
-    for (int k = 0; k < 5; ++k) {
+    for (int k = 0; k <= S; ++k) {  // the stages, then the mean return
       const std::vector<double> x = final_of(v, k);
       const Moments m = moments(x);
       const Interval ci = bootstrapMeanCi(x, boot);
-      const Interval ti = k < 4 ? clipped(tInterval95(x), 0.0, 1.0) : tInterval95(x);
+      const Interval ti = k < S ? clipped(tInterval95(x), 0.0, 1.0) : tInterval95(x);
       csv << "," << fmt(m.mean) << "," << fmt(ci.lo) << "," << fmt(ci.hi) << "," << fmt(ti.lo) << "," << fmt(ti.hi);
       md << " " << cell(m.mean) << " " << interval(ci) << " |";
-      if (k < 4) {
+      if (k < S) {
         std::uint64_t kk = 0, nn = 0;
         for (const RunData& r : v.runs) {
           const auto scenes = static_cast<std::uint64_t>(std::max(0, r.eval_episodes));
@@ -731,7 +786,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
     std::vector<double> mean4;
     {
       Table t(eval_grid);
-      t.add("s4", perRun(v, [&](const RunData& r) { return evalCurve(r, eval_grid, 3); }));
+      t.add("s" + last, perRun(v, [&](const RunData& r) { return evalCurve(r, eval_grid, S - 1); }));
       for (const Moments& m : t.cols[0]) mean4.push_back(m.mean);
     }
     const std::uint64_t s50 = stepsToReach(eval_grid, mean4, 0.5), s80 = stepsToReach(eval_grid, mean4, 0.8);
@@ -748,7 +803,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
       const std::vector<std::uint64_t> g{m};
       std::string text;
       bool any = false;
-      for (int k = 0; k < 4; ++k) {
+      for (int k = 0; k < S; ++k) {
         std::vector<double> x;
         for (const RunData& r : v.runs) x.push_back(samplesCurve(r, g, k)[0]);
         const double mean = moments(x).mean;
@@ -770,8 +825,8 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
             << (c->has_paired_t ? fmt(c->paired_t.statistic) + "," + fmt(c->paired_t.p) : std::string(","));
       else csv << ",no,,,,,";
       csv << "," << c->test << "," << fmt(c->p) << "," << fmt(c->holm) << "," << holm_m;
-      md4 << "| " << v.name << " | " << cell(moments(final_of(*reference, 3)).mean) << " | "
-          << cell(moments(final_of(v, 3)).mean) << " | " << (c->paired ? cell(c->flip.statistic) : std::string("unpaired"))
+      md4 << "| " << v.name << " | " << cell(moments(final_of(*reference, S - 1)).mean) << " | "
+          << cell(moments(final_of(v, S - 1)).mean) << " | " << (c->paired ? cell(c->flip.statistic) : std::string("unpaired"))
           << " | " << (c->test.empty() ? std::string("none (fewer than 2 seeds)") : c->test) << " | "
           << (c->test.empty() ? std::string("–") : cell(c->p, 4)) << " | "
           << (c->test.empty() ? std::string("–") : cell(c->holm, 4)) << " | "
@@ -811,7 +866,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
       std::string list;
       for (const RunData& r : v.runs) list += (list.empty() ? "" : ";") + std::to_string(r.seed);
       csv << "," << list;
-      for (int k = 0; k < 4; ++k) {
+      for (int k = 0; k < S; ++k) {
         std::string values;
         for (double x : final_of(v, k)) values += (values.empty() ? "" : ";") + fmt(x);
         csv << "," << values;
@@ -857,16 +912,16 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
   if (fs::exists(plan_bench)) {
     md << "\nPlanner ablation: `skillseq plan-bench` of each variant's planner on the standard query set "
           "(its own task config; `plan_bench.csv`; times are wall clock on the machine that ran `compare`) "
-          "beside the variant's final greedy stage-4 success and return (mean over seeds):\n\n"
-       << "| variant | planner | plan success | median plan [ms] | p95 [ms] | median checks | stage 4 | mean return |\n"
+          "beside the variant's final greedy stage-" << last << " success and return (mean over seeds):\n\n"
+       << "| variant | planner | plan success | median plan [ms] | p95 [ms] | median checks | stage " << last << " | mean return |\n"
        << "|---|---|---|---|---|---|---|---|\n";
     for (const auto& f : readCsv(plan_bench)) {
       if (f.size() < 12) throw Error(plan_bench + ": expected 12 columns, got " + std::to_string(f.size()));
       const VariantRuns* v = findVariant(variants, f[0]);
       md << "| " << f[0] << " | " << f[1] << " | " << cell(toD(f[4], plan_bench)) << " | " << cell(toD(f[5], plan_bench), 3)
          << " | " << cell(toD(f[6], plan_bench), 3) << " | " << cell(toD(f[10], plan_bench), 6) << " | "
-         << (v ? cell(moments(final_of(*v, 3)).mean) : "no runs") << " | "
-         << (v ? cell(moments(final_of(*v, 4)).mean, 4) : "no runs") << " |\n";
+         << (v ? cell(moments(final_of(*v, S - 1)).mean) : "no runs") << " | "
+         << (v ? cell(moments(final_of(*v, S)).mean, 4) : "no runs") << " |\n";
     }
   }
   md << "\nCurves: each run is put on a common grid by sample-and-hold (the last value at or before x). "

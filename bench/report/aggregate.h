@@ -33,17 +33,18 @@ struct RunData {
   bool git_dirty{false};        ///< config.yaml run.git_dirty.
   /// config.yaml run.inputs: role (learner, task, scene, urdf) -> (hash hex, path).
   std::map<std::string, std::pair<std::string, std::string>> inputs;
+  int num_stages{0};  ///< The task's goal stages (eval.csv's success_K columns).
   struct Eval {
     std::uint64_t env_steps;
-    std::array<double, 4> success;
+    std::vector<double> success;  ///< Per stage.
     double mean_return;
   };
   struct Episode {
     std::uint64_t env_steps;
     double ret;
     int stage;                             ///< Highest stage the training episode reached.
-    std::array<double, 4> samples;
-    std::array<double, 4> theta_explored;  ///< Of samples, theta from exploration (sources.csv; NaN without it).
+    std::vector<double> samples;         ///< Per stage.
+    std::vector<double> theta_explored;  ///< Of samples, theta from exploration (sources.csv; NaN without it).
     int solver_messages{0};  ///< ODE solver messages in the episode (episodes.csv solver_messages).
     bool diverged{false};    ///< The physics diverged (episodes.csv diverged).
   };
@@ -61,7 +62,7 @@ RunData readRun(const std::string& dir);
 std::uint64_t nominalEvalStep(std::uint64_t e, std::uint64_t every, std::uint64_t budget);
 
 /// Per-run value on `grid`, holding the last value at or before each x (NaN before the first).
-std::vector<double> evalCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int what);  ///< what: 0..3 stage success, 4 mean return
+std::vector<double> evalCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int what);  ///< what: 0..stages-1 stage success, stages: mean return
 std::vector<double> samplesCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int stage);  ///< 0 before the first episode
 /// Mean return of the last `window` training episodes that ended at or before x.
 std::vector<double> returnCurve(const RunData& run, const std::vector<std::uint64_t>& grid, int window);
@@ -109,6 +110,8 @@ bool sameDesign(const VariantRuns& a, const VariantRuns& b);
 
 /// Each run's final evaluation, in seed order: what 0..3 stage success, 4 mean return.
 std::vector<double> finalValues(const VariantRuns& v, int what);
+/// @throws Error naming `dir`, the first run with another number of stages and `why`.
+void requireStages(const ResultsRuns& runs, int stages, const std::string& dir, const std::string& why);
 
 struct AggregateOptions {
   bool plots{true};  ///< Run gnuplot (the .gp and data files are written regardless).

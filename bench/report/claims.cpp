@@ -347,7 +347,9 @@ ClaimsTable evaluateClaims(const std::vector<std::string>& results_dirs) {
   ClaimsTable t;
   for (const std::string& dir : results_dirs) {
     if (!fs::is_directory(dir)) throw Error(dir + ": no such results directory");
-    claimsOfDir(dir, readFinishedRuns(dir), t.rows);
+    const ResultsRuns res = readFinishedRuns(dir);
+    requireStages(res, 4, dir, "the paper's claims are about its four-stage task (drawer_block)");
+    claimsOfDir(dir, res, t.rows);
   }
   std::stable_sort(t.rows.begin(), t.rows.end(), [](const ClaimRow& a, const ClaimRow& b) { return a.claim < b.claim; });
   // A row repeating another row's test exactly (same claim, test and per-seed

@@ -170,6 +170,7 @@ Prereg readPrereg(const std::string& path) {
 
 ConfirmTable evaluateConfirm(const Prereg& prereg, const std::string& results_dir) {
   const ResultsRuns res = readFinishedRuns(results_dir);
+  requireStages(res, 4, results_dir, "the paper's claims are about its four-stage task (drawer_block)");
   if (res.skipped > 0)
     throw Error(results_dir + ": " + std::to_string(res.skipped) + " unfinished runs; the confirmatory decision needs every run");
   std::map<std::string, const VariantRuns*> by_name;

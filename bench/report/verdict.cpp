@@ -9,8 +9,16 @@
 namespace skillseq::bench {
 namespace {
 
+// The paper's task's stages in words; runs of a task with another number of
+// stages are named by number only (their names are in the task file).
 constexpr const char* kStageNames[4] = {"drawer opened", "block grasped", "block in the drawer",
                                         "drawer closed over the block"};
+
+int stagesOf(const ResultsRuns& runs) { return runs.variants.front().runs.front().num_stages; }
+
+std::string stageName(const ResultsRuns& runs, int k) {
+  return stagesOf(runs) == 4 ? std::string(" (") + kStageNames[k] + ")" : std::string();
+}
 
 double meanOf(const std::vector<double>& v) {
   double s = 0.0;
@@ -26,16 +34,17 @@ std::string fixed2(double x) {
 
 struct Standing {
   std::size_t variant{0};
-  int stage{-1};  ///< Furthest stage (0..3) with mean success > 0; -1 none.
+  int stage{-1};  ///< Furthest stage (0-based) with mean success > 0; -1 none.
   double success{0.0};  ///< Mean final success at that stage.
-  double stage4{0.0};
+  double stage4{0.0};   ///< Mean final success of the last stage.
 };
 
 Standing standingOf(const ResultsRuns& runs, std::size_t i) {
   Standing s;
   s.variant = i;
-  s.stage4 = meanOf(finalValues(runs.variants[i], 3));
-  for (int k = 3; k >= 0; --k) {
+  const int last = stagesOf(runs) - 1;
+  s.stage4 = meanOf(finalValues(runs.variants[i], last));
+  for (int k = last; k >= 0; --k) {
     const double m = meanOf(finalValues(runs.variants[i], k));
     if (m > 0.0) {
       s.stage = k;
@@ -69,22 +78,23 @@ std::string verdictLine(const ResultsRuns& runs) {
   const RunData& r0 = v.runs.front();
   std::string line = "verdict: ";
   if (b.stage4 > 0.0) {
-    line += "best is " + v.name + ": stage 4 (" + std::string(kStageNames[3]) + ") in " + fixed2(b.stage4) +
-            " of the evaluation scenes";
+    line += "best is " + v.name + ": stage " + std::to_string(stagesOf(runs)) + stageName(runs, stagesOf(runs) - 1) +
+            " in " + fixed2(b.stage4) + " of the evaluation scenes";
   } else if (b.stage >= 0) {
-    line += "no variant completed the task; furthest is " + v.name + ": stage " + std::to_string(b.stage + 1) + " (" +
-            kStageNames[b.stage] + ") in " + fixed2(b.success) + " of the evaluation scenes";
+    line += "no variant completed the task; furthest is " + v.name + ": stage " + std::to_string(b.stage + 1) +
+            stageName(runs, b.stage) + " in " + fixed2(b.success) + " of the evaluation scenes";
   } else {
-    line += "no variant reached even stage 1 (" + std::string(kStageNames[0]) + ")";
+    line += "no variant reached even stage 1" + stageName(runs, 0);
   }
   line += " (greedy policy after " + std::to_string(r0.steps) + " steps, mean of " + std::to_string(v.runs.size()) +
           (v.runs.size() == 1 ? " seed, " : " seeds, ") + std::to_string(r0.eval_episodes) + " scenes each)";
   std::string others;
   for (std::size_t i = 0; i < runs.variants.size(); ++i) {
     if (i == best) continue;
-    others += (others.empty() ? "" : ", ") + runs.variants[i].name + " " + fixed2(meanOf(finalValues(runs.variants[i], 3)));
+    others += (others.empty() ? "" : ", ") + runs.variants[i].name + " " +
+              fixed2(meanOf(finalValues(runs.variants[i], stagesOf(runs) - 1)));
   }
-  if (!others.empty()) line += "; stage 4 of the others: " + others;
+  if (!others.empty()) line += "; stage " + std::to_string(stagesOf(runs)) + " of the others: " + others;
   return line;
 }
 
