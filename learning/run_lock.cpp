@@ -10,6 +10,7 @@
 #include <ctime>
 #include <filesystem>
 #include <ostream>
+#include <system_error>
 
 namespace skillseq::learning {
 namespace fs = std::filesystem;
@@ -55,9 +56,11 @@ std::string utcNow() {
 
 DirLock::DirLock(const std::string& dir, const std::string& name, bool wait, std::ostream* notes)
     : path_((fs::path(dir) / name).string()) {
-  fs::create_directories(dir);
+  if (!fs::exists(dir)) dir_ = dir;
   for (;;) {
+    fs::create_directories(dir);  // again after a holder that created it removed it empty
     const int fd = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0 && errno == ENOENT) continue;
     if (fd < 0) throw Error(path_ + ": cannot create the lock file: " + std::strerror(errno));
     if (::flock(fd, LOCK_EX | (wait ? 0 : LOCK_NB)) != 0) {
       const int err = errno;
@@ -93,6 +96,8 @@ DirLock::~DirLock() {
   if (fd_ < 0) return;
   ::unlink(path_.c_str());  // before the unlock: a waiter then sees a new file (see the constructor)
   ::close(fd_);
+  std::error_code ignored;  // fails, as it should, unless the directory is empty
+  if (!dir_.empty()) fs::remove(dir_, ignored);
 }
 
 }  // namespace skillseq::learning

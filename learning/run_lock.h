@@ -23,7 +23,9 @@ struct RunTakenError : Error {
 /// simply taken over, with a note naming the dead holder.
 class DirLock {
  public:
-  /// Creates DIR if needed and takes DIR/NAME. wait=false: throws RunTakenError
+  /// Creates DIR if needed and takes DIR/NAME; a DIR it created and that is
+  /// empty on release is removed again (a run refused before writing
+  /// anything leaves nothing behind). wait=false: throws RunTakenError
   /// if it is held; wait=true: blocks until it is free. `notes` (may be null)
   /// gets one line when a dead holder's lock is taken over.
   /// @throws Error if the file cannot be created or locked.
@@ -36,6 +38,7 @@ class DirLock {
 
  private:
   std::string path_;
+  std::string dir_;       ///< DIR, when this lock created it.
   int fd_{-1};
 };
 

@@ -405,3 +405,56 @@ BOOST_AUTO_TEST_CASE(every_subcommand_with_bad_arguments) {
   BOOST_TEST_MESSAGE(summary.str());
   std::printf("%s\n", summary.str().c_str());
 }
+
+BOOST_AUTO_TEST_CASE(bad_task_files_stop_every_command_before_any_physics) {
+  // Issue 24's bad task files through the CLI: `oracle --task F` and `train`
+  // on a learner whose environment.task is F each exit non-zero with one
+  // "skillseq: error: F:LINE:COL: ..." line, and train leaves no run directory.
+  const std::string cli = SKILLSEQ_CLI;
+  const fs::path work = fs::temp_directory_path() / ("skillseq_task_fuzz_" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const std::string objects =  // lines 2-7
+      "objects:\n  drawers:\n    - {name: drawer, front_x: [0.74, 0.80], y: [-0.56, -0.48]}\n  blocks:\n"
+      "    - {name: red, colour: red, x: [0.46, 0.52], y: [-0.22, -0.14]}\n"
+      "    - {name: blue, colour: blue, x: [0.58, 0.64], y: [-0.10, -0.02]}\n";
+  const std::string goal = "goal:\n  - {name: red_in, when: [\"in(red, drawer)\"], reward: 50}\n";
+  const std::string skills = "skills: [pull:drawer, grasp:red, put:drawer]\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"unknown_object", objects + "goal:\n  - {name: g, when: [\"in(green, drawer)\"], reward: 5}\n" + skills},
+      {"unknown_predicate", objects + "goal:\n  - {name: g, when: [\"inside(red, drawer)\"], reward: 5}\n" + skills},
+      {"wrong_kind", objects + "goal:\n  - {name: g, when: [holding(drawer)], reward: 5}\n" + skills},
+      {"unreachable_goal", objects + goal + "  - {name: closed, when: [closed(drawer)], reward: 9}\n" + skills},
+      {"overlapping_placements",
+       "objects:\n  drawers:\n    - {name: drawer}\n  blocks:\n    - {name: red, x: [0.46, 0.52], y: [-0.22, -0.14]}\n"
+       "    - {name: blue, x: [0.47, 0.53], y: [-0.20, -0.12]}\n" + goal + skills},
+      {"two_in_one_place", objects + "init: [\"on(red, blue)\", \"in(red, drawer)\"]\n" + goal + skills},
+      {"drawer_out_of_reach",
+       "objects:\n  drawers:\n    - {name: drawer, front_x: [1.00, 1.05], y: [-0.56, -0.48]}\n  blocks:\n"
+       "    - {name: red, x: [0.46, 0.52], y: [-0.22, -0.14]}\n" + goal + skills},
+  };
+  for (const auto& [name, body] : cases) {
+    const fs::path task = work / (name + ".yaml");
+    std::ofstream(task) << "base: " << (kData / "task.yaml").string() << "\n" << body;
+    const fs::path learner = work / (name + "_learner.yaml");
+    std::ofstream(learner) << "environment: {task: " << task.string() << "}\n";
+    const fs::path out = work / (name + "_run");
+    const std::vector<std::string> commands = {
+        "oracle --task '" + task.string() + "' --episodes 1",
+        "train --config '" + learner.string() + "' --method improved --seed 1 --steps 10 --out '" + out.string() + "'"};
+    for (const std::string& command : commands) {
+      const std::string log = (work / "log").string();
+      const int rc = std::system(("timeout 30 '" + cli + "' " + command + " > '" + log + "' 2>&1 < /dev/null").c_str());
+      const std::string output = slurp(log);
+      BOOST_TEST_CONTEXT(name << ": skillseq " << command << "\n" << output) {
+        BOOST_TEST(WIFEXITED(rc));
+        BOOST_TEST(WEXITSTATUS(rc) != 0);
+        BOOST_TEST(WEXITSTATUS(rc) < 124);
+        BOOST_TEST(output.rfind("skillseq: error: " + task.string() + ":", 0) == 0u, "the file:line first");
+        BOOST_TEST(std::count(output.begin(), output.end(), '\n') == 1, "one line");
+        BOOST_TEST(!fs::exists(out), "nothing written");
+      }
+    }
+  }
+  fs::remove_all(work);
+}

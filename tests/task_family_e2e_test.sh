@@ -52,6 +52,7 @@ grep -q "stage 4" results/summary.md && fail "summary.md speaks of a stage 4"
 grep -q "^verdict: .*stage" compare.txt || fail "no verdict line"
 [ "$(grep -c "Stage [0-9] success" results/figures/fig5.gp)" -eq 3 ] || fail "fig5.gp has not three stage panels"
 "$exe" eval results/runs/improved/seed1 --episodes 2 > eval.txt || fail "eval failed"
+grep -q "  stage success   1: .*  3: " eval.txt && ! grep -q " 4: " eval.txt || fail "eval does not print three stages: $(cat eval.txt)"
 "$exe" record --policy results/runs/improved/seed1 --seed 5 --out episode.json > record.txt 2>&1 || { cat record.txt; fail "record failed"; }
 grep -q '"blue"' episode.json || fail "the episode file does not name the blue block"
 "$exe" viewer episode.json --out episode.html > viewer.txt 2>&1 || { cat viewer.txt; fail "viewer failed"; }

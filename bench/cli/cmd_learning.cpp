@@ -18,6 +18,7 @@
 #include "learning/run_request.h"
 #include "learning/trainer.h"
 #include "planning/motion_planner.h"
+#include "skills/task_config.h"
 #include "world/error.h"
 
 namespace skillseq::bench {
@@ -132,8 +133,16 @@ void runEval(const EvalCli& c) {
   std::printf("eval %s (%s, checkpoint at episode %llu, %llu steps): %d scenes from seed %llu\n", c.run.c_str(),
               info.config.method.c_str(), static_cast<unsigned long long>(run.episodes),
               static_cast<unsigned long long>(run.steps), e.episodes, static_cast<unsigned long long>(base));
-  std::printf("  stage success   1: %.3f  2: %.3f  3: %.3f  4: %.3f\n", success[0], success[1], success[2], success[3]);
-  std::printf("  mean return     %.2f (best 310)\n", e.mean_return);
+  std::printf("  stage success  ");
+  for (std::size_t k = 0; k < success.size(); ++k) std::printf(" %s%zu: %.3f", k ? " " : "", k + 1, success[k]);
+  std::printf("\n");
+  if (info.config.environment.kind == "task") {  // the best return: every stage's reward, from the task file
+    double best = 0.0;
+    for (const skills::GoalStage& g : skills::TaskConfig::load(info.config.taskPath()).task.stages) best += g.reward;
+    std::printf("  mean return     %.2f (best %g)\n", e.mean_return, best);
+  } else {
+    std::printf("  mean return     %.2f\n", e.mean_return);
+  }
   std::printf("  mean steps      %.2f per episode\n", e.mean_steps);
 }
 
