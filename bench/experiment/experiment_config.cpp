@@ -8,6 +8,7 @@
 
 #include "learning/learner_config.h"
 #include "planning/planner_registry.h"
+#include "skills/task_config.h"
 #include "bench/report/yaml_checks.h"
 #include "world/config_reader.h"
 #include "world/error.h"
@@ -155,19 +156,7 @@ Experiment loadExperiment(const std::string& path, const learning::AgentRegistry
   // an error in an override is reported at the override in this file.
   learning::LearnerConfig::load(x.learner, agents.names());
   const auto check_merged = [&](const YAML::Node& at, const Variant* v) {
-    YAML::Node y = YAML::LoadFile(x.learner);
-    if (!y || y.IsNull()) y = YAML::Node(YAML::NodeType::Map);
-    if (x.eval) {
-      if (!y["eval"]) y["eval"] = YAML::Node(YAML::NodeType::Map);
-      mergeYaml(y["eval"], x.eval);
-    }
-    if (v && v->learner.IsMap()) mergeYaml(y, v->learner);
-    if (v) y["method"] = v->method;
-    // A method's environment.task is relative to this file (as compare writes it).
-    if (v && v->learner.IsMap() && v->learner["environment"] && v->learner["environment"].IsMap() &&
-        v->learner["environment"]["task"] && v->learner["environment"]["task"].IsScalar())
-      y["environment"]["task"] =
-          (fs::path(x.path).parent_path() / v->learner["environment"]["task"].Scalar()).lexically_normal().string();
+    const YAML::Node y = mergedVariantLearner(x, v);
     YAML::Emitter e;
     e << y;
     const std::string origin = "(merged)";
@@ -189,6 +178,31 @@ Experiment loadExperiment(const std::string& path, const learning::AgentRegistry
   for (std::size_t i = 0; i < x.variants.size(); ++i)
     if (x.variants[i].learner.IsMap()) check_merged(root["methods"][i]["learner"], &x.variants[i]);
   return x;
+}
+
+YAML::Node mergedVariantLearner(const Experiment& x, const Variant* v, std::string* task) {
+  YAML::Node y = YAML::LoadFile(x.learner);
+  if (!y || y.IsNull()) y = YAML::Node(YAML::NodeType::Map);
+  if (x.eval) {
+    if (!y["eval"]) y["eval"] = YAML::Node(YAML::NodeType::Map);
+    mergeYaml(y["eval"], x.eval);
+  }
+  if (v && v->learner.IsMap()) mergeYaml(y, v->learner);
+  if (v) y["method"] = v->method;
+  if (task) task->clear();
+  // A method's environment.task is relative to this file (as compare writes
+  // it), or a shipped task's name.
+  if (v && v->learner.IsMap() && v->learner["environment"] && v->learner["environment"].IsMap() &&
+      v->learner["environment"]["task"] && v->learner["environment"]["task"].IsScalar()) {
+    const std::string named = v->learner["environment"]["task"].Scalar();
+    const fs::path here = (fs::path(x.path).parent_path() / named).lexically_normal();
+    const fs::path shipped = fs::path(skills::tasksDir()) / (named + ".yaml");
+    const bool by_name = named.find('/') == std::string::npos && !fs::is_regular_file(here) && fs::is_regular_file(shipped);
+    const std::string resolved = by_name ? shipped.string() : here.string();
+    y["environment"]["task"] = resolved;
+    if (task) *task = resolved;
+  }
+  return y;
 }
 
 void mergeYaml(YAML::Node dst, const YAML::Node& src) {

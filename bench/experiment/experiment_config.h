@@ -47,6 +47,14 @@ Experiment loadExperiment(const std::string& path, const learning::AgentRegistry
 /// Deep-merges the mapping `src` into `dst` (maps merge key by key; anything else replaces).
 void mergeYaml(YAML::Node dst, const YAML::Node& src);
 
+/// The learner config a variant runs with: the base learner file, the
+/// experiment's eval: and the variant's learner: overrides merged in, its
+/// method set (v null: the base with eval: only). A variant's
+/// environment.task is resolved against the experiment file's directory, or
+/// as a shipped task's name; `task` (if not null) gets that path, or "" when
+/// the variant names no task of its own.
+YAML::Node mergedVariantLearner(const Experiment& x, const Variant* v, std::string* task = nullptr);
+
 /// True if the file at `path` is an experiment config (a mapping with `methods:`
 /// or `seeds:`) rather than a learner config; false if it does not parse.
 bool isExperimentConfig(const std::string& path);

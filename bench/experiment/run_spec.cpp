@@ -48,18 +48,10 @@ std::string writeVariantConfig(const Experiment& x, const Variant& v, const std:
   const fs::path cdir = fs::path(out) / "configs";
   fs::create_directories(cdir);
   const learning::LearnerConfig base = learning::LearnerConfig::load(x.learner, agents.names());
-  YAML::Node y = YAML::LoadFile(x.learner);
-  if (!y || y.IsNull()) y = YAML::Node(YAML::NodeType::Map);
-  if (x.eval) {
-    if (!y["eval"]) y["eval"] = YAML::Node(YAML::NodeType::Map);
-    mergeYaml(y["eval"], x.eval);
-  }
-  if (v.learner) mergeYaml(y, v.learner);
-  y["method"] = v.method;
+  std::string own_task;
+  YAML::Node y = mergedVariantLearner(x, &v, &own_task);
   // environment.task: absolute, or a rewritten copy for a planner variant.
-  std::string task = base.taskPath();
-  if (v.learner && v.learner["environment"] && v.learner["environment"].IsMap() && v.learner["environment"]["task"])
-    task = (fs::path(x.path).parent_path() / v.learner["environment"]["task"].as<std::string>()).lexically_normal().string();
+  std::string task = own_task.empty() ? base.taskPath() : own_task;
   if (!v.planner.empty()) {
     YAML::Node t = YAML::LoadFile(task);
     const std::string scene = t["scene"] ? t["scene"].as<std::string>() : "scenes/drawer.yaml";
