@@ -45,6 +45,8 @@ low_level:                  # the parameter MLP, eq. (2)
   input_bounds: workspace   # network input normalisation: workspace (the table's extents) or
                             #   randomization (the ranges the scene samples: block x/y, handle x/y
                             #   from cabinet x/y and the drawer opening)
+  input: observation        # what the network reads: observation (every object's state, the paper's)
+                            #   or target (the skill instance's target and a skill one-hot: one size for every task)
 
 exploration:                # Algorithm 2 (improved, improved-literal)
   coin: 0.5                 # P(an episode takes the low-exploring branch)
