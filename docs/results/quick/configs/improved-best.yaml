@@ -30,6 +30,7 @@ low_level:
   noise: 0.2
   parameter_frame: object
   input_bounds: randomization
+  input: observation
 exploration:
   coin: 0.5
   high_updates: paper

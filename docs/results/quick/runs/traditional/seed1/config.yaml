@@ -1,13 +1,14 @@
-# skillseq train: the resolved configuration of this run (readable as a learner config).
+# skillseq train: the resolved configuration of this run; `train --config` takes it as a learner config
+# (the run: section, this run's record, is ignored there: give --seed and --steps).
 run:
   seed: 1
   steps: 2000
-  git_revision: d08ab2d5cb1c7b457af23b0c8dbc8cee99638fdf
+  git_revision: 2cf676a6f77504ff7c5c8664dcb7de9f57aa69c0
   git_dirty: false
   inputs:
-    learner: {path: "/work/main/results/quick/configs/traditional.yaml", fnv1a: "c1f1cafdee60af6a"}
-    task: {path: "/work/main/data/task.yaml", fnv1a: "91319d83cfb00e73"}
-    scene: {path: "/work/main/data/scenes/drawer.yaml", fnv1a: "3b84160803301b13"}
+    learner: {path: "/work/main/results/quick/configs/traditional.yaml", fnv1a: "b02bac4746107bce"}
+    task: {path: "/work/main/data/task.yaml", fnv1a: "6569a4913198fe2d"}
+    scene: {path: "/work/main/data/scenes/drawer.yaml", fnv1a: "bd155a8f1c1fc461"}
     urdf: {path: "/work/main/data/robots/baxter/baxter_right_arm.urdf", fnv1a: "b527d769a03dff0a"}
   config: "/work/main/results/quick/configs/traditional.yaml"
 method: traditional
