@@ -57,4 +57,18 @@ grep -q "  stage success   1: .*  3: " eval.txt && ! grep -q " 4: " eval.txt || 
 grep -q '"blue"' episode.json || fail "the episode file does not name the blue block"
 "$exe" viewer episode.json --out episode.html > viewer.txt 2>&1 || { cat viewer.txt; fail "viewer failed"; }
 [ -s episode.html ] || fail "no viewer page"
+# An experiment mixing tasks of different stage counts is refused before any run.
+cat > mixed.yaml <<YAML
+learner: learner.yaml
+steps: 60
+seeds: [1]
+methods:
+  - improved
+  - name: stacking
+    method: improved
+    learner: {environment: {task: stack_blocks}}
+YAML
+if "$exe" compare --config mixed.yaml --out mixed_results > mixed.txt 2>&1; then fail "compare ran a mixed-stage experiment"; fi
+grep -q "mixed.yaml:.*'stacking': its task has 2 stages, variant 'improved''s 3" mixed.txt || fail "mixed experiment: $(cat mixed.txt)"
+[ ! -e mixed_results/runs ] || fail "the mixed experiment started runs"
 echo "task_family_e2e_test: a three-stage task from $work/red_away.yaml trained, aggregated, evaluated, recorded and viewed"

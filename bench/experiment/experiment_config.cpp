@@ -177,6 +177,27 @@ Experiment loadExperiment(const std::string& path, const learning::AgentRegistry
   if (x.eval) check_merged(root["eval"], nullptr);
   for (std::size_t i = 0; i < x.variants.size(); ++i)
     if (x.variants[i].learner.IsMap()) check_merged(root["methods"][i]["learner"], &x.variants[i]);
+  // One results directory aggregates one task's stages: variants on tasks with
+  // different stage counts belong in experiments of their own (refused here,
+  // before any run, rather than by aggregate after them).
+  const learning::LearnerConfig base = learning::LearnerConfig::load(x.learner, agents.names());
+  int stages = -1;
+  std::string first;
+  for (std::size_t i = 0; i < x.variants.size(); ++i) {
+    std::string task;
+    mergedVariantLearner(x, &x.variants[i], &task);
+    if (task.empty()) task = base.taskPath();
+    if (task.empty() || base.environment.kind != "task") continue;
+    const int n = skills::TaskConfig::load(task).task.numStages();
+    if (stages < 0) {
+      stages = n;
+      first = x.variants[i].name;
+    } else if (n != stages) {
+      failAt(path, root["methods"][i], "methods[] '" + x.variants[i].name + "': its task has " + std::to_string(n) +
+                                           " stages, variant '" + first + "''s " + std::to_string(stages) +
+                                           "; one experiment holds the variants of one task's stage count");
+    }
+  }
   return x;
 }
 
