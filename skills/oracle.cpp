@@ -1,7 +1,7 @@
 #include "skills/oracle.h"
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -19,10 +19,10 @@ std::array<double, 2> toWorld(const Eigen::Isometry3d& X_WD, const Eigen::Vector
 
 // Where Put aims in drawer d: the centre while no block lies in the drawer;
 // else the first spot of a grid over the put window (centre first, then along
-// y, where the window is +-7 cm, then 4 cm toward the drawer's front) that keeps 1.5 block sizes
-// from every block inside, or failing that the spot farthest from them. A
-// dropped block lands a few cm from where it was released, so the grid, not
-// fixed slots, finds the room that is left.
+// y, where the window is +-7 cm, then 4 cm toward the drawer's front) that
+// keeps 1.5 block sizes from every block inside, or failing that the spot
+// farthest from them. A dropped block lands a few cm from where it was
+// released, so the grid, not fixed slots, finds the room that is left.
 std::array<double, 2> drawerSpot(const world::WorldState& s, const world::SceneConfig& c, int d) {
   const Eigen::Isometry3d& X_WD = s.drawers[static_cast<std::size_t>(d)].X_WDrawer;
   std::vector<std::pair<Eigen::Vector2d, double>> inside;  // drawer-frame (x, y), wanted clearance

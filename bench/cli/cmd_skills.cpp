@@ -150,10 +150,11 @@ void runTasks(const TasksOptions& o) {
     const skills::TaskConfig config = skills::TaskConfig::load(skills::resolveTaskPath(name));
     skills::TaskEnv env(config);
     env.reset(o.seed);
+    const std::vector<skills::SkillIndex> plan = skills::oraclePlan(env);
     std::string plan_text;
-    for (const skills::SkillIndex k : skills::oraclePlan(env))
+    for (const skills::SkillIndex k : plan)
       plan_text += (plan_text.empty() ? "" : ", ") + config.task.skills[static_cast<std::size_t>(k)].name;
-    const int plan_length = static_cast<int>(skills::oraclePlan(env).size());
+    const int plan_length = static_cast<int>(plan.size());
     const ExpertSummary sum = runExpert(config, o.episodes, o.seed, false);
     const double final_success = sum.success.empty() ? 0.0 : sum.success.back();
     std::vector<std::string> stage_names;

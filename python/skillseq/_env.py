@@ -67,6 +67,9 @@ def _skill_of(skill, names=None):
         of_kind = [i for i, n in enumerate(names) if n.split(":")[0] == skill]
         if len(of_kind) == 1:
             return of_kind[0]
+        if of_kind:
+            raise ValueError(f"skill {skill!r} has {len(of_kind)} instances in this task: "
+                             f"{', '.join(names[i] for i in of_kind)}; name one")
         raise ValueError(f"unknown skill {skill!r} for this task; its skill instances: {', '.join(names)}")
     if isinstance(skill, (bool, np.bool_)):
         raise ValueError(f"action skill must be an int index or a name (got {skill!r})")
