@@ -21,6 +21,7 @@ namespace skillseq::bench {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kReturnWindow = 20;  // training episodes in the moving window of the training curves
 }  // namespace
 
 // ---- run files --------------------------------------------------------------
@@ -429,83 +430,168 @@ std::vector<double> finalValues(const VariantRuns& v, int what) {
   return x;
 }
 
-void requireStages(const ResultsRuns& runs, int stages, const std::string& dir, const std::string& why) {
-  for (const VariantRuns& v : runs.variants)
-    for (const RunData& r : v.runs)
-      if (r.num_stages != stages)
-        throw Error(dir + ": runs/" + r.variant + "/seed" + std::to_string(r.seed) + " has " +
-                    std::to_string(r.num_stages) + " stages, expected " + std::to_string(stages) + ": " + why);
+namespace {
+
+std::string revisionOf(const RunData& r) {
+  return r.git_revision.empty() ? std::string("(not recorded)") : r.git_revision + (r.git_dirty ? " (dirty tree)" : "");
 }
 
-int aggregate(const std::string& results_dir, const AggregateOptions& options, ResultsRuns* runs) {
-  ResultsRuns loaded = readFinishedRuns(results_dir);
-  const ExperimentIndex& index = loaded.index;
-  std::vector<VariantRuns>& variants = loaded.variants;
-  const int used = loaded.used, skipped = loaded.skipped;
-  // One task's stage count per results directory (aggregate tasks separately).
-  const int S = variants.front().runs.front().num_stages;
-  for (const VariantRuns& v : variants)
-    for (const RunData& r : v.runs)
-      if (r.num_stages != S)
-        throw Error(results_dir + ": runs/" + r.variant + "/seed" + std::to_string(r.seed) + " has " +
-                    std::to_string(r.num_stages) + " stages, runs/" + variants.front().runs.front().variant + "/seed" +
-                    std::to_string(variants.front().runs.front().seed) + " " + std::to_string(S) +
-                    "; aggregate the runs of one task at a time");
-  const std::string last = std::to_string(S);  // the last stage's number, in texts
-  // Per-stage panels: 2 x 2 for four stages, up to 3 or 4 columns for more.
-  const int cols = S <= 1 ? 1 : S <= 4 ? 2 : S <= 9 ? 3 : 4;
-  const int rows = (S + cols - 1) / cols;
-  std::uint64_t budget = index.steps, every = 0;
+std::string inputOf(const RunData& r, const std::string& role) {
+  const auto it = r.inputs.find(role);
+  return it == r.inputs.end() ? std::string("(not recorded)") : it->second.first;
+}
+
+std::string runName(const RunData& r) { return "runs/" + r.variant + "/seed" + std::to_string(r.seed); }
+
+// The first provenance difference among the runs ("" if none): one revision,
+// scene and URDF for all, one learner and task file per variant.
+std::string mixedProvenance(const std::vector<VariantRuns>& variants) {
+  std::string mixed;
+  const RunData& first = variants.front().runs.front();
   for (const VariantRuns& v : variants)
     for (const RunData& r : v.runs) {
-      budget = std::max(budget, r.steps);
-      if (every == 0) every = r.eval_every;
+      if (!mixed.empty()) break;
+      if (revisionOf(r) != revisionOf(first))
+        mixed = "git revision: " + runName(first) + " " + revisionOf(first) + ", " + runName(r) + " " + revisionOf(r);
+      for (const char* role : {"scene", "urdf"})
+        if (mixed.empty() && inputOf(r, role) != inputOf(first, role))
+          mixed = std::string(role) + " file: " + runName(first) + " " + inputOf(first, role) + ", " + runName(r) + " " +
+                  inputOf(r, role);
+      for (const char* role : {"learner", "task"})
+        if (mixed.empty() && inputOf(r, role) != inputOf(v.runs.front(), role))
+          mixed = std::string(role) + " file of variant " + v.name + ": " + runName(v.runs.front()) + " " +
+                  inputOf(v.runs.front(), role) + ", " + runName(r) + " " + inputOf(r, role);
     }
+  return mixed;
+}
 
-  // Provenance: one revision and one scene and URDF for all runs, one learner
-  // and task file per variant, unless --allow-mixed.
-  const auto revision_of = [](const RunData& r) {
-    return r.git_revision.empty() ? std::string("(not recorded)") : r.git_revision + (r.git_dirty ? " (dirty tree)" : "");
-  };
-  const auto input_of = [](const RunData& r, const std::string& role) {
-    const auto it = r.inputs.find(role);
-    return it == r.inputs.end() ? std::string("(not recorded)") : it->second.first;
-  };
-  const auto run_name = [](const RunData& r) { return "runs/" + r.variant + "/seed" + std::to_string(r.seed); };
-  std::string mixed;
-  {
-    const RunData& first = variants.front().runs.front();
-    for (const VariantRuns& v : variants)
-      for (const RunData& r : v.runs) {
-        if (!mixed.empty()) break;
-        if (revision_of(r) != revision_of(first))
-          mixed = "git revision: " + run_name(first) + " " + revision_of(first) + ", " + run_name(r) + " " + revision_of(r);
-        for (const char* role : {"scene", "urdf"})
-          if (mixed.empty() && input_of(r, role) != input_of(first, role))
-            mixed = std::string(role) + " file: " + run_name(first) + " " + input_of(first, role) + ", " + run_name(r) +
-                    " " + input_of(r, role);
-        for (const char* role : {"learner", "task"})
-          if (mixed.empty() && input_of(r, role) != input_of(v.runs.front(), role))
-            mixed = std::string(role) + " file of variant " + v.name + ": " + run_name(v.runs.front()) + " " +
-                    input_of(v.runs.front(), role) + ", " + run_name(r) + " " + input_of(r, role);
+// Tests of `reference` against every other variant on final success of the last stage.
+// Paired when both have the same training seeds and the same evaluation scenes
+// (the pairs share the scene list and the seed's training-scene sequence):
+// exact sign-flip permutation test on the per-seed differences. Otherwise
+// Welch's t-test. Holm–Bonferroni over the family of these comparisons.
+struct Comparison {
+  const VariantRuns* v;
+  bool paired{false};
+  WelchResult welch;
+  bool has_welch{false};
+  TestResult flip, paired_t;
+  bool has_paired_t{false};
+  std::string test;  // "sign-flip", "welch" or "" (too few seeds)
+  double p{kNaN};
+  double holm{kNaN};
+};
+
+std::vector<Comparison> compareWithReference(const std::vector<VariantRuns>& variants, const VariantRuns& reference,
+                                             int stage) {
+  std::vector<Comparison> comparisons;
+  for (const VariantRuns& v : variants) {
+    if (&v == &reference) continue;
+    Comparison c;
+    c.v = &v;
+    const std::vector<double> a = finalValues(reference, stage), b = finalValues(v, stage);
+    if (a.size() >= 2 && b.size() >= 2) {
+      c.welch = welchTTest(a, b);
+      c.has_welch = true;
+      c.test = "welch";
+      c.p = c.welch.p;
+    }
+    if (sameDesign(reference, v) && !a.empty()) {
+      c.paired = true;
+      c.flip = signFlipTest(a, b);
+      c.test = "sign-flip";
+      c.p = c.flip.p;
+      if (a.size() >= 2) {
+        c.paired_t = pairedTTest(a, b);
+        c.has_paired_t = true;
       }
+    }
+    comparisons.push_back(c);
   }
-  if (!mixed.empty() && !options.allow_mixed)
-    throw Error(results_dir + ": the runs differ in their " + mixed +
-                "; aggregate runs of one revision and one set of inputs (rerun the stale ones with "
-                "`compare --rerun-stale`), or pass --allow-mixed to aggregate them anyway");
-  if (skipped) std::fprintf(stderr, "aggregate: %d unfinished run(s) left out\n", skipped);
+  std::vector<double> ps;
+  for (const Comparison& c : comparisons)
+    if (!c.test.empty()) ps.push_back(c.p);
+  const std::vector<double> adjusted = holmAdjust(ps);
+  std::size_t i = 0;
+  for (Comparison& c : comparisons)
+    if (!c.test.empty()) c.holm = adjusted[i++];
+  return comparisons;
+}
 
+// Provenance: revisions and input hashes (FNV-1a 64 of the file bytes, from each run's config.yaml).
+std::string provenanceSection(const std::vector<VariantRuns>& variants, const std::string& mixed,
+                              const std::string& results_dir) {
+  std::ostringstream md;
+  std::map<std::string, int> revisions;
+  for (const VariantRuns& v : variants)
+    for (const RunData& r : v.runs) ++revisions[revisionOf(r)];
+  md << "\nProvenance (each run's config.yaml): git revision";
+  md << (revisions.size() > 1 ? "s " : " ");
+  bool first = true;
+  for (const auto& [rev, n] : revisions) {
+    md << (first ? "" : ", ") << "`" << rev << "` (" << n << " run" << (n == 1 ? "" : "s") << ")";
+    first = false;
+  }
+  md << ".";
+  if (!mixed.empty()) md << " **Mixed runs (--allow-mixed): " << mixed << ".**";
+  md << " Input files by FNV-1a 64 content hash (a cell lists every distinct hash among the variant's runs):\n\n"
+     << "| variant | learner | task | scene | urdf |\n|---|---|---|---|---|\n";
+  for (const VariantRuns& v : variants) {
+    md << "| " << v.name << " |";
+    for (const char* role : {"learner", "task", "scene", "urdf"}) {
+      std::vector<std::string> hashes;
+      for (const RunData& r : v.runs)
+        if (std::find(hashes.begin(), hashes.end(), inputOf(r, role)) == hashes.end()) hashes.push_back(inputOf(r, role));
+      md << " ";
+      for (std::size_t i = 0; i < hashes.size(); ++i) md << (i ? ", " : "") << "`" << hashes[i] << "`";
+      md << " |";
+    }
+    md << "\n";
+  }
+  const std::string sidecar = results_dir + "/plan_bench.csv.provenance";
+  if (fs::exists(results_dir + "/plan_bench.csv"))
+    md << "\n`plan_bench.csv` provenance: " << (fs::exists(sidecar) ? "`plan_bench.csv.provenance`" : "not recorded") << ".\n";
+  return md.str();
+}
+
+// Planner ablation: compare's plan-bench of each planner variant beside what it learned ("" without one).
+std::string plannerSection(const std::vector<VariantRuns>& variants, const std::string& results_dir, int S) {
+  const std::string plan_bench = results_dir + "/plan_bench.csv";
+  if (!fs::exists(plan_bench)) return "";
+  const std::string last = std::to_string(S);
+  std::ostringstream md;
+  md << "\nPlanner ablation: `skillseq plan-bench` of each variant's planner on the standard query set "
+        "(its own task config; `plan_bench.csv`; times are wall clock on the machine that ran `compare`) "
+        "beside the variant's final greedy stage-" << last << " success and return (mean over seeds):\n\n"
+     << "| variant | planner | plan success | median plan [ms] | p95 [ms] | median checks | stage " << last << " | mean return |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& f : readCsv(plan_bench)) {
+    if (f.size() < 12) throw Error(plan_bench + ": expected 12 columns, got " + std::to_string(f.size()));
+    const VariantRuns* v = findVariant(variants, f[0]);
+    md << "| " << f[0] << " | " << f[1] << " | " << cell(toD(f[4], plan_bench)) << " | " << cell(toD(f[5], plan_bench), 3)
+       << " | " << cell(toD(f[6], plan_bench), 3) << " | " << cell(toD(f[10], plan_bench), 6) << " | "
+       << (v ? cell(moments(finalValues(*v, S - 1)).mean) : "no runs") << " | "
+       << (v ? cell(moments(finalValues(*v, S)).mean, 4) : "no runs") << " |\n";
+  }
+  return md.str();
+}
+
+// The figures and their data (RESULTS/figures/): Fig. 4 (training and greedy
+// return), Fig. 5 (per-stage greedy and training success), Fig. 6 and its
+// source split (positive samples), Fig. 7 (under-sampling) and the planner
+// ablation, per the experiment's figure roles. Returns their names.
+std::vector<std::string> writeFigures(const std::string& results_dir, const ResultsRuns& loaded, int S,
+                                      const std::vector<std::uint64_t>& eval_grid,
+                                      const std::vector<std::uint64_t>& train_grid, bool plots) {
+  const ExperimentIndex& index = loaded.index;
+  const std::vector<VariantRuns>& variants = loaded.variants;
   const fs::path fig_dir = fs::path(results_dir) / "figures";
   fs::create_directories(fig_dir);
   const std::string fd = fig_dir.string();
+  // Per-stage panels: 2 x 2 for four stages, up to 3 or 4 columns for more.
+  const int cols = S <= 1 ? 1 : S <= 4 ? 2 : S <= 9 ? 3 : 4;
+  const int rows = (S + cols - 1) / cols;
 
-  // Grids. Evaluations: eval.every multiples and the budget. Training curves:
-  // 100 intervals of the budget (rounded to 10 steps).
-  const std::vector<std::uint64_t> eval_grid = multiplesGrid(every, budget, false);
-  const std::uint64_t train_step = std::max<std::uint64_t>(10, (budget / 100 + 9) / 10 * 10);
-  const std::vector<std::uint64_t> train_grid = multiplesGrid(train_step, budget, true);
-  constexpr int kReturnWindow = 20;
 
   // Fig. 4: training return (moving mean of the last 20 episodes), all variants.
   {
@@ -633,8 +719,58 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
       figures.push_back("fig_planner");
     }
   }
-  if (options.plots)
+  if (plots)
     for (const auto& f : figures) runGnuplot(fd, f);
+  return figures;
+}
+
+}  // namespace
+
+void requireStages(const ResultsRuns& runs, int stages, const std::string& dir, const std::string& why) {
+  for (const VariantRuns& v : runs.variants)
+    for (const RunData& r : v.runs)
+      if (r.num_stages != stages)
+        throw Error(dir + ": runs/" + r.variant + "/seed" + std::to_string(r.seed) + " has " +
+                    std::to_string(r.num_stages) + " stages, expected " + std::to_string(stages) + ": " + why);
+}
+
+int aggregate(const std::string& results_dir, const AggregateOptions& options, ResultsRuns* runs) {
+  ResultsRuns loaded = readFinishedRuns(results_dir);
+  const ExperimentIndex& index = loaded.index;
+  std::vector<VariantRuns>& variants = loaded.variants;
+  const int used = loaded.used, skipped = loaded.skipped;
+  // One task's stage count per results directory (aggregate tasks separately).
+  const int S = variants.front().runs.front().num_stages;
+  for (const VariantRuns& v : variants)
+    for (const RunData& r : v.runs)
+      if (r.num_stages != S)
+        throw Error(results_dir + ": runs/" + r.variant + "/seed" + std::to_string(r.seed) + " has " +
+                    std::to_string(r.num_stages) + " stages, runs/" + variants.front().runs.front().variant + "/seed" +
+                    std::to_string(variants.front().runs.front().seed) + " " + std::to_string(S) +
+                    "; aggregate the runs of one task at a time");
+  const std::string last = std::to_string(S);  // the last stage's number, in texts
+  std::uint64_t budget = index.steps, every = 0;
+  for (const VariantRuns& v : variants)
+    for (const RunData& r : v.runs) {
+      budget = std::max(budget, r.steps);
+      if (every == 0) every = r.eval_every;
+    }
+
+  // Provenance: one revision and one scene and URDF for all runs, one learner
+  // and task file per variant, unless --allow-mixed.
+  const std::string mixed = mixedProvenance(variants);
+  if (!mixed.empty() && !options.allow_mixed)
+    throw Error(results_dir + ": the runs differ in their " + mixed +
+                "; aggregate runs of one revision and one set of inputs (rerun the stale ones with "
+                "`compare --rerun-stale`), or pass --allow-mixed to aggregate them anyway");
+  if (skipped) std::fprintf(stderr, "aggregate: %d unfinished run(s) left out\n", skipped);
+
+  // Grids. Evaluations: eval.every multiples and the budget. Training curves:
+  // 100 intervals of the budget (rounded to 10 steps).
+  const std::vector<std::uint64_t> eval_grid = multiplesGrid(every, budget, false);
+  const std::uint64_t train_step = std::max<std::uint64_t>(10, (budget / 100 + 9) / 10 * 10);
+  const std::vector<std::uint64_t> train_grid = multiplesGrid(train_step, budget, true);
+  const std::vector<std::string> figures = writeFigures(results_dir, loaded, S, eval_grid, train_grid, options.plots);
 
   // ---- summary -------------------------------------------------------------
   std::vector<std::uint64_t> sample_marks{2000, 5000, 10000};
@@ -694,55 +830,7 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
   for (std::size_t i = 0; i < sample_marks.size(); ++i) md3 << "---|";
   md3 << "\n";
 
-  // Tests of `reference` against every other variant on final success of the last stage.
-  // Paired when both have the same training seeds and the same evaluation scenes
-  // (the pairs share the scene list and the seed's training-scene sequence):
-  // exact sign-flip permutation test on the per-seed differences. Otherwise
-  // Welch's t-test. Holm–Bonferroni over the family of these comparisons.
-  struct Comparison {
-    const VariantRuns* v;
-    bool paired{false};
-    WelchResult welch;
-    bool has_welch{false};
-    TestResult flip, paired_t;
-    bool has_paired_t{false};
-    std::string test;  // "sign-flip", "welch" or "" (too few seeds)
-    double p{kNaN};
-    double holm{kNaN};
-  };
-  std::vector<Comparison> comparisons;
-  for (const VariantRuns& v : variants) {
-    if (&v == reference) continue;
-    Comparison c;
-    c.v = &v;
-    const std::vector<double> a = final_of(*reference, S - 1), b = final_of(v, S - 1);
-    if (a.size() >= 2 && b.size() >= 2) {
-      c.welch = welchTTest(a, b);
-      c.has_welch = true;
-      c.test = "welch";
-      c.p = c.welch.p;
-    }
-    if (sameDesign(*reference, v) && !a.empty()) {
-      c.paired = true;
-      c.flip = signFlipTest(a, b);
-      c.test = "sign-flip";
-      c.p = c.flip.p;
-      if (a.size() >= 2) {
-        c.paired_t = pairedTTest(a, b);
-        c.has_paired_t = true;
-      }
-    }
-    comparisons.push_back(c);
-  }
-  {
-    std::vector<double> ps;
-    for (const Comparison& c : comparisons)
-      if (!c.test.empty()) ps.push_back(c.p);
-    const std::vector<double> adjusted = holmAdjust(ps);
-    std::size_t i = 0;
-    for (Comparison& c : comparisons)
-      if (!c.test.empty()) c.holm = adjusted[i++];
-  }
+  const std::vector<Comparison> comparisons = compareWithReference(variants, *reference, S - 1);
   int holm_m = 0;
   for (const Comparison& c : comparisons) holm_m += c.test.empty() ? 0 : 1;
   md4 << "\nTests of `" << reference->name << "` against each other variant on final stage-" << last
@@ -875,55 +963,8 @@ int aggregate(const std::string& results_dir, const AggregateOptions& options, R
     csv << "\n";
   }
   md << md_pool.str() << md2.str() << md3.str() << md4.str() << md_phys.str();
-  // Provenance: revisions and input hashes (FNV-1a 64 of the file bytes, from each run's config.yaml).
-  {
-    std::map<std::string, int> revisions;
-    for (const VariantRuns& v : variants)
-      for (const RunData& r : v.runs) ++revisions[revision_of(r)];
-    md << "\nProvenance (each run's config.yaml): git revision";
-    md << (revisions.size() > 1 ? "s " : " ");
-    bool first = true;
-    for (const auto& [rev, n] : revisions) {
-      md << (first ? "" : ", ") << "`" << rev << "` (" << n << " run" << (n == 1 ? "" : "s") << ")";
-      first = false;
-    }
-    md << ".";
-    if (!mixed.empty()) md << " **Mixed runs (--allow-mixed): " << mixed << ".**";
-    md << " Input files by FNV-1a 64 content hash (a cell lists every distinct hash among the variant's runs):\n\n"
-       << "| variant | learner | task | scene | urdf |\n|---|---|---|---|---|\n";
-    for (const VariantRuns& v : variants) {
-      md << "| " << v.name << " |";
-      for (const char* role : {"learner", "task", "scene", "urdf"}) {
-        std::vector<std::string> hashes;
-        for (const RunData& r : v.runs)
-          if (std::find(hashes.begin(), hashes.end(), input_of(r, role)) == hashes.end()) hashes.push_back(input_of(r, role));
-        md << " ";
-        for (std::size_t i = 0; i < hashes.size(); ++i) md << (i ? ", " : "") << "`" << hashes[i] << "`";
-        md << " |";
-      }
-      md << "\n";
-    }
-    const std::string sidecar = results_dir + "/plan_bench.csv.provenance";
-    if (fs::exists(results_dir + "/plan_bench.csv"))
-      md << "\n`plan_bench.csv` provenance: " << (fs::exists(sidecar) ? "`plan_bench.csv.provenance`" : "not recorded") << ".\n";
-  }
-  // Planner ablation: compare's plan-bench of each planner variant beside what it learned.
-  const std::string plan_bench = results_dir + "/plan_bench.csv";
-  if (fs::exists(plan_bench)) {
-    md << "\nPlanner ablation: `skillseq plan-bench` of each variant's planner on the standard query set "
-          "(its own task config; `plan_bench.csv`; times are wall clock on the machine that ran `compare`) "
-          "beside the variant's final greedy stage-" << last << " success and return (mean over seeds):\n\n"
-       << "| variant | planner | plan success | median plan [ms] | p95 [ms] | median checks | stage " << last << " | mean return |\n"
-       << "|---|---|---|---|---|---|---|---|\n";
-    for (const auto& f : readCsv(plan_bench)) {
-      if (f.size() < 12) throw Error(plan_bench + ": expected 12 columns, got " + std::to_string(f.size()));
-      const VariantRuns* v = findVariant(variants, f[0]);
-      md << "| " << f[0] << " | " << f[1] << " | " << cell(toD(f[4], plan_bench)) << " | " << cell(toD(f[5], plan_bench), 3)
-         << " | " << cell(toD(f[6], plan_bench), 3) << " | " << cell(toD(f[10], plan_bench), 6) << " | "
-         << (v ? cell(moments(final_of(*v, S - 1)).mean) : "no runs") << " | "
-         << (v ? cell(moments(final_of(*v, S)).mean, 4) : "no runs") << " |\n";
-    }
-  }
+  md << provenanceSection(variants, mixed, results_dir);
+  md << plannerSection(variants, results_dir, S);
   md << "\nCurves: each run is put on a common grid by sample-and-hold (the last value at or before x). "
         "Evaluations are labelled with the eval.every multiple whose crossing triggered them (they run at the end "
         "of that episode, at most one episode later) and the final one with the budget. Training curves use a grid "
