@@ -15,6 +15,7 @@ struct ConfigMap::Impl {
   struct Layer {
     YAML::Node node;  // a mapping
     std::string file;
+    bool positions{true};  // false: overrides, whose parsed values carry no file line
   };
   std::vector<Layer> layers;  // bottom to top; never empty
   std::string path;  // dotted
@@ -44,6 +45,12 @@ namespace {
 std::string location(const std::string& file, const YAML::Mark& mark) {
   if (mark.is_null()) return file;
   return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+// Where in a layer: its file and line, or only its origin for overrides (each
+// value was parsed on its own, so its line and column would always be 1:1).
+std::string location(const ConfigMap::Impl::Layer& layer, const YAML::Mark& mark) {
+  return layer.positions ? location(layer.file, mark) : layer.file;
 }
 
 std::string dotted(const std::string& path, std::string_view key) {
@@ -147,7 +154,7 @@ ConfigMap ConfigMap::fromOverrides(const std::vector<std::pair<std::string, std:
     node[parts.back()] = value;
   }
   auto impl = std::make_shared<Impl>();
-  impl->layers.push_back({root, origin});
+  impl->layers.push_back({root, origin, false});
   return ConfigMap(impl);
 }
 
@@ -169,13 +176,13 @@ std::vector<std::string> ConfigMap::keys() const {
 
 std::string ConfigMap::where(std::string_view key) const {
   if (!key.empty())
-    if (const Impl::Layer* l = impl_->layerOf(key)) return location(l->file, l->node[std::string(key)].Mark());
-  return location(impl_->top().file, impl_->top().node.Mark());
+    if (const Impl::Layer* l = impl_->layerOf(key)) return location(*l, l->node[std::string(key)].Mark());
+  return location(impl_->top(), impl_->top().node.Mark());
 }
 
 std::string ConfigMap::where(std::string_view key, std::size_t index) const {
   const YAML::Node list = impl_->value(key);
-  if (list.IsSequence() && index < list.size()) return location(impl_->layerOf(key)->file, list[index].Mark());
+  if (list.IsSequence() && index < list.size()) return location(*impl_->layerOf(key), list[index].Mark());
   return where(key);
 }
 
@@ -201,7 +208,7 @@ std::vector<ConfigMap::Impl::Layer> subLayers(const ConfigMap& map, const Config
   for (const ConfigMap::Impl::Layer& l : impl.layers) {
     const YAML::Node& n = l.node;
     const YAML::Node child = n[std::string(key)];
-    if (child && child.IsMap()) out.push_back({child, l.file});
+    if (child && child.IsMap()) out.push_back({child, l.file, l.positions});
     if (&l == top) break;
   }
   if (out.empty()) out.push_back({YAML::Node(YAML::NodeType::Map), impl.top().file});
@@ -236,12 +243,12 @@ std::vector<ConfigMap> ConfigMap::list(std::string_view key) {
   const YAML::Node node = l->node[std::string(key)];
   if (!node.IsSequence()) fail(key, "expected a list of mappings");
   for (std::size_t i = 0; i < node.size(); ++i) {
-    if (!node[i].IsMap()) throw ConfigError(location(l->file, node[i].Mark()) + ": " + dotted(impl_->path, key) +
+    if (!node[i].IsMap()) throw ConfigError(location(*l, node[i].Mark()) + ": " + dotted(impl_->path, key) +
                                             "[" + std::to_string(i) + "]: expected a mapping of keys");
     auto impl = std::make_shared<Impl>();
     impl->path = dotted(impl_->path, key) + "[" + std::to_string(i) + "]";
     impl->log = impl_->log;
-    impl->layers.push_back({node[i], l->file});
+    impl->layers.push_back({node[i], l->file, l->positions});
     impl_->children.push_back(impl);
     out.push_back(ConfigMap(impl));
   }
@@ -381,7 +388,7 @@ void ConfigMap::finish() const {
       if (!impl_->used.count(key)) {
         std::string known;
         for (const auto& k : impl_->used) known += (known.empty() ? "" : ", ") + k;
-        throw ConfigError(location(l.file, item.first.Mark()) + ": unknown key '" + dotted(impl_->path, key) + "'" +
+        throw ConfigError(location(l, item.first.Mark()) + ": unknown key '" + dotted(impl_->path, key) + "'" +
                           (known.empty() ? "" : " (known here: " + known + ")"));
       }
     }

@@ -59,8 +59,11 @@ def test_config_errors_are_python_exceptions(tmp_path):
     bad.write_text(f"scene: {skillseq.data_dir()}/scenes/drawer.yaml\nenv:\n  max_steps: 0\n")
     with pytest.raises(skillseq.ConfigError, match="max_steps"):
         skillseq.TaskEnv(task=bad)
-    with pytest.raises(skillseq.ConfigError, match="unknown planner 'RRTconect'"):
+    # An override's error names it by key ("override: planner.planner: ..."), not by a line of the file.
+    with pytest.raises(skillseq.ConfigError, match="^override: planner.planner: unknown planner 'RRTconect'"):
         skillseq.TaskEnv(overrides={"planner.planner": "RRTconect"})
+    with pytest.raises(skillseq.ConfigError, match=r"^override: env.max_steps: expected an integer in \[1, 1000\]"):
+        skillseq.TaskEnv(overrides={"env.max_steps": -4})
     with pytest.raises(skillseq.ConfigError, match="name"):
         skillseq.TaskEnv(overrides={"planner.name": "PRM"})  # not a task key
     with pytest.raises(ValueError):  # ConfigError is a ValueError too
