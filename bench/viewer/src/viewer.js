@@ -305,8 +305,10 @@ function main() {
       hudOutcome.textContent = '';
     }
     const f = s < 0.5 ? a : b;
+    // A task without drawers (stack_blocks) has no opening to show.
     const openings = f.drawer_openings.map((o) => fmt(o * 1000, 0)).join(' / ');
-    hudState.textContent = `drawer ${openings} mm · gripper ${fmt(f.gripper_opening * 1000, 0)} mm · stage ${f.stage}`;
+    const drawers = f.drawer_openings.length ? `drawer ${openings} mm · ` : '';
+    hudState.textContent = `${drawers}gripper ${fmt(f.gripper_opening * 1000, 0)} mm · stage ${f.stage}`;
     timeLabel.textContent = `${fmt(time, 2)} / ${fmt(t1, 2)} s`;
     scrub.value = String(time);
     cursor.style.left = `${(100 * (time - t0)) / span}%`;
