@@ -101,14 +101,8 @@ LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const 
   ConfigMap env = top.section("environment");
   env.readChoice("kind", c.environment.kind, {"task", "toy"});
   env.read("task", c.environment.task);
-  if (!c.environment.task.empty()) {
-    // A file relative to this config, else a shipped task's name (`skillseq tasks`).
-    const std::string file = resolve(dir, c.environment.task);
-    const std::string shipped = skills::tasksDir() + "/" + c.environment.task + ".yaml";
-    const bool named = c.environment.task.find('/') == std::string::npos && !std::filesystem::is_regular_file(file) &&
-                       std::filesystem::is_regular_file(shipped);
-    c.environment.task = named ? shipped : file;
-  }
+  // A file relative to this config, else a shipped task's name (`skillseq tasks`).
+  if (!c.environment.task.empty()) c.environment.task = skills::taskPathFrom(resolve(dir, "."), c.environment.task);
   if (c.environment.kind == "task" && !c.environment.task.empty() && !std::filesystem::is_regular_file(c.environment.task))
     env.fail("task", "no such task file or shipped task '" + c.environment.task + "'");
   ConfigMap toy = env.section("toy");

@@ -291,6 +291,14 @@ std::string tasksDir() { return world::dataDir() + "/tasks"; }
 
 std::string defaultTaskPath() { return world::dataDir() + "/task.yaml"; }
 
+std::string taskPathFrom(const std::string& dir, const std::string& text) {
+  const std::filesystem::path here = (std::filesystem::path(dir) / text).lexically_normal();
+  const std::filesystem::path shipped = std::filesystem::path(tasksDir()) / (text + ".yaml");
+  const bool by_name = text.find('/') == std::string::npos && !std::filesystem::is_regular_file(here) &&
+                       std::filesystem::is_regular_file(shipped);
+  return by_name ? shipped.string() : here.string();
+}
+
 std::vector<std::string> shippedTaskNames() {
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(tasksDir()))

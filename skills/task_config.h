@@ -209,5 +209,9 @@ std::vector<std::string> shippedTaskNames();
 /// A task by file path, or by name (a file NAME.yaml in tasksDir()).
 /// @throws ConfigError naming the shipped tasks when neither exists.
 std::string resolveTaskPath(const std::string& path_or_name);
+/// A config's task key: `text` relative to `dir`, or, when no such file is
+/// there and `text` has no '/', a shipped task of that name; else dir/text
+/// (whose loading then reports it missing). Lexically normal.
+std::string taskPathFrom(const std::string& dir, const std::string& text);
 
 }  // namespace skillseq::skills

@@ -215,11 +215,8 @@ YAML::Node mergedVariantLearner(const Experiment& x, const Variant* v, std::stri
   // it), or a shipped task's name.
   if (v && v->learner.IsMap() && v->learner["environment"] && v->learner["environment"].IsMap() &&
       v->learner["environment"]["task"] && v->learner["environment"]["task"].IsScalar()) {
-    const std::string named = v->learner["environment"]["task"].Scalar();
-    const fs::path here = (fs::path(x.path).parent_path() / named).lexically_normal();
-    const fs::path shipped = fs::path(skills::tasksDir()) / (named + ".yaml");
-    const bool by_name = named.find('/') == std::string::npos && !fs::is_regular_file(here) && fs::is_regular_file(shipped);
-    const std::string resolved = by_name ? shipped.string() : here.string();
+    const std::string resolved =
+        skills::taskPathFrom(fs::path(x.path).parent_path().string(), v->learner["environment"]["task"].Scalar());
     y["environment"]["task"] = resolved;
     if (task) *task = resolved;
   }
