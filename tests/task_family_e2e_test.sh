@@ -57,6 +57,12 @@ grep -q "  stage success   1: .*  3: " eval.txt && ! grep -q " 4: " eval.txt || 
 grep -q '"blue"' episode.json || fail "the episode file does not name the blue block"
 "$exe" viewer episode.json --out episode.html > viewer.txt 2>&1 || { cat viewer.txt; fail "viewer failed"; }
 [ -s episode.html ] || fail "no viewer page"
+# A learner config may name a shipped task instead of a file.
+printf 'environment: {task: stack_blocks}\n' > named.yaml
+"$exe" train --config named.yaml --method random --seed 1 --steps 6 --out named_run --quiet > named.txt 2>&1 \
+  || { cat named.txt; fail "train on a shipped task's name failed"; }
+grep -q "stack_blocks.yaml" named_run/config.yaml || fail "the named task's file is not in the run's config.yaml"
+
 # An experiment mixing tasks of different stage counts is refused before any run.
 cat > mixed.yaml <<YAML
 learner: learner.yaml
