@@ -50,7 +50,7 @@ void runGrasp(MotionExecutor& ex, double x, double y, const SkillInstance& skill
   const world::PartIds& ids = w.partIds();
   const int target = ids.blocks[static_cast<std::size_t>(skill.target)];
   const world::WorldState s = w.state();
-  const double yaw = graspYaw(s, c, skill.target, x, y);
+  double yaw = graspYaw(s, c, skill.target, x, y);
   // The heights are above the table top, or above what the target rests on.
   double base = c.scene.table.top_z;
   int support = ids.table;
@@ -71,12 +71,20 @@ void runGrasp(MotionExecutor& ex, double x, double y, const SkillInstance& skill
   }
   ex.allow(fingers_block);
   if (ex.world().state().finger_left < 0.9 * ex.world().fingerTravel()) ex.gripper(false, "open");
-  // A pre-grasp posture from which the descent and the lift are both straight lines.
-  ex.moveToPose(pose(k.pregrasp_height), "pre-grasp", [&](const Vector7d& q) {
+  // A pre-grasp posture from which the descent and the lift are both straight
+  // lines (`pose` reads `yaw`, so the acceptor follows a change of axis).
+  const MotionExecutor::Acceptor straight = [&](const Vector7d& q) {
     Vector7d at_block;
     return ex.lineFeasible(q, pose(k.grasp_height), lifting, &at_block) &&
            ex.lineFeasible(at_block, pose(k.lift_height), lifting);
-  });
+  };
+  Vector7d q_pre;
+  bool found = ex.solvePose(pose(k.pregrasp_height), q_pre, "pre-grasp", straight, !k.other_axis);
+  if (!found && k.other_axis) {
+    yaw += kPi / 2;
+    found = ex.solvePose(pose(k.pregrasp_height), q_pre, "pre-grasp (other axis)", straight);
+  }
+  if (found) ex.moveTo(q_pre, "pre-grasp");
   ex.plannerAllow(lifting);
   // Guarded: a finger landing on the block stops the descent instead of crushing it.
   ex.moveLine(pose(k.grasp_height), c.motion.line_speed, LineMode::kGuarded, "descend");

@@ -272,12 +272,14 @@ void MotionExecutor::hold(double seconds) {
 }
 
 bool MotionExecutor::solvePose(const Eigen::Isometry3d& X_WT, Vector7d& q, const std::string& phase,
-                               const Acceptor& accept) {
+                               const Acceptor& accept, bool record_failure) {
+  if (failed_) return false;
   const auto t0 = Clock::now();
   const planning::IkResult ik = planning::solveIk(
       *kinematics_, X_WT, world_.jointPositions(), config_.ik, rng_,
       [&](const Vector7d& c) { return valid(c) && (!accept || accept(c)); });
   outcome_.ik_ms += msSince(t0);
+  if (!ik.solved() && !record_failure) return false;
   if (!ik.solved()) {
     return fail(SkillStatus::kUnreachable,
                 phase + ": IK " + std::string(planning::toString(ik.status)) + " (residual " +

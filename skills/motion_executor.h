@@ -80,8 +80,10 @@ class MotionExecutor {
   void hold(double seconds);
 
   /// Collision-free IK for a tool pose; false (with the outcome filled) if none.
+  /// `record_failure` false: false without failing the skill (the caller has
+  /// another pose to try).
   bool solvePose(const Eigen::Isometry3d& X_WT, Vector7d& q, const std::string& phase,
-                 const Acceptor& accept = {});
+                 const Acceptor& accept = {}, bool record_failure = true);
 
   /// Attaches the (first) block both fingers touch to the tool in the
   /// collision model, else detaches.

@@ -211,6 +211,7 @@ TaskConfig TaskConfig::read(ConfigMap& top, const std::string& dir) {
   ConfigMap grasp = top.section("grasp");
   grasp.readChoice("mode", c.grasp.mode, {"friction", "attach"});
   grasp.readChoice("height_from", c.grasp.height_from, {"table", "support"});
+  grasp.read("other_axis", c.grasp.other_axis);
   readPositive(grasp, "pregrasp_height", c.grasp.pregrasp_height, 1.0);
   grasp.read("grasp_height", c.grasp.grasp_height, 0.0, 0.2);
   readPositive(grasp, "lift_height", c.grasp.lift_height, 1.0);

@@ -77,6 +77,10 @@ struct GraspConfig {
   /// the fingers go) or "support" (what the target block rests on: the table,
   /// a drawer's floor or the block below; world::supportHeight).
   std::string height_from{"table"};
+  /// When no pre-grasp posture over the aligned yaw is free (a finger would
+  /// touch a neighbouring block or a cabinet), try the block's other grasp
+  /// axis, a quarter turn away, before failing. Off: the paper's Grasp.
+  bool other_axis{false};
 };
 
 struct PushConfig {

@@ -313,6 +313,35 @@ BOOST_AUTO_TEST_CASE(a_block_knocked_off_the_table_is_a_collision_and_ends_the_e
 
 BOOST_AUTO_TEST_SUITE_END()
 
+// three_blocks' scene 5070: yellow lies beside red, so over red's aligned yaw
+// every pre-grasp posture puts a finger on yellow. grasp.other_axis turns the
+// gripper a quarter turn and grasps; without it the skill fails, naming yellow.
+BOOST_AUTO_TEST_CASE(grasp_other_axis_grasps_a_block_whose_aligned_axis_is_blocked) {
+  skillseq::planning::silenceOmplLogs();
+  sk::TaskConfig config = sk::TaskConfig::load(sk::taskPathFrom("", "three_blocks"));
+  BOOST_REQUIRE(config.grasp.other_axis);
+  const int red = config.task.skillIndex("grasp:red");
+  BOOST_REQUIRE(red >= 0);
+  for (const bool other_axis : {false, true}) {
+    BOOST_TEST_CONTEXT("other_axis " << other_axis) {
+      config.grasp.other_axis = other_axis;
+      sk::TaskEnv env(config);
+      env.reset(5070);
+      const sk::Action pull = sk::oracleAction(env);
+      BOOST_REQUIRE(env.step(pull.skill, pull.x, pull.y).new_stage == 1);
+      const sk::Action a = sk::oracleParameters(env, red);
+      const sk::StepResult grasp = env.step(a.skill, a.x, a.y);
+      if (other_axis) {
+        BOOST_TEST(grasp.new_stage == 2, grasp.outcome.reason);
+      } else {
+        BOOST_TEST(env.stage() == 1);
+        BOOST_TEST(grasp.outcome.reason.find("pre-grasp: IK unreachable") != std::string::npos, grasp.outcome.reason);
+        BOOST_TEST(grasp.outcome.reason.find("|yellow") != std::string::npos, grasp.outcome.reason);
+      }
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(task_config_rejects_bad_values_with_file_and_key) {
   const std::string path = (std::filesystem::temp_directory_path() / "skillseq_task_test.yaml").string();
   std::ofstream(path) << "scene: " << skillseq::world::defaultScenePath() << "\npull:\n  stroke: 0.5\n";

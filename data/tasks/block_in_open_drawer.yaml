@@ -18,3 +18,5 @@ skills: [grasp:block, put:drawer, push:drawer]
 
 env:
   max_steps: 6
+scene_overrides:
+  drawer: {bottom: 0.08}   # a raised floor: a shorter drop, fewer blocks bouncing out (docs/results/tasks_expert)

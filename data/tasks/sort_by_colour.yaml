@@ -30,3 +30,4 @@ env:
   max_steps: 14
 scene_overrides:
   drawer: {bottom: 0.08}   # the raised floor of drawer_to_drawer: a shorter drop
+grasp: {other_axis: true}   # a neighbouring block can leave the aligned axis no free pre-grasp

@@ -17,3 +17,4 @@ env:
   max_steps: 6
 
 put: {place_clearance: 0.02}   # release 2 cm above the face below (the planner pads the held block by more than 5 mm)
+grasp: {other_axis: true}   # a neighbouring block can leave the aligned axis no free pre-grasp

@@ -26,3 +26,6 @@ skills: [pull:drawer, grasp:red, grasp:blue, push:drawer, put:drawer]
 
 env:
   max_steps: 12
+grasp: {other_axis: true}   # a neighbouring block can leave the aligned axis no free pre-grasp
+scene_overrides:
+  drawer: {bottom: 0.08}   # a raised floor: a shorter drop, fewer blocks bouncing out (docs/results/tasks_expert)

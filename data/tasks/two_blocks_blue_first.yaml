@@ -11,3 +11,6 @@ goal:
   - {name: red_grasped, when: [holding(red)], reward: 50}
   - {name: red_in_drawer, when: ["in(red, drawer)", "in(blue, drawer)"], reward: 60}
   - {name: drawer_closed, when: ["in(red, drawer)", "in(blue, drawer)", closed(drawer)], reward: 100}
+grasp: {other_axis: true}   # a neighbouring block can leave the aligned axis no free pre-grasp
+scene_overrides:
+  drawer: {bottom: 0.08}   # a raised floor: a shorter drop, fewer blocks bouncing out (docs/results/tasks_expert)
