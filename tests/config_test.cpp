@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "world/config_reader.h"
 #include "world/error.h"
 #include "world/scene_config.h"
@@ -131,4 +133,25 @@ BOOST_AUTO_TEST_CASE(config_map_reads_defaults_and_checks_sections) {
   ConfigMap neg = ConfigMap::fromString("k: -3\n", "t.yaml");
   std::uint64_t k = 0;
   BOOST_CHECK_THROW(neg.read("k", k), ConfigError);
+}
+
+// A mapping parsed as part of a larger file (an experiment's overrides) layers
+// over a base file key by key, and its errors name the larger file's line.
+BOOST_AUTO_TEST_CASE(a_node_layer_names_its_own_file_and_line) {
+  const ConfigMap base_text = ConfigMap::fromString("a: 1\ns: {x: 2, y: 3}\n", "base.yaml");
+  const YAML::Node outer = YAML::Load("name: v\nover:\n  s: {y: -1}\n  b: 7\n");
+  ConfigMap map = ConfigMap::layered(base_text, ConfigMap::fromNode(outer["over"], "exp.yaml"));
+  int a = 0, b = 0;
+  map.read("a", a);
+  map.read("b", b);
+  ConfigMap s = map.section("s");
+  double x = 0, y = 0;
+  s.read("x", x);
+  BOOST_TEST(a == 1);
+  BOOST_TEST(b == 7);
+  BOOST_TEST(x == 2.0);
+  BOOST_CHECK_EXCEPTION(s.read("y", y, 0.0, 1.0), ConfigError, [](const ConfigError& e) {
+    return std::string(e.what()).rfind("exp.yaml:3:10: s.y: expected a number in [0, 1]", 0) == 0;
+  });
+  BOOST_CHECK_THROW(ConfigMap::fromNode(outer["name"], "exp.yaml"), ConfigError);
 }

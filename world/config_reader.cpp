@@ -158,6 +158,14 @@ ConfigMap ConfigMap::fromOverrides(const std::vector<std::pair<std::string, std:
   return ConfigMap(impl);
 }
 
+ConfigMap ConfigMap::fromNode(const YAML::Node& mapping, const std::string& file) {
+  if (!mapping.IsMap()) throw ConfigError(location(file, mapping.Mark()) + ": expected a mapping of keys");
+  rejectDuplicateKeys(mapping, file);
+  auto impl = std::make_shared<Impl>();
+  impl->layers.push_back({mapping, file});
+  return ConfigMap(impl);
+}
+
 ConfigMap ConfigMap::layered(const ConfigMap& base, const ConfigMap& top) {
   auto impl = std::make_shared<Impl>();
   impl->layers = base.impl_->layers;

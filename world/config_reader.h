@@ -13,6 +13,10 @@
 #include <utility>
 #include <vector>
 
+namespace YAML {
+class Node;
+}
+
 namespace skillseq {
 
 /// One mapping in a config file. Reading a key marks it known; `finish()`
@@ -27,6 +31,9 @@ class ConfigMap {
   /// messages name "origin 'key'". @throws ConfigError for a bad key or value.
   static ConfigMap fromOverrides(const std::vector<std::pair<std::string, std::string>>& overrides,
                                  const std::string& origin);
+  /// A mapping already parsed as part of a larger file (an experiment's
+  /// learner overrides): messages name `file` and the node's own line.
+  static ConfigMap fromNode(const YAML::Node& mapping, const std::string& file);
   /// `top`'s keys over `base`'s: sections merge key by key, any other value
   /// (lists included) replaces the base's. Neither map may have been read yet.
   static ConfigMap layered(const ConfigMap& base, const ConfigMap& top);

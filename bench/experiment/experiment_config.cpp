@@ -60,6 +60,34 @@ std::vector<std::uint64_t> seedList(const std::string& file, const YAML::Node& l
   return seeds;
 }
 
+// A variant's own environment.task: relative to the experiment file (as
+// compare writes it) or a shipped task's name; "" if it names none.
+std::string variantTask(const Experiment& x, const Variant& v) {
+  const YAML::Node& l = v.learner;
+  if (l.IsMap() && l["environment"] && l["environment"].IsMap() && l["environment"]["task"] &&
+      l["environment"]["task"].IsScalar())
+    return skills::taskPathFrom(fs::path(x.path).parent_path().string(), l["environment"]["task"].Scalar());
+  return {};
+}
+
+// The learner config a variant runs with, as layers: the base file, the
+// experiment's eval:, the variant's learner: (errors name their lines in the
+// experiment file), its method and task.
+ConfigMap variantLearnerMap(const Experiment& x, const Variant* v) {
+  ConfigMap map = ConfigMap::loadFile(x.learner);
+  if (x.eval.IsMap()) {
+    YAML::Node eval(YAML::NodeType::Map);
+    eval["eval"] = x.eval;  // the values keep their lines in the experiment file
+    map = ConfigMap::layered(map, ConfigMap::fromNode(eval, x.path));
+  }
+  if (!v) return map;
+  if (v->learner.IsMap()) map = ConfigMap::layered(map, ConfigMap::fromNode(v->learner, x.path));
+  std::vector<std::pair<std::string, std::string>> own = {{"method", v->method}};
+  const std::string task = variantTask(x, *v);
+  if (!task.empty()) own.emplace_back("environment.task", task);
+  return ConfigMap::layered(map, ConfigMap::fromOverrides(own, x.path + " methods[] '" + v->name + "'"));
+}
+
 }  // namespace
 
 std::vector<std::uint64_t> Experiment::allSeeds() const {
@@ -155,28 +183,23 @@ Experiment loadExperiment(const std::string& path, const learning::AgentRegistry
   // method's learner: overrides merged in (what compare will write and run);
   // an error in an override is reported at the override in this file.
   learning::LearnerConfig::load(x.learner, agents.names());
-  const auto check_merged = [&](const YAML::Node& at, const Variant* v) {
-    const YAML::Node y = mergedVariantLearner(x, v);
-    YAML::Emitter e;
-    e << y;
-    const std::string origin = "(merged)";
+  const auto check_merged = [&](const Variant* v) {
+    const std::string context = v ? "methods[] '" + v->name + "': learner overrides" : std::string("eval overrides");
     try {
-      ConfigMap map = ConfigMap::fromString(e.c_str(), origin);
+      ConfigMap map = variantLearnerMap(x, v);
       learning::LearnerConfig::read(map, fs::path(x.learner).parent_path().string(), agents.names());
       map.finish();
     } catch (const ConfigError& err) {
-      std::string what = err.what();
-      // Drop the merged text's own location; the key path says where.
-      if (what.rfind(origin, 0) == 0) {
-        const std::size_t colon = what.find(": ");
-        if (colon != std::string::npos) what = what.substr(colon + 2);
-      }
-      failAt(path, at, (v ? "methods[] '" + v->name + "': learner overrides" : std::string("eval overrides")) + ": " + what);
+      // An error at an override names its line here; put the context after it.
+      const std::string what = err.what();
+      const std::size_t colon = what.rfind(path + ":", 0) == 0 ? what.find(": ", path.size()) : std::string::npos;
+      if (colon == std::string::npos) throw ConfigError(what + " (" + context + " of " + path + ")");
+      throw ConfigError(what.substr(0, colon) + ": " + context + ": " + what.substr(colon + 2));
     }
   };
-  if (x.eval) check_merged(root["eval"], nullptr);
-  for (std::size_t i = 0; i < x.variants.size(); ++i)
-    if (x.variants[i].learner.IsMap()) check_merged(root["methods"][i]["learner"], &x.variants[i]);
+  if (x.eval.IsMap()) check_merged(nullptr);
+  for (const Variant& v : x.variants)
+    if (v.learner.IsMap()) check_merged(&v);
   // One results directory aggregates one task's stages: variants on tasks with
   // different stage counts belong in experiments of their own (refused here,
   // before any run, rather than by aggregate after them).
@@ -184,8 +207,7 @@ Experiment loadExperiment(const std::string& path, const learning::AgentRegistry
   int stages = -1;
   std::string first;
   for (std::size_t i = 0; i < x.variants.size(); ++i) {
-    std::string task;
-    mergedVariantLearner(x, &x.variants[i], &task);
+    std::string task = variantTask(x, x.variants[i]);
     if (task.empty()) task = base.taskPath();
     if (task.empty() || base.environment.kind != "task") continue;
     const int n = skills::TaskConfig::load(task).task.numStages();
@@ -213,10 +235,8 @@ YAML::Node mergedVariantLearner(const Experiment& x, const Variant* v, std::stri
   if (task) task->clear();
   // A method's environment.task is relative to this file (as compare writes
   // it), or a shipped task's name.
-  if (v && v->learner.IsMap() && v->learner["environment"] && v->learner["environment"].IsMap() &&
-      v->learner["environment"]["task"] && v->learner["environment"]["task"].IsScalar()) {
-    const std::string resolved =
-        skills::taskPathFrom(fs::path(x.path).parent_path().string(), v->learner["environment"]["task"].Scalar());
+  const std::string resolved = v ? variantTask(x, *v) : std::string();
+  if (!resolved.empty()) {
     y["environment"]["task"] = resolved;
     if (task) *task = resolved;
   }
