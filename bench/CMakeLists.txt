@@ -16,6 +16,7 @@ add_library(skillseq_bench_report STATIC
   report/aggregate.cpp
   report/claims.cpp
   report/claims_confirm.cpp
+  report/family_summary.cpp
   report/verdict.cpp
   report/report_text.cpp
   report/yaml_checks.cpp
@@ -29,6 +30,7 @@ add_library(skillseq_bench_experiment STATIC
   experiment/sweep.cpp
   experiment/plan_bench.cpp
   experiment/planner_ablation.cpp
+  experiment/task_family.cpp
 )
 target_link_libraries(skillseq_bench_experiment
   PUBLIC skillseq_bench_report skillseq_bench_record skillseq::learning skillseq::skills yaml-cpp)

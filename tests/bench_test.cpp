@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -294,6 +295,16 @@ BOOST_AUTO_TEST_CASE(config_errors_stop_before_any_run) {
       {"key", "learner: " + learner + "\nseeds: [1]\nstepz: 10\nmethods: [improved]\n", "bad.yaml:3:1: unknown key 'stepz'"},
       {"override", "learner: " + learner + "\nseeds: [1]\nmethods:\n  - {name: x, method: improved, learner: {low_level: {undersampel: false}}}\n",
        "bad.yaml:4:55: methods[] 'x': learner overrides: unknown key 'low_level.undersampel'"},
+      {"family_task", "learner: " + learner + "\ntasks: [open_drawer, no_such_task]\nseeds: [1]\nmethods: [random]\n",
+       "bad.yaml:2:22: tasks: unknown task 'no_such_task'; shipped: "},
+      {"family_steps", "learner: " + learner + "\ntasks: all\nsteps: 10\nbudget: {steps_per_plan_skill: 5}\nseeds: [1]\nmethods: [random]\n",
+       "bad.yaml:3:8: steps: a family experiment with budget: sizes each task's runs"},
+      {"family_own_task", "learner: " + learner + "\ntasks: all\nseeds: [1]\nmethods:\n  - {name: x, method: random, learner: {environment: {task: two_blocks}}}\n",
+       "methods[] 'x': environment.task: a family experiment sets every variant's task"},
+      {"family_claims", "learner: " + learner + "\ntasks: all\nseeds: [1]\nmethods: [random]\nclaims: {method: improved}\n",
+       "bad.yaml:5:18: claims.method: unknown variant 'improved'"},
+      {"budget_alone", "learner: " + learner + "\nbudget: {steps_per_plan_skill: 5}\nseeds: [1]\nmethods: [random]\n",
+       "bad.yaml:2:9: budget: only with tasks: (a family experiment)"},
       {"eval_override", "learner: " + learner + "\nseeds: [1]\neval:\n  episodes: 0\nmethods: [improved]\n",
        "bad.yaml:4:13: eval overrides: eval.episodes: expected an integer in [1, 100000] (got 0)"},
       {"planner", "learner: " + learner + "\nseeds: [1]\nmethods:\n  - {name: x, method: improved, planner: RRTConect}\n",
@@ -402,6 +413,62 @@ BOOST_AUTO_TEST_CASE(a_variant_runs_its_own_seeds) {
   }
   const std::vector<std::string> expect = {"improved/seed1", "improved/seed2", "few/seed2", "improved/seed3", "few/seed7"};
   BOOST_TEST(order == expect, boost::test_tools::per_element());
+}
+
+// A family experiment: each task in a results directory of its own, run
+// lengths by the budget rule, runs interleaved seed-major across tasks, and
+// the family summary, which `aggregate DIR` rewrites byte for byte.
+BOOST_AUTO_TEST_CASE(a_family_experiment_runs_every_task_and_summarizes_them) {
+  const fs::path d = tempDir("family");
+  const std::string learner = std::string(SKILLSEQ_SOURCE_DIR) + "/data/experiments/learner.yaml";
+  writeFile(d / "fam.yaml", "learner: " + learner + "\ntasks: [open_drawer, stack_blocks]\n"
+                            "budget: {steps_per_plan_skill: 60, evaluations: 2}\nseeds: [1, 2]\n"
+                            "eval: {episodes: 2, seed_base: 3000000000}\n"
+                            "methods:\n  - {name: target, method: improved, learner: {low_level: {input: target}}}\n"
+                            "  - random\nclaims: {method: target, baselines: [random]}\n");
+  const fs::path jobs = d / "jobs.txt";
+  BOOST_REQUIRE_EQUAL(run(kCli + " sweep --config " + (d / "fam.yaml").string() + " --out " + (d / "swept").string() +
+                          " --emit-jobs " + jobs.string() + " 2> " + (d / "sweep.log").string()),
+                      0);
+  std::vector<std::string> order;
+  std::istringstream lines(readFile(jobs));
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t at = line.find("/swept/");
+    BOOST_REQUIRE_MESSAGE(at != std::string::npos, line);
+    order.push_back(line.substr(at + 7, line.find(".done", at) - at - 7));
+    // 60 steps per skill of the expert's sequence: open_drawer 1 skill, stack_blocks 2.
+    BOOST_TEST(line.find(order.back().rfind("open_drawer", 0) == 0 ? "'--steps' '60'" : "'--steps' '120'") !=
+               std::string::npos, line);
+  }
+  const std::vector<std::string> expect = {
+      "open_drawer/runs/target/seed1", "open_drawer/runs/random/seed1", "stack_blocks/runs/target/seed1",
+      "stack_blocks/runs/random/seed1", "open_drawer/runs/target/seed2", "open_drawer/runs/random/seed2",
+      "stack_blocks/runs/target/seed2", "stack_blocks/runs/random/seed2"};
+  BOOST_TEST(order == expect, boost::test_tools::per_element());
+
+  const fs::path out = d / "out";
+  BOOST_REQUIRE_EQUAL(run(kCli + " compare --config " + (d / "fam.yaml").string() + " --no-plots -j 2 --out " +
+                          out.string() + " > " + (d / "compare.log").string() + " 2>&1"),
+                      0);
+  for (const char* task : {"open_drawer", "stack_blocks"}) {
+    BOOST_TEST_CONTEXT(task) {
+      BOOST_TEST(fs::exists(out / task / "summary.md"));
+      // Evaluations every budget / 2 steps on the task's own stages.
+      const std::string eval = readFile(out / task / "runs/target/seed1/eval.csv");
+      BOOST_TEST(eval.find(std::string(task) == "open_drawer" ? "\n60," : "\n120,") != std::string::npos, eval);
+    }
+  }
+  const std::string md = readFile(out / "family.md");
+  BOOST_TEST(md.find("| open_drawer | 1 | 60 |") != std::string::npos, md);
+  BOOST_TEST(md.find("| stack_blocks | 2 | 120 |") != std::string::npos, md);
+  BOOST_TEST(md.find("| **family mean** |") != std::string::npos);
+  BOOST_TEST(md.find("claim 1 on ") != std::string::npos);
+  const std::string csv = readFile(out / "family.csv");
+  BOOST_TEST(std::count(csv.begin(), csv.end(), '\n') == 5);  // header + 2 tasks x 2 variants
+  BOOST_TEST(csv.find("\nstack_blocks,2,120,random,2,1;2,") != std::string::npos, csv);
+  BOOST_REQUIRE_EQUAL(run(kCli + " aggregate " + out.string() + " --no-plots > " + (d / "aggregate.log").string() + " 2>&1"), 0);
+  BOOST_TEST(readFile(out / "family.md") == md);
+  BOOST_TEST(readFile(out / "family.csv") == csv);
 }
 
 BOOST_AUTO_TEST_CASE(compare_is_independent_of_jobs_and_resumes_after_a_kill) {

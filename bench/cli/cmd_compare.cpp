@@ -10,6 +10,7 @@
 
 #include "bench/cli/commands.h"
 #include "bench/experiment/compare.h"
+#include "bench/report/family_summary.h"
 #include "bench/experiment/sweep.h"
 #include "bench/experiment/run_spec.h"
 #include "bench/report/aggregate.h"
@@ -56,7 +57,7 @@ void addCompareCommands(CLI::App& app) {
   };
   auto a = std::make_shared<AggregateCli>();
   CLI::App* ag = app.add_subcommand("aggregate", "Figures and summary from the finished runs of a results directory");
-  ag->add_option("dir", a->dir, "Results directory (holds runs/)")->required();
+  ag->add_option("dir", a->dir, "Results directory (holds runs/, or family.txt and a directory per task)")->required();
   ag->add_flag("--no-plots", a->no_plots, "Do not run gnuplot");
   ag->add_flag("--allow-mixed", a->allow_mixed,
                "Aggregate runs of different git revisions or input files (summary.md says so)");
@@ -67,6 +68,12 @@ void addCompareCommands(CLI::App& app) {
     ResultsRuns aggregated;
     std::optional<learning::DirLock> lock;  // one aggregation of DIR at a time (a missing DIR: aggregate says so)
     if (std::filesystem::is_directory(a->dir)) lock.emplace(a->dir, "aggregate.lock", true, &std::cerr);
+    if (isFamilyDir(a->dir)) {  // a family experiment: each task, then the family
+      const int n = aggregateFamily(a->dir, o);
+      std::printf("aggregate: %d runs -> %s/TASK/summary.md, %s/family.md, %s/family.csv\n", n, a->dir.c_str(),
+                  a->dir.c_str(), a->dir.c_str());
+      return;
+    }
     const int n = aggregate(a->dir, o, &aggregated);
     std::printf("aggregate: %d runs -> %s/summary.md, %s/summary.csv, %s/figures/\n", n, a->dir.c_str(),
                 a->dir.c_str(), a->dir.c_str());

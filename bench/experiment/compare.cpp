@@ -18,6 +18,8 @@
 
 #include "bench/experiment/experiment_config.h"
 #include "bench/experiment/run_spec.h"
+#include "bench/experiment/task_family.h"
+#include "bench/report/family_summary.h"
 #include "bench/report/aggregate.h"
 #include "bench/report/verdict.h"
 #include "learning/agent.h"
@@ -34,7 +36,8 @@ void runCompare(const CompareOptions& c) {
   learning::addDefaultAgents(agents);
   const Experiment x = loadExperiment(c.config, agents);  // every config error stops here
   const std::string out = c.out.empty() ? "results/" + fs::path(c.config).stem().string() : c.out;
-  const std::vector<RunSpec> runs = prepareRuns(x, out, agents, c.rerun_stale);
+  std::vector<std::string> results;  // OUT, or OUT/TASK for each task of a family
+  const std::vector<RunSpec> runs = prepareExperimentRuns(x, out, agents, c.rerun_stale, &results);
   checkStaleRuns(runs, c.rerun_stale, agents);
   const int jobs = c.jobs > 0 ? c.jobs : x.jobs;
   const std::string exe = selfExe();
@@ -45,9 +48,16 @@ void runCompare(const CompareOptions& c) {
     if (fs::exists(r.marker)) ++done;
     else queue.push_back(&r);
   }
-  std::fprintf(stderr, "compare: %zu runs (%zu variants, up to %zu seeds each, %llu steps per run), %zu already done, %d at a time -> %s\n",
-               runs.size(), x.variants.size(), x.allSeeds().size(), static_cast<unsigned long long>(x.steps), done, jobs,
-               out.c_str());
+  std::uint64_t total_steps = 0;
+  for (const RunSpec& r : runs) total_steps += r.steps;
+  if (x.tasks.empty())
+    std::fprintf(stderr, "compare: %zu runs (%zu variants, up to %zu seeds each, %llu steps per run), %zu already done, %d at a time -> %s\n",
+                 runs.size(), x.variants.size(), x.allSeeds().size(), static_cast<unsigned long long>(x.steps), done,
+                 jobs, out.c_str());
+  else
+    std::fprintf(stderr, "compare: %zu runs (%zu tasks x %zu variants, up to %zu seeds each, %llu steps in all), %zu already done, %d at a time -> %s/TASK\n",
+                 runs.size(), x.tasks.size(), x.variants.size(), x.allSeeds().size(),
+                 static_cast<unsigned long long>(total_steps), done, jobs, out.c_str());
   struct Child {
     const RunSpec* run;
     std::chrono::steady_clock::time_point t0;
@@ -56,9 +66,8 @@ void runCompare(const CompareOptions& c) {
   std::vector<std::string> failed;
   std::size_t skipped = 0;  // runs another process held (their train exited kRunTakenExitCode)
   const auto t0 = std::chrono::steady_clock::now();
-  const std::uint64_t total_steps = x.steps * runs.size();
   std::uint64_t base_steps = 0;  // steps already in the files at start
-  for (const RunSpec& r : runs) base_steps += fs::exists(r.marker) ? x.steps : runSteps(r.dir);
+  for (const RunSpec& r : runs) base_steps += fs::exists(r.marker) ? r.steps : runSteps(r.dir);
   const bool tty = isatty(STDERR_FILENO);
   auto last_line = t0 - std::chrono::hours(1);
   std::size_t next = 0;
@@ -68,7 +77,7 @@ void runCompare(const CompareOptions& c) {
     if (!final && now - last_line < std::chrono::seconds(tty ? 1 : 30)) return;
     last_line = now;
     std::uint64_t steps = 0;
-    for (const RunSpec& r : runs) steps += fs::exists(r.marker) ? x.steps : std::min(x.steps, runSteps(r.dir));
+    for (const RunSpec& r : runs) steps += fs::exists(r.marker) ? r.steps : std::min(r.steps, runSteps(r.dir));
     const double el = std::chrono::duration<double>(now - t0).count();
     const double rate = el > 0 ? (steps - std::min(steps, base_steps)) / el : 0.0;
     std::fprintf(stderr, "%scompare: %zu/%zu runs done, %zu running, %llu/%llu steps, %.1f steps/s, %s %s%s",
@@ -82,7 +91,7 @@ void runCompare(const CompareOptions& c) {
   while (next < queue.size() || !running.empty()) {
     while (static_cast<int>(running.size()) < jobs && next < queue.size()) {
       const RunSpec* r = queue[next++];
-      const std::vector<std::string> args = trainArgs(exe, *r, x.steps, c.wait);
+      const std::vector<std::string> args = trainArgs(exe, *r, r->steps, c.wait);
       fs::create_directories(fs::path(r->dir).parent_path());
       std::fflush(nullptr);
       const pid_t pid = fork();
@@ -118,7 +127,7 @@ void runCompare(const CompareOptions& c) {
         const std::string tmp = ch.run->marker + ".tmp." + std::to_string(::getpid());
         {
           std::ofstream m(tmp, std::ios::trunc);
-          m << "wall_seconds " << wall << "\nsteps " << x.steps << "\n";
+          m << "wall_seconds " << wall << "\nsteps " << ch.run->steps << "\n";
         }
         if (fs::exists(ch.run->marker)) fs::remove(tmp);
         else fs::rename(tmp, ch.run->marker);
@@ -150,11 +159,18 @@ void runCompare(const CompareOptions& c) {
     const learning::DirLock lock(out, "aggregate.lock", true, &std::cerr);
     AggregateOptions o;
     o.plots = c.plots;
-    ResultsRuns aggregated;
-    const int n = aggregate(out, o, &aggregated);
-    std::printf("compare: aggregated %d runs -> %s/summary.md, %s/summary.csv, %s/figures/\n", n, out.c_str(),
-                out.c_str(), out.c_str());
-    std::fputs(closingLines(out, aggregated, displayExe()).c_str(), stdout);
+    if (x.tasks.empty()) {
+      ResultsRuns aggregated;
+      const int n = aggregate(out, o, &aggregated);
+      std::printf("compare: aggregated %d runs -> %s/summary.md, %s/summary.csv, %s/figures/\n", n, out.c_str(),
+                  out.c_str(), out.c_str());
+      std::fputs(closingLines(out, aggregated, displayExe()).c_str(), stdout);
+    } else {
+      const int n = aggregateFamily(out, o);
+      std::printf("compare: aggregated %d runs of %zu tasks -> %s/TASK/summary.md, %s/family.md, %s/family.csv, "
+                  "%s/figures/family_success.png\n",
+                  n, x.tasks.size(), out.c_str(), out.c_str(), out.c_str(), out.c_str());
+    }
   }
   if (!failed.empty()) {
     std::string list;

@@ -64,10 +64,14 @@ std::vector<std::uint64_t> seedList(const std::string& file, const YAML::Node& l
 // compare writes it) or a shipped task's name; "" if it names none.
 std::string variantTask(const Experiment& x, const Variant& v) {
   const YAML::Node& l = v.learner;
-  if (l.IsMap() && l["environment"] && l["environment"].IsMap() && l["environment"]["task"] &&
-      l["environment"]["task"].IsScalar())
-    return skills::taskPathFrom(fs::path(x.path).parent_path().string(), l["environment"]["task"].Scalar());
-  return {};
+  if (!(l.IsMap() && l["environment"] && l["environment"].IsMap() && l["environment"]["task"])) return {};
+  const YAML::Node& at = l["environment"]["task"];
+  const std::string text = at.IsScalar() ? at.Scalar() : std::string();
+  const std::string path = skills::taskPathFrom(fs::path(x.path).parent_path().string(), text);
+  if (!at.IsScalar() || !fs::is_regular_file(path))
+    failAt(x.path, at, "methods[] '" + v.name + "': learner overrides: environment.task: no such task file or shipped task '" +
+                           text + "'");
+  return path;
 }
 
 // The learner config a variant runs with, as layers: the base file, the
@@ -88,6 +92,68 @@ ConfigMap variantLearnerMap(const Experiment& x, const Variant* v) {
   return ConfigMap::layered(map, ConfigMap::fromOverrides(own, x.path + " methods[] '" + v->name + "'"));
 }
 
+bool hasVariant(const Experiment& x, const std::string& name) {
+  return std::any_of(x.variants.begin(), x.variants.end(), [&](const Variant& v) { return v.name == name; });
+}
+
+// tasks:, budget: and claims: of a family experiment.
+void readFamily(const std::string& path, const YAML::Node& root, Experiment& x) {
+  if (!root["tasks"]) {
+    for (const char* k : {"budget", "claims"})
+      if (root[k]) failAt(path, root[k], std::string(k) + ": only with tasks: (a family experiment)");
+    return;
+  }
+  const YAML::Node t = root["tasks"];
+  if (t.IsScalar() && t.Scalar() == "all") {
+    x.tasks = skills::shippedTaskNames();
+  } else {
+    if (!t.IsSequence() || t.size() == 0) failAt(path, t, "tasks: expected 'all' or a non-empty list of task names");
+    for (const auto& n : t) {
+      const std::string name = scalar<std::string>(path, n, "tasks");
+      const std::vector<std::string> shipped = skills::shippedTaskNames();
+      if (std::find(shipped.begin(), shipped.end(), name) == shipped.end()) {
+        std::string list;
+        for (const auto& s : shipped) list += (list.empty() ? "" : ", ") + s;
+        failAt(path, n, "tasks: unknown task '" + name + "'; shipped: " + list);
+      }
+      if (std::find(x.tasks.begin(), x.tasks.end(), name) != x.tasks.end()) failAt(path, n, "tasks: duplicate '" + name + "'");
+      x.tasks.push_back(name);
+    }
+  }
+  for (std::size_t i = 0; i < x.variants.size(); ++i)
+    if (!variantTask(x, x.variants[i]).empty())
+      failAt(path, root["methods"][i]["learner"]["environment"]["task"],
+             "methods[] '" + x.variants[i].name + "': environment.task: a family experiment sets every variant's task");
+  if (root["budget"]) {
+    const YAML::Node b = root["budget"];
+    checkKeys(path, b, "budget", {"steps_per_plan_skill", "evaluations"});
+    if (root["steps"]) failAt(path, root["steps"], "steps: a family experiment with budget: sizes each task's runs");
+    if (!b["steps_per_plan_skill"]) failAt(path, b, "budget.steps_per_plan_skill: missing (env steps per skill of the expert's sequence)");
+    const auto per = scalar<long long>(path, b["steps_per_plan_skill"], "budget.steps_per_plan_skill");
+    if (per <= 0) failAt(path, b["steps_per_plan_skill"], "budget.steps_per_plan_skill: must be > 0");
+    const int evals = b["evaluations"] ? scalar<int>(path, b["evaluations"], "budget.evaluations") : 5;
+    if (evals < 1 || evals > 100) failAt(path, b["evaluations"], "budget.evaluations: expected an integer in [1, 100]");
+    if (x.eval.IsMap() && x.eval["every"]) failAt(path, x.eval["every"], "eval.every: budget.evaluations spaces them");
+    x.budget = {static_cast<std::uint64_t>(per), evals};
+  }
+  if (root["claims"]) {
+    const YAML::Node c = root["claims"];
+    checkKeys(path, c, "claims", {"method", "traditional", "baselines"});
+    const auto variant = [&](const YAML::Node& n, const std::string& key) {
+      const std::string name = scalar<std::string>(path, n, "claims." + key);
+      if (!hasVariant(x, name)) failAt(path, n, "claims." + key + ": unknown variant '" + name + "'");
+      return name;
+    };
+    if (!c["method"]) failAt(path, c, "claims.method: missing (the variant whose claims are measured)");
+    x.roles.method = variant(c["method"], "method");
+    if (c["traditional"]) x.roles.traditional = variant(c["traditional"], "traditional");
+    if (c["baselines"]) {
+      if (!c["baselines"].IsSequence()) failAt(path, c["baselines"], "claims.baselines: expected a list of variant names");
+      for (const auto& n : c["baselines"]) x.roles.baselines.push_back(variant(n, "baselines"));
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::uint64_t> Experiment::allSeeds() const {
@@ -103,7 +169,7 @@ Experiment loadExperiment(const std::string& path, const learning::AgentRegistry
   x.path = fs::absolute(path).lexically_normal().string();
   const YAML::Node root = loadYamlFile(path, "cannot open");
   rejectDuplicateKeys(path, root);
-  checkKeys(path, root, "", {"learner", "steps", "seeds", "eval", "methods", "figures", "jobs"});
+  checkKeys(path, root, "", {"learner", "steps", "seeds", "eval", "methods", "figures", "jobs", "tasks", "budget", "claims"});
   const fs::path dir = fs::path(x.path).parent_path();
   x.learner = root["learner"] ? (dir / scalar<std::string>(path, root["learner"], "learner")).lexically_normal().string()
                               : learning::defaultLearnerConfigPath();
@@ -164,6 +230,7 @@ Experiment loadExperiment(const std::string& path, const learning::AgentRegistry
     x.variants.push_back(v);
     x.index.variants.emplace_back(v.name, v.method);
   }
+  readFamily(path, root, x);
   if (root["figures"]) {
     checkKeys(path, root["figures"], "figures", {"samples", "undersampling", "planner"});
     for (const auto& kv : root["figures"]) {

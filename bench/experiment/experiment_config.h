@@ -24,6 +24,22 @@ struct Variant {
   std::vector<std::uint64_t> seeds;
 };
 
+/// A family experiment's budget rule: each task's run length from the
+/// expert's skill sequence, and evaluations spread evenly over it.
+struct FamilyBudget {
+  std::uint64_t steps_per_plan_skill{0};  ///< steps = this x the expert's plan length
+  int evaluations{0};                     ///< eval.every = steps / evaluations
+};
+
+/// Which variants a family summary compares, for the paper's claims 1 and 2
+/// per task (exploratory): the method against each baseline, and its
+/// exploration against the traditional one.
+struct FamilyRoles {
+  std::string method;
+  std::string traditional;
+  std::vector<std::string> baselines;
+};
+
 struct Experiment {
   std::string path;
   std::string learner;  ///< Base learner config (absolute).
@@ -32,6 +48,11 @@ struct Experiment {
   YAML::Node eval;      ///< Overrides of the learner's eval: section.
   int jobs{1};
   std::vector<Variant> variants;
+  /// A family experiment (`tasks:`): every variant on each task, each task in
+  /// OUT/TASK/ (a results directory of its own); empty: the learner's task.
+  std::vector<std::string> tasks;
+  FamilyBudget budget;  ///< With `tasks:`, `budget:` instead of `steps:`.
+  FamilyRoles roles;    ///< `claims:` of a family experiment (may be empty).
 
   /// The variant's seeds: its own list if it has one, else the study's.
   const std::vector<std::uint64_t>& seedsOf(const Variant& v) const { return v.seeds.empty() ? seeds : v.seeds; }

@@ -148,6 +148,7 @@ std::vector<RunSpec> prepareRuns(const Experiment& x, const std::string& out, co
       r.method = x.variants[i].method;
       r.config = configs[i];
       r.seed = seed;
+      r.steps = x.steps;
       r.dir = abs_out + "/runs/" + r.variant + "/seed" + std::to_string(seed);
       r.marker = r.dir + ".done";
       r.log = abs_out + "/logs/" + r.variant + "_seed" + std::to_string(seed) + ".log";

@@ -17,6 +17,7 @@ struct RunSpec {
   std::string variant, method;
   std::string config;  ///< OUT/configs/VARIANT.yaml (absolute).
   std::uint64_t seed{0};
+  std::uint64_t steps{0};  ///< Its budget (the experiment's steps).
   std::string dir;     ///< OUT/runs/VARIANT/seedS
   std::string marker;  ///< DIR.done, written last: a run is done only once it exists.
   std::string log;     ///< OUT/logs/VARIANT_seedS.log

@@ -9,6 +9,7 @@
 
 #include "bench/experiment/experiment_config.h"
 #include "bench/experiment/run_spec.h"
+#include "bench/experiment/task_family.h"
 #include "learning/run_lock.h"
 #include "learning/agent.h"
 
@@ -30,7 +31,8 @@ void runSweep(const SweepOptions& c) {
   learning::addDefaultAgents(agents);
   const Experiment x = loadExperiment(c.config, agents);
   const std::string out = c.out.empty() ? "results/" + fs::path(c.config).stem().string() : c.out;
-  const std::vector<RunSpec> runs = prepareRuns(x, out, agents, false);
+  std::vector<std::string> results;
+  const std::vector<RunSpec> runs = prepareExperimentRuns(x, out, agents, false, &results);
   const std::string exe = selfExe();
   std::ostringstream jobs;
   for (const RunSpec& r : runs) {
@@ -44,7 +46,7 @@ void runSweep(const SweepOptions& c) {
     };
     const std::string marker = shellQuote(r.marker), tmp = shellQuote(r.marker + ".tmp.") + "$$";
     jobs << "test -e " << marker << " || { mkdir -p " << shellQuote(fs::path(r.dir).parent_path().string())
-         << " && t0=$(date +%s%N) && " << join(trainArgs(exe, r, x.steps, false)) << " >> " << shellQuote(r.log)
+         << " && t0=$(date +%s%N) && " << join(trainArgs(exe, r, r.steps, false)) << " >> " << shellQuote(r.log)
          << " 2>&1; rc=$?; if test $rc -eq 0; then echo \"wall_seconds $(( ($(date +%s%N) - t0) / 1000000 ))e-3\" > "
          << tmp << " && { test -e " << marker << " && rm -f " << tmp << " || mv " << tmp << " " << marker
          << "; }; elif test $rc -eq " << learning::kRunTakenExitCode << "; then echo "
