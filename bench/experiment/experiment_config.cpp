@@ -69,8 +69,7 @@ std::string variantTask(const Experiment& x, const Variant& v) {
   const std::string text = at.IsScalar() ? at.Scalar() : std::string();
   const std::string path = skills::taskPathFrom(fs::path(x.path).parent_path().string(), text);
   if (!at.IsScalar() || !fs::is_regular_file(path))
-    failAt(x.path, at, "methods[] '" + v.name + "': learner overrides: environment.task: no such task file or shipped task '" +
-                           text + "'");
+    failAt(x.path, at, "environment.task: no such task file or shipped task '" + text + "'");
   return path;
 }
 
@@ -259,8 +258,8 @@ Experiment loadExperiment(const std::string& path, const learning::AgentRegistry
     } catch (const ConfigError& err) {
       // An error at an override names its line here; put the context after it.
       const std::string what = err.what();
-      const std::size_t colon = what.rfind(path + ":", 0) == 0 ? what.find(": ", path.size()) : std::string::npos;
-      if (colon == std::string::npos) throw ConfigError(what + " (" + context + " of " + path + ")");
+      const std::size_t colon = what.rfind(x.path + ":", 0) == 0 ? what.find(": ", x.path.size()) : std::string::npos;
+      if (colon == std::string::npos) throw ConfigError(what + " (" + context + " of " + x.path + ")");
       throw ConfigError(what.substr(0, colon) + ": " + context + ": " + what.substr(colon + 2));
     }
   };
