@@ -5,7 +5,8 @@
 # over the results directories that docs/results/claims_all/claims.csv names
 # reproduces claims.csv and claims.md byte for byte, and every table row that
 # docs/results/mapping_tables.py prints appears verbatim in docs/results.md, and
-# its --write leaves docs/results.md unchanged.
+# its --write leaves docs/results.md unchanged; the family benchmark's
+# committed runs regenerate its family.md and family.csv.
 # Usage: committed_results_check.sh SOURCE_DIR SKILLSEQ_BINARY WORK_DIR
 set -u
 src=${1:?source dir}
@@ -58,6 +59,23 @@ else
   bad "skillseq claims --confirm failed:"; tail -5 "$work/confirm.log"
 fi
 
+# The family benchmark: its committed runs (git's copy of the directory, not
+# the runs still under way beside them) regenerate family.md and family.csv.
+bench=docs/results/benchmark
+family=skipped
+if git ls-files --error-unmatch "$bench/family.md" > /dev/null 2>&1; then
+  git ls-files "$bench" | while IFS= read -r f; do mkdir -p "$work/$(dirname "$f")" && cp "$f" "$work/$f"; done
+  rm -f "$work/$bench/family.md" "$work/$bench/family.csv"
+  if "$exe" aggregate "$work/$bench" --no-plots > "$work/family.log" 2>&1; then
+    for f in family.md family.csv; do
+      cmp -s "$bench/$f" "$work/$bench/$f" || { bad "$bench/$f differs from \`skillseq aggregate\` of its committed runs:"; diff "$bench/$f" "$work/$bench/$f" | head -20; }
+    done
+    family="$bench/family.md reproduced"
+  else
+    bad "skillseq aggregate $bench failed:"; tail -5 "$work/family.log"
+  fi
+fi
+
 rows=0
 while IFS= read -r line; do
   rows=$((rows + 1))
@@ -70,5 +88,5 @@ cp docs/results.md "$work/results.md"
   && cmp -s docs/results.md "$work/results.md" \
   || bad "mapping_tables.py --write changes docs/results.md (regenerate its tables with it)"
 
-[ "$fail" -eq 0 ] && echo "committed results: claims over ${#dirs[@]} directories reproduce $committed; $rows mapping-table rows found in docs/results.md"
+[ "$fail" -eq 0 ] && echo "committed results: claims over ${#dirs[@]} directories reproduce $committed; $rows mapping-table rows found in docs/results.md; family: $family"
 exit "$fail"

@@ -224,7 +224,7 @@ int summarizeFamily(const std::string& dir, bool plots) {
           " env steps per skill of the expert's sequence. ";
   md += "Final-stage greedy success at the last evaluation: the mean over training seeds, its 95 % t-interval, "
         "(the number of seeds). Read from " +
-        std::to_string(used) + " finished runs under " + dir + "/TASK/runs/.\n\n";
+        std::to_string(used) + " finished runs (TASK/runs/ beside this file).\n\n";
 
   // Final success table.
   md += "| task | skills | steps |";
