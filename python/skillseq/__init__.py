@@ -7,7 +7,8 @@
 
 TaskEnv is a gymnasium.Env (with gymnasium.spaces) when gymnasium is
 importable, and needs only numpy otherwise; with gymnasium, importing skillseq
-registers "skillseq/DrawerBlock-v0" for gymnasium.make. For parallel rollouts,
+registers "skillseq/DrawerBlock-v0" and one id per shipped task ("skillseq/TwoBlocks-v0",
+skillseq.ENV_IDS) for gymnasium.make. For parallel rollouts,
 one TaskEnv per process (ODE and OMPL keep global state): VectorEnv runs n of
 them in worker processes. skillseq.wrappers (needs gymnasium) flattens the
 action for libraries without Tuple actions.
@@ -34,7 +35,7 @@ from ._world import World
 __all__ = [
     "TaskEnv", "VectorEnv", "World", "train", "load_run", "planners", "methods", "skill_names",
     "Error", "ConfigError", "Box", "Discrete", "MultiDiscrete", "Tuple", "parse_action", "TERMINAL_REASONS",
-    "default_task_path", "data_dir", "git_revision", "ENV_IDS", "register_envs",
+    "default_task_path", "data_dir", "git_revision", "ENV_IDS", "register_envs", "shipped_tasks",
 ]
 
 __version__ = _skillseq.__version__
@@ -47,6 +48,11 @@ git_revision = _skillseq.git_revision
 def planners():
     """Names of the planner registry: the values of the task key planner.planner."""
     return list(_skillseq.planners())
+
+
+def shipped_tasks():
+    """Names of the shipped tasks (data/tasks/*.yaml, sorted): TaskEnv(task=NAME); ids in ENV_IDS."""
+    return list(_skillseq.shipped_tasks())
 
 
 def methods():

@@ -4,8 +4,16 @@ gymnasium is importable (nothing happens without it)."""
 from . import _skillseq as _core
 from . import _spaces
 
-#: id -> task file (None: the default data/task.yaml). One id per task file.
+
+def _env_id(task):
+    """two_blocks -> skillseq/TwoBlocks-v0."""
+    return "skillseq/" + "".join(part.capitalize() for part in task.split("_")) + "-v0"
+
+
+#: id -> shipped task name (None: the default data/task.yaml, the paper's task,
+#: which drawer_block writes out). One id per shipped task.
 ENV_IDS = {"skillseq/DrawerBlock-v0": None}
+ENV_IDS.update({_env_id(t): t for t in _core.shipped_tasks() if t != "drawer_block"})
 
 
 def register_envs():
@@ -26,7 +34,7 @@ def register_envs():
     for env_id, task in ENV_IDS.items():
         if env_id in registry:
             continue
-        path = task or _core.default_task_path()
+        path = _core.resolve_task_path(task) if task else _core.default_task_path()
         register(id=env_id, entry_point="skillseq._env:TaskEnv", max_episode_steps=int(_core.task_max_steps(path)),
                  kwargs={} if task is None else {"task": task})
     return list(ENV_IDS)

@@ -31,7 +31,7 @@ def _warnings_of(f, *args, **kwargs):
 
 
 def test_import_registers_the_drawer_task_with_its_step_limit():
-    assert ENV_ID in gymnasium.registry and skillseq.ENV_IDS == {ENV_ID: None}
+    assert ENV_ID in gymnasium.registry and skillseq.ENV_IDS[ENV_ID] is None
     spec = gymnasium.spec(ENV_ID)
     assert spec.max_episode_steps == skillseq.TaskEnv().max_steps == 10  # data/task.yaml env.max_steps
     env = gymnasium.make(ENV_ID, normalize_actions=True)
@@ -45,7 +45,22 @@ def test_import_registers_the_drawer_task_with_its_step_limit():
         if terminated or truncated:
             break
     assert info["stage"] == 4 and terminated and steps <= 10
-    assert skillseq.register_envs() == [ENV_ID]  # idempotent
+    assert skillseq.register_envs() == list(skillseq.ENV_IDS)  # idempotent
+
+
+def test_every_shipped_task_has_an_id_with_its_own_step_limit_and_spaces():
+    names = [t for t in skillseq.shipped_tasks() if t != "drawer_block"]  # drawer_block is DrawerBlock-v0's task
+    assert sorted(skillseq.ENV_IDS.values(), key=str) == sorted([None] + names, key=str)
+    env = gymnasium.make("skillseq/TwoBlocks-v0")
+    direct = skillseq.TaskEnv(task="two_blocks")
+    assert env.spec.max_episode_steps == direct.max_steps == 12
+    assert env.unwrapped.skill_names == direct.skill_names and env.observation_space == direct.observation_space
+    obs, info = env.reset(seed=3)
+    while True:
+        obs, reward, terminated, truncated, info = env.step(env.unwrapped.expert_action())
+        if terminated or truncated:
+            break
+    assert terminated and info["stage"] == len(direct.stage_names) == 6
 
 
 NO_SPEC = "not having a spec"  # the render check looks up other render modes in the spec; we have none
