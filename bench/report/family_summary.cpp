@@ -132,6 +132,11 @@ Paired pairedBySeed(const std::map<std::uint64_t, double>& a, const std::map<std
 
 std::string paired(const Paired& p, int digits) {
   if (p.n == 0) return "n/a";
+  if (p.n == 1) {  // one pair has no interval
+    char b[48];
+    std::snprintf(b, sizeof b, "%+.*f, n 1", digits, p.mean);
+    return b;
+  }
   char b[96];
   std::snprintf(b, sizeof b, "%+.*f [%+.*f, %+.*f], n %d", digits, p.mean, digits, p.ci.lo, digits, p.ci.hi, p.n);
   return b;
@@ -242,7 +247,11 @@ int summarizeFamily(const std::string& dir, bool plots) {
         md += " no runs |";
         continue;
       }
-      md += " " + rate(it->second.mean, it->second.ci) + " (" + std::to_string(it->second.seeds) + ") |";
+      // One seed has no interval.
+      char one[32];
+      std::snprintf(one, sizeof one, "%.2f", it->second.mean);
+      md += " " + (it->second.seeds < 2 ? std::string(one) : rate(it->second.mean, it->second.ci)) + " (" +
+            std::to_string(it->second.seeds) + ") |";
       task_means[v].push_back(it->second.mean);
     }
     md += "\n";
