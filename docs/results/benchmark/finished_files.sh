@@ -7,7 +7,7 @@
 set -eu
 cd "$(dirname "$0")"
 here=docs/results/benchmark
-for f in README.md finished_files.sh family.txt family.md family.csv figures/family_success.*; do
+for f in README.md finished_files.sh family.txt family.md family.csv figures/family_success.* analysis/*; do
   [ -e "$f" ] && echo "$here/$f"
 done
 for t in */; do
