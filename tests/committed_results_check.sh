@@ -71,6 +71,13 @@ if git ls-files --error-unmatch "$bench/family.md" > /dev/null 2>&1; then
       cmp -s "$bench/$f" "$work/$bench/$f" || { bad "$bench/$f differs from \`skillseq aggregate\` of its committed runs:"; diff "$bench/$f" "$work/$bench/$f" | head -20; }
     done
     family="$bench/family.md reproduced"
+    # Once the README carries the family table, it is the table readme_table.py prints.
+    if grep -q '^| task (skills, steps) |' README.md; then
+      while IFS= read -r line; do
+        grep -qxF -- "$line" README.md || bad "README.md's family table lacks the row: $line"
+      done < <(/usr/bin/python3 "$bench/analysis/readme_table.py" "$bench")
+      family="$family, README's family table matches"
+    fi
   else
     bad "skillseq aggregate $bench failed:"; tail -5 "$work/family.log"
   fi
