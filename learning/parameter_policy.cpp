@@ -32,9 +32,10 @@ ParameterPolicy::ParameterPolicy(const LowLevelConfig& config, const EnvSpec& sp
       SKILLSEQ_DEMAND(spec_.sampled_high[static_cast<std::size_t>(i)] > spec_.sampled_low[static_cast<std::size_t>(i)]);
   if (object_frame_)
     for (SkillIndex s = 0; s < spec_.num_skills; ++s) {
+      // An entry of the observation, or -1: a fixed point (dx, dy), as a table region's centre.
       const ReferencePoint& r = spec_.referenceOf(s);
-      SKILLSEQ_DEMAND(r.x_index >= 0 && r.x_index < spec_.observation_size && r.y_index >= 0 &&
-                      r.y_index < spec_.observation_size);
+      SKILLSEQ_DEMAND(r.x_index >= -1 && r.x_index < spec_.observation_size && r.y_index >= -1 &&
+                      r.y_index < spec_.observation_size && (r.x_index < 0) == (r.y_index < 0));
       const ParamBounds& b = spec_.relativeBoundsOf(s);
       SKILLSEQ_DEMAND(b.x[0] < b.x[1] && b.y[0] < b.y[1]);
     }

@@ -180,6 +180,14 @@ if(TARGET skillseq)
                    ${CMAKE_CURRENT_BINARY_DIR}/task_family_e2e)
 endif()
 
+# Every method of the family benchmark on every shipped task at a tiny budget (~30 s)
+if(TARGET skillseq)
+  add_test(NAME family_smoke_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/family_smoke_test.sh $<TARGET_FILE:skillseq> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/family_smoke)
+  set_tests_properties(family_smoke_test PROPERTIES LABELS heavy)
+endif()
+
 # The confirmatory claims study: its pre-registration was committed before any
 # of its runs and is unchanged since (git history; skipped outside a clone)
 add_test(NAME claims_confirm_check

@@ -294,6 +294,38 @@ BOOST_AUTO_TEST_CASE(target_inputs_size_the_network_independently_of_the_objects
   BOOST_CHECK_THROW(bad.validate(), skillseq::ConfigError);
 }
 
+BOOST_AUTO_TEST_CASE(the_object_frame_takes_a_table_region_as_a_fixed_point) {
+  // put:table_left's reference is the region's centre, which no observation
+  // entry holds (x_index -1): the object frame measures from that fixed
+  // point, and the oracle's put is exactly on it. (Issue 28's benchmark found
+  // this refused: an internal invariant failed on block_out_of_drawer.)
+  const sl::TaskEnvironment env(
+      skillseq::skills::TaskConfig::load(skillseq::skills::resolveTaskPath("block_out_of_drawer")));
+  sl::TaskEnvironment run(skillseq::skills::TaskConfig::load(skillseq::skills::resolveTaskPath("block_out_of_drawer")));
+  const sl::EnvSpec& spec = env.spec();
+  sl::SkillIndex put = -1;
+  for (sl::SkillIndex s = 0; s < spec.num_skills; ++s)
+    if (spec.skillName(s) == "put:table_left") put = s;
+  BOOST_REQUIRE(put >= 0);
+  BOOST_TEST(spec.referenceOf(put).x_index == -1);
+  for (const char* input : {"observation", "target"}) {
+    BOOST_TEST_CONTEXT(input) {
+      sl::LowLevelConfig c;
+      c.parameter_frame = "object";
+      c.input = input;
+      skillseq::Rng init(3);
+      const sl::ParameterPolicy p(c, spec, init);
+      const sl::Observation o = run.reset(4);
+      const auto a = *run.expertParameters(put);
+      const auto u = p.toFrame(o, put, a.x, a.y);
+      BOOST_TEST(std::hypot(u[0], u[1]) < 1e-12);
+      const auto back = p.toWorld(o, put, 0.01, -0.02);
+      BOOST_TEST(back[0] == a.x + 0.01);
+      BOOST_TEST(back[1] == a.y - 0.02);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_short_run_reaches_stage_2_and_matches_the_golden_values) {
   // Why it can pass in 300 steps (~75 episodes of 4 skill calls): in the narrowed
   // task above random parameters succeed at Pull about half the time and at
