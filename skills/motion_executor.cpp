@@ -279,8 +279,8 @@ bool MotionExecutor::solvePose(const Eigen::Isometry3d& X_WT, Vector7d& q, const
       *kinematics_, X_WT, world_.jointPositions(), config_.ik, rng_,
       [&](const Vector7d& c) { return valid(c) && (!accept || accept(c)); });
   outcome_.ik_ms += msSince(t0);
-  if (!ik.solved() && !record_failure) return false;
   if (!ik.solved()) {
+    if (!record_failure) return false;
     return fail(SkillStatus::kUnreachable,
                 phase + ": IK " + std::string(planning::toString(ik.status)) + " (residual " +
                     std::to_string(ik.position_error) + " m" +

@@ -107,9 +107,9 @@ void readFamily(const std::string& path, const YAML::Node& root, Experiment& x) 
     x.tasks = skills::shippedTaskNames();
   } else {
     if (!t.IsSequence() || t.size() == 0) failAt(path, t, "tasks: expected 'all' or a non-empty list of task names");
+    const std::vector<std::string> shipped = skills::shippedTaskNames();
     for (const auto& n : t) {
       const std::string name = scalar<std::string>(path, n, "tasks");
-      const std::vector<std::string> shipped = skills::shippedTaskNames();
       if (std::find(shipped.begin(), shipped.end(), name) == shipped.end()) {
         std::string list;
         for (const auto& s : shipped) list += (list.empty() ? "" : ", ") + s;
