@@ -69,11 +69,22 @@ struct EnvSpec {
   /// object it acts on) and its (x, y) region relative to that point.
   std::vector<ReferencePoint> reference;
   std::vector<ParamBounds> relative_bounds;
+  /// low_level.input: target_contents. Per instance: where its target holds
+  /// blocks, a box of these half sizes about its reference point (x, y) and
+  /// the reference's z entry (a Put into a drawer: the drawer's inside); all 0:
+  /// the target holds none. Empty: the environment has no blocks to report.
+  std::vector<std::array<double, 3>> contents_half;
+  /// The observation index of each block's x (y and z follow), for contents_half.
+  std::vector<int> block_entries;
   int max_steps{10};                     ///< Skill calls per episode.
 
   const ParamBounds& boundsOf(SkillIndex s) const { return bounds[static_cast<std::size_t>(s)]; }
   const ParamBounds& relativeBoundsOf(SkillIndex s) const { return relative_bounds[static_cast<std::size_t>(s)]; }
   const ReferencePoint& referenceOf(SkillIndex s) const { return reference[static_cast<std::size_t>(s)]; }
+  /// contents_half of `s`, or all 0 when the environment gives none.
+  std::array<double, 3> contentsOf(SkillIndex s) const {
+    return contents_half.empty() ? std::array<double, 3>{} : contents_half[static_cast<std::size_t>(s)];
+  }
   const std::string& skillName(SkillIndex s) const { return skill_names[static_cast<std::size_t>(s)]; }
   /// @throws skillseq::ConfigError naming the first inconsistent size.
   void validate() const;

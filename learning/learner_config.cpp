@@ -77,8 +77,8 @@ void LearnerConfig::validate() const {
               l.parameter_frame, "must be world or object");
   requireThat(l.input_bounds == "workspace" || l.input_bounds == "randomization", "low_level.input_bounds",
               l.input_bounds, "must be workspace or randomization");
-  requireThat(l.input == "observation" || l.input == "target", "low_level.input", l.input,
-              "must be observation or target");
+  requireThat(l.input == "observation" || l.input == "target" || l.input == "target_contents", "low_level.input",
+              l.input, "must be observation, target or target_contents");
   requireThat(exploration.coin >= 0.0 && exploration.coin <= 1.0, "exploration.coin", exploration.coin,
               "must be in [0, 1]");
   requireThat(exploration.high_updates == "paper" || exploration.high_updates == "always",
@@ -143,7 +143,7 @@ LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const 
   l.read("noise", c.low_level.noise, 1e-12, 10.0);
   l.readChoice("parameter_frame", c.low_level.parameter_frame, {"world", "object"});
   l.readChoice("input_bounds", c.low_level.input_bounds, {"workspace", "randomization"});
-  l.readChoice("input", c.low_level.input, {"observation", "target"});
+  l.readChoice("input", c.low_level.input, {"observation", "target", "target_contents"});
 
   ConfigMap x = top.section("exploration");
   x.read("coin", c.exploration.coin, 0.0, 1.0);

@@ -68,7 +68,9 @@ struct LowLevelConfig {
   /// one-hot of the skill instance when shared) or "target" (the three
   /// coordinates of the instance's target, read where its reference point is,
   /// plus a one-hot of the skill, pull, grasp, push or put, when shared): the
-  /// network's size then does not depend on how many objects the task has.
+  /// network's size then does not depend on how many objects the task has),
+  /// or "target_contents" (the target, plus the blocks already inside it, up to
+  /// three: a drawer's second and third Put then see where there is room).
   std::string input{"observation"};
 };
 

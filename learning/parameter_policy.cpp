@@ -1,6 +1,7 @@
 #include "learning/parameter_policy.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string_view>
 
 #include "world/error.h"
@@ -21,7 +22,8 @@ ParameterPolicy::ParameterPolicy(const LowLevelConfig& config, const EnvSpec& sp
       object_frame_(config.parameter_frame == "object"),
       gaussian_(config.exploration == "gaussian"),
       sampled_inputs_(config.input_bounds == "randomization"),
-      target_inputs_(config.input == "target") {
+      target_inputs_(config.input == "target" || config.input == "target_contents"),
+      contents_inputs_(config.input == "target_contents") {
   SKILLSEQ_DEMAND(static_cast<int>(spec_.observation_low.size()) == spec_.observation_size &&
                   static_cast<int>(spec_.observation_high.size()) == spec_.observation_size);
   if (sampled_inputs_ && (static_cast<int>(spec_.sampled_low.size()) != spec_.observation_size ||
@@ -43,11 +45,12 @@ ParameterPolicy::ParameterPolicy(const LowLevelConfig& config, const EnvSpec& sp
     for (SkillIndex s = 0; s < spec_.num_skills; ++s) {
       const ReferencePoint& r = spec_.referenceOf(s);
       SKILLSEQ_DEMAND(r.x_index == -1 || (r.x_index >= 0 && r.x_index + 2 < spec_.observation_size));
+      SKILLSEQ_DEMAND(!contents_inputs_ || spec_.contentsOf(s)[0] <= 0.0 || r.x_index >= 0);
       skill_kinds_.push_back(static_cast<int>(skills::skillFromString(skillKindName(spec_.skillName(s)))));
     }
   const Activation act = activationFromString(config_.activation);
   const int count = config_.shared ? 1 : spec_.num_skills;
-  const int inputs = target_inputs_ ? kTargetInputs + (config_.shared ? skills::kNumSkills : 0)
+  const int inputs = target_inputs_ ? targetInputs() + (config_.shared ? skills::kNumSkills : 0)
                                     : spec_.observation_size + (config_.shared ? spec_.num_skills : 0);
   for (int i = 0; i < count; ++i) {
     Mlp net(inputs, config_.hidden, 2, act);
@@ -66,7 +69,7 @@ Eigen::VectorXd ParameterPolicy::input(const Observation& obs, SkillIndex skill)
     // region (no entries) is its fixed centre on the table top, scaled by the
     // workspace bounds of the first entries (every object's are the table's).
     const ReferencePoint& r = spec_.referenceOf(skill);
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(kTargetInputs + (config_.shared ? skills::kNumSkills : 0));
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(targetInputs() + (config_.shared ? skills::kNumSkills : 0));
     for (int i = 0; i < kTargetInputs; ++i) {
       const bool fixed = r.x_index < 0;
       const std::size_t at = static_cast<std::size_t>(fixed ? i : r.x_index + i);
@@ -75,7 +78,25 @@ Eigen::VectorXd ParameterPolicy::input(const Observation& obs, SkillIndex skill)
       const double v = fixed ? (i == 0 ? r.dx : i == 1 ? r.dy : spec_.observation_low[at]) : obs[at];
       x[i] = 2.0 * (v - lo) / (hi - lo) - 1.0;
     }
-    if (config_.shared) x[kTargetInputs + skill_kinds_[static_cast<std::size_t>(skill)]] = 1.0;
+    const std::array<double, 3> half = spec_.contentsOf(skill);
+    if (contents_inputs_ && half[0] > 0.0) {
+      // The blocks whose centre is inside the target's box about its reference
+      // point (x, y) and height (its z entry), in block order.
+      const auto at = r.at(obs);
+      const double z = obs[static_cast<std::size_t>(r.x_index + 2)];
+      int slot = 0;
+      for (const int b : spec_.block_entries) {
+        if (slot == kContentSlots) break;
+        const std::size_t i = static_cast<std::size_t>(b);
+        const double dx = obs[i] - at[0], dy = obs[i + 1] - at[1], dz = obs[i + 2] - z;
+        if (std::abs(dx) >= half[0] || std::abs(dy) >= half[1] || std::abs(dz) >= half[2]) continue;
+        x[kTargetInputs + 3 * slot] = dx / half[0];
+        x[kTargetInputs + 3 * slot + 1] = dy / half[1];
+        x[kTargetInputs + 3 * slot + 2] = 1.0;
+        ++slot;
+      }
+    }
+    if (config_.shared) x[targetInputs() + skill_kinds_[static_cast<std::size_t>(skill)]] = 1.0;
     return x;
   }
   const int n = spec_.observation_size;

@@ -17,7 +17,11 @@ namespace skillseq::learning {
 /// the env's observation bounds (low_level.input_bounds: the workspace or the
 /// sampled ranges), plus a one-hot of the skill instance for the shared
 /// network; (input: target) the instance's target (3 entries, same bounds) plus
-/// a one-hot of its skill, sized independently of the task's objects. Outputs: (x, y) in the network's frame
+/// a one-hot of its skill, sized independently of the task's objects; (input:
+/// target_contents) also what the target holds: up to kContentSlots blocks
+/// inside it (a Put into a drawer), in the task's block order, each its offset
+/// from the target scaled by the target's half sizes and a 1 (0, 0, 0 for an
+/// empty slot), so a second and third Put can aim where the drawer is free. Outputs: (x, y) in the network's frame
 /// (low_level.parameter_frame: world, or relative to the skill's reference
 /// point) mapped to [-1, 1] by that frame's box, so J is the paper's cost with
 /// each coordinate scaled by 2 / (box width); actions are clipped to the box.
@@ -26,6 +30,8 @@ class ParameterPolicy {
  public:
   /// input: target: the target's x, y, z.
   static constexpr int kTargetInputs = 3;
+  /// input: target_contents: blocks reported per target (x, y offset and a flag each).
+  static constexpr int kContentSlots = 3;
 
   /// Initializes the network(s) from `init` (shared: one; else one per skill instance, in order).
   ParameterPolicy(const LowLevelConfig& config, const EnvSpec& spec, Rng& init);
@@ -60,6 +66,8 @@ class ParameterPolicy {
   /// The network's frame -> world theta.
   std::array<double, 2> toWorld(const Observation& obs, SkillIndex skill, double u, double v) const;
 
+  /// Inputs before the skill one-hot: the target's 3, and 3 per content slot (input: target_contents).
+  int targetInputs() const { return kTargetInputs + (contents_inputs_ ? 3 * kContentSlots : 0); }
   int numNetworks() const { return static_cast<int>(nets_.size()); }
   Mlp& network(int i) { return nets_[static_cast<std::size_t>(i)]; }
   const Mlp& network(int i) const { return nets_[static_cast<std::size_t>(i)]; }
@@ -79,7 +87,8 @@ class ParameterPolicy {
   bool object_frame_{false};
   bool gaussian_{false};
   bool sampled_inputs_{false};  ///< input_bounds: randomization (spec_.sampled_low/high).
-  bool target_inputs_{false};   ///< input: target (the instance's target, a skill one-hot).
+  bool target_inputs_{false};   ///< input: target or target_contents (the instance's target, a skill one-hot).
+  bool contents_inputs_{false};  ///< input: target_contents (and the blocks inside the target).
   std::vector<int> skill_kinds_;  ///< input: target; per instance, its skill (SkillId) for the one-hot.
   std::vector<Mlp> nets_;
   std::vector<Adam> adams_;

@@ -89,9 +89,17 @@ TaskEnvironment::TaskEnvironment(const skills::TaskConfig& config)
       }
     }
     spec_.reference.push_back(r);
+    // A drawer's inside about its box centre (the reference; the handle is at
+    // the drawer's centre height), as the expert's drawerSpot counts blocks in it.
+    const bool holds = k.skill == skills::SkillId::kPut && k.target_kind == skills::TargetKind::kDrawer;
+    spec_.contents_half.push_back(holds ? std::array<double, 3>{sc.drawer.depth / 2, sc.drawer.width / 2,
+                                                                sc.drawer.height / 2}
+                                        : std::array<double, 3>{});
     spec_.bounds.push_back(config.instanceBounds(i));
     spec_.relative_bounds.push_back(config.instanceRelativeBounds(i));
   }
+  for (std::size_t b = 0; b < objects.blocks.size(); ++b)
+    spec_.block_entries.push_back(skills::blockObservationIndex(static_cast<int>(b)));
   spec_.max_steps = config.env.max_steps;
   if (observe_yaw_)  // after the positions: each block's folded yaw; its sampled range is the scene's, folded
     for (const world::BlockObject& b : objects.blocks) {

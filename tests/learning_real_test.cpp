@@ -294,6 +294,55 @@ BOOST_AUTO_TEST_CASE(target_inputs_size_the_network_independently_of_the_objects
   BOOST_CHECK_THROW(bad.validate(), skillseq::ConfigError);
 }
 
+BOOST_AUTO_TEST_CASE(target_contents_inputs_report_the_blocks_inside_the_target_drawer) {
+  // low_level.input: target_contents: 3 + 3 x 3 + 4 inputs on every task. At
+  // the start three_blocks' drawer is empty (every slot 0); once the expert
+  // has put red into it, put:drawer's first slot holds red's offset from the
+  // drawer's centre over its half sizes and a 1, the other slots stay empty,
+  // and an instance whose target holds nothing (grasp:blue) reports nothing.
+  sl::LowLevelConfig c;
+  c.input = "target_contents";
+  skillseq::Rng init(7);
+  const sl::TaskEnvironment one(skillseq::skills::TaskConfig::load(skillseq::skills::resolveTaskPath("drawer_block")));
+  const skillseq::skills::TaskConfig cfg =
+      skillseq::skills::TaskConfig::load(skillseq::skills::resolveTaskPath("three_blocks"));
+  sl::TaskEnvironment three(cfg);
+  const sl::ParameterPolicy p1(c, one.spec(), init), p3(c, three.spec(), init);
+  BOOST_TEST(p1.network(0).inputs() == 16);
+  BOOST_TEST(p3.network(0).inputs() == 16);
+  const sl::EnvSpec& spec = three.spec();
+  sl::SkillIndex put = -1, grasp_blue = -1;
+  for (sl::SkillIndex s = 0; s < spec.num_skills; ++s) {
+    if (spec.skillName(s) == "put:drawer") put = s;
+    if (spec.skillName(s) == "grasp:blue") grasp_blue = s;
+  }
+  BOOST_TEST_REQUIRE((put >= 0 && grasp_blue >= 0));
+  sl::Observation o = three.reset(3);
+  const Eigen::VectorXd empty = p3.input(o, put);
+  for (int i = 3; i < 12; ++i) BOOST_TEST(empty[i] == 0.0);
+  BOOST_TEST(empty[12 + 3] == 1.0);  // put's one-hot
+  while (three.stage() < 3) {  // drawer_open, red_grasped, red_in_drawer
+    const auto a = *three.expertAction();
+    o = three.step(a.skill, a.x, a.y).observation;
+  }
+  const Eigen::VectorXd x = p3.input(o, put);
+  const auto centre = spec.referenceOf(put).at(o);
+  const skillseq::world::DrawerConfig& d = cfg.scene.drawer;
+  BOOST_TEST(x[3] == (o[0] - centre[0]) / (d.depth / 2));  // red is block 0
+  BOOST_TEST(x[4] == (o[1] - centre[1]) / (d.width / 2));
+  BOOST_TEST(x[5] == 1.0);
+  BOOST_TEST((std::abs(x[3]) < 1.0 && std::abs(x[4]) < 1.0));
+  for (int i = 6; i < 12; ++i) BOOST_TEST(x[i] == 0.0);
+  // Everything before the slots is input: target's.
+  sl::LowLevelConfig t;
+  t.input = "target";
+  const sl::ParameterPolicy pt(t, spec, init);
+  const Eigen::VectorXd xt = pt.input(o, put);
+  for (int i = 0; i < 3; ++i) BOOST_TEST(x[i] == xt[i]);
+  const Eigen::VectorXd g = p3.input(o, grasp_blue);
+  for (int i = 3; i < 12; ++i) BOOST_TEST(g[i] == 0.0);
+}
+
 BOOST_AUTO_TEST_CASE(the_object_frame_takes_a_table_region_as_a_fixed_point) {
   // put:table_left's reference is the region's centre, which no observation
   // entry holds (x_index -1): the object frame measures from that fixed
