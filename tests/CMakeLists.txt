@@ -72,6 +72,9 @@ target_compile_definitions(config_fuzz_test PRIVATE SKILLSEQ_CLI="$<TARGET_FILE:
                            SKILLSEQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(config_fuzz_test skillseq)
 set_tests_properties(config_fuzz_test PROPERTIES TIMEOUT 900)
+if(SKILLSEQ_SANITIZE)  # a third of the mutations (every third, per file): the release run takes them all
+  set_tests_properties(config_fuzz_test PROPERTIES ENVIRONMENT SKILLSEQ_FUZZ_STRIDE=3)
+endif()
 
 # run provenance: revision and input hashes in config.yaml; stale runs refused (toy env CLI runs)
 skillseq_add_test(provenance_test)

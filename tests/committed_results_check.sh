@@ -6,7 +6,7 @@
 # reproduces claims.csv and claims.md byte for byte, and every table row that
 # docs/results/mapping_tables.py prints appears verbatim in docs/results.md, and
 # its --write leaves docs/results.md unchanged; the family benchmark's
-# committed runs regenerate its family.md and family.csv.
+# committed runs regenerate its family.md, family.csv and analysis/failures.md.
 # Usage: committed_results_check.sh SOURCE_DIR SKILLSEQ_BINARY WORK_DIR
 set -u
 src=${1:?source dir}
@@ -71,6 +71,13 @@ if git ls-files --error-unmatch "$bench/family.md" > /dev/null 2>&1; then
       cmp -s "$bench/$f" "$work/$bench/$f" || { bad "$bench/$f differs from \`skillseq aggregate\` of its committed runs:"; diff "$bench/$f" "$work/$bench/$f" | head -20; }
     done
     family="$bench/family.md reproduced"
+    # analysis/failures.md is what failure_breakdown.py prints from them.
+    if [ -f "$bench/analysis/failures.md" ]; then
+      /usr/bin/python3 "$bench/analysis/failure_breakdown.py" "$work/$bench" > "$work/failures.md" 2>&1 &&
+        cmp -s "$bench/analysis/failures.md" "$work/failures.md" ||
+        { bad "$bench/analysis/failures.md differs from failure_breakdown.py of its committed runs:"; diff "$bench/analysis/failures.md" "$work/failures.md" | head -20; }
+      family="$family, analysis/failures.md reproduced"
+    fi
     # Once the README carries the family table, it is the table readme_table.py prints.
     if grep -q '^| task (skills, steps) |' README.md; then
       while IFS= read -r line; do

@@ -169,6 +169,11 @@ BOOST_AUTO_TEST_CASE(every_shipped_yaml_key_mutated) {
   std::map<std::string, Counts> per_kind;
   Counts total;
   int reported = 0;
+  // SKILLSEQ_FUZZ_STRIDE=k (ctest sets 3 under the sanitizers, whose loads
+  // are ~6x slower): every k-th case of each file, the first always; the
+  // release run takes every case.
+  const char* stride_env = std::getenv("SKILLSEQ_FUZZ_STRIDE");
+  const long stride = stride_env ? std::max(1L, std::strtol(stride_env, nullptr, 10)) : 1L;
   for (const fs::path& rel : files) {
     const fs::path original = kData / rel;
     const fs::path target = work / "data" / rel;
@@ -185,7 +190,9 @@ BOOST_AUTO_TEST_CASE(every_shipped_yaml_key_mutated) {
     collect(pristine, at, keys);
     const std::regex located(std::regex_replace(target.string(), std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
                              ":[0-9]+");
+    long case_index = 0;
     const auto run_case = [&](const std::string& what, const std::string& yaml) {
+      if (case_index++ % stride != 0) return;
       std::ofstream(target, std::ios::trunc) << yaml;
       Counts& k = per_kind[kindName(kind)];
       ++k.cases;
@@ -249,7 +256,7 @@ BOOST_AUTO_TEST_CASE(every_shipped_yaml_key_mutated) {
   }
   fs::remove_all(work);
   std::ostringstream summary;
-  summary << "config fuzz: " << files.size() << " files, " << total.cases << " cases: " << total.loaded << " loaded, "
+  summary << "config fuzz: " << files.size() << " files, " << total.cases << " cases (every " << stride << "): " << total.loaded << " loaded, "
           << total.rejected << " rejected with file:line, " << total.bad << " bad";
   for (const auto& [kind, c] : per_kind)
     summary << "; " << kind << " " << c.cases << " (" << c.loaded << " loaded, " << c.rejected << " rejected)";

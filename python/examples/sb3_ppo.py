@@ -23,6 +23,7 @@ import torch
 import yaml
 from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 import skillseq
@@ -125,6 +126,7 @@ def main():
                                "log_std_init": float(c["log_std_init"]),
                                "optimizer_kwargs": {"eps": c["adam"]["epsilon"],
                                                     "betas": (c["adam"]["beta1"], c["adam"]["beta2"])}})
+    model.set_logger(Logger(folder=None, output_formats=[]))  # results go to --out; SB3's default leaves a /tmp/SB3-DATE folder
     seeds = args.eval_seed_base + np.arange(args.eval_episodes)
     model.learn(total_timesteps=args.steps, callback=Recorder(args.out, args.eval_every, args.steps, seeds, args.task))
     with open(os.path.join(args.out, "eval.csv")) as f:

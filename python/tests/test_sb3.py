@@ -8,6 +8,7 @@ import numpy as np
 import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.env_checker import check_env
+from stable_baselines3.common.logger import Logger
 
 import skillseq
 import skillseq.wrappers as wrappers
@@ -29,6 +30,7 @@ def test_sb3_checker_takes_the_wrapped_env_without_warnings():
 def _train(seed):
     torch.set_num_threads(1)  # the same sums in the same order every run
     model = PPO("MlpPolicy", _env(), n_steps=64, batch_size=32, n_epochs=2, seed=seed, device="cpu")
+    model.set_logger(Logger(folder=None, output_formats=[]))  # SB3's default leaves a /tmp/SB3-DATE folder per run
     before = [p.detach().clone() for p in model.policy.parameters()]
     model.learn(total_timesteps=STEPS)
     return model, before, [p.detach().clone() for p in model.policy.parameters()]
