@@ -47,6 +47,7 @@ low_level:                  # the parameter MLP, eq. (2)
                             #   from cabinet x/y and the drawer opening)
   input: observation        # what the network reads: observation (every object's state, the paper's)
                             #   or target (the skill instance's target and a skill one-hot: one size for every task)
+                            #   or target_contents (the target and up to 3 blocks already inside it)
 
 exploration:                # Algorithm 2 (improved, improved-literal)
   coin: 0.5                 # P(an episode takes the low-exploring branch)
