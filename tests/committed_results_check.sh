@@ -6,7 +6,8 @@
 # reproduces claims.csv and claims.md byte for byte, and every table row that
 # docs/results/mapping_tables.py prints appears verbatim in docs/results.md, and
 # its --write leaves docs/results.md unchanged; the family benchmark's
-# committed runs regenerate its family.md, family.csv and analysis/failures.md.
+# committed runs regenerate its family.md, family.csv and analysis/failures.md,
+# and the family studies' family.md (benchmark, follow-up, pilots) theirs.
 # Usage: committed_results_check.sh SOURCE_DIR SKILLSEQ_BINARY WORK_DIR
 set -u
 src=${1:?source dir}
@@ -59,34 +60,47 @@ else
   bad "skillseq claims --confirm failed:"; tail -5 "$work/confirm.log"
 fi
 
-# The family benchmark: its committed runs (git's copy of the directory, not
-# the runs still under way beside them) regenerate family.md and family.csv.
+# The family studies (the benchmark, its follow-up, the pilots): each one's
+# committed runs (git's copy, not the runs still under way beside them)
+# regenerate its family.md and family.csv.
 bench=docs/results/benchmark
-family=skipped
-if git ls-files --error-unmatch "$bench/family.md" > /dev/null 2>&1; then
-  git ls-files "$bench" | while IFS= read -r f; do mkdir -p "$work/$(dirname "$f")" && cp "$f" "$work/$f"; done
-  rm -f "$work/$bench/family.md" "$work/$bench/family.csv"
-  if "$exe" aggregate "$work/$bench" --no-plots > "$work/family.log" 2>&1; then
+family=""
+for md in $(git ls-files 'docs/results/*family.md'); do
+  d=$(dirname "$md")
+  git ls-files "$d" | while IFS= read -r f; do mkdir -p "$work/$(dirname "$f")" && cp "$f" "$work/$f"; done
+  rm -f "$work/$d/family.md" "$work/$d/family.csv"
+  if "$exe" aggregate "$work/$d" --no-plots > "$work/family.log" 2>&1; then
     for f in family.md family.csv; do
-      cmp -s "$bench/$f" "$work/$bench/$f" || { bad "$bench/$f differs from \`skillseq aggregate\` of its committed runs:"; diff "$bench/$f" "$work/$bench/$f" | head -20; }
+      cmp -s "$d/$f" "$work/$d/$f" || { bad "$d/$f differs from \`skillseq aggregate\` of its committed runs:"; diff "$d/$f" "$work/$d/$f" | head -20; }
     done
-    family="$bench/family.md reproduced"
-    # analysis/failures.md is what failure_breakdown.py prints from them.
-    if [ -f "$bench/analysis/failures.md" ]; then
-      /usr/bin/python3 "$bench/analysis/failure_breakdown.py" "$work/$bench" > "$work/failures.md" 2>&1 &&
-        cmp -s "$bench/analysis/failures.md" "$work/failures.md" ||
-        { bad "$bench/analysis/failures.md differs from failure_breakdown.py of its committed runs:"; diff "$bench/analysis/failures.md" "$work/failures.md" | head -20; }
-      family="$family, analysis/failures.md reproduced"
-    fi
-    # Once the README carries the family table, it is the table readme_table.py prints.
-    if grep -q '^| task (skills, steps) |' README.md; then
-      while IFS= read -r line; do
-        grep -qxF -- "$line" README.md || bad "README.md's family table lacks the row: $line"
-      done < <(/usr/bin/python3 "$bench/analysis/readme_table.py" "$bench")
-      family="$family, README's family table matches"
-    fi
+    family="$family $d"
   else
-    bad "skillseq aggregate $bench failed:"; tail -5 "$work/family.log"
+    bad "skillseq aggregate $d failed:"; tail -5 "$work/family.log"
+  fi
+done
+family="family.md reproduced in${family:- nothing}"
+if [ -d "$work/$bench" ]; then
+  # analysis/failures.md is what failure_breakdown.py prints from the benchmark's runs.
+  if [ -f "$bench/analysis/failures.md" ]; then
+    /usr/bin/python3 "$bench/analysis/failure_breakdown.py" "$work/$bench" > "$work/failures.md" 2>&1 &&
+      cmp -s "$bench/analysis/failures.md" "$work/failures.md" ||
+      { bad "$bench/analysis/failures.md differs from failure_breakdown.py of its committed runs:"; diff "$bench/analysis/failures.md" "$work/failures.md" | head -20; }
+    family="$family; $bench/analysis/failures.md reproduced"
+  fi
+  # Once the README carries the family table, it is the table readme_table.py prints.
+  if grep -q '^| task (skills, steps) |' README.md; then
+    while IFS= read -r line; do
+      grep -qxF -- "$line" README.md || bad "README.md's family table lacks the row: $line"
+    done < <(/usr/bin/python3 "$bench/analysis/readme_table.py" "$work/$bench")
+    family="$family; README's family table matches"
+  fi
+  # The follow-up's declared test, from both studies' committed runs.
+  follow=docs/results/benchmark_three_blocks
+  if [ -f "$follow/analysis/paired.md" ]; then
+    /usr/bin/python3 "$follow/analysis/paired.py" "$work/$follow" "$work/$bench" > "$work/paired.md" 2>&1 &&
+      cmp -s "$follow/analysis/paired.md" "$work/paired.md" ||
+      { bad "$follow/analysis/paired.md differs from paired.py of the committed runs:"; diff "$follow/analysis/paired.md" "$work/paired.md" | head -20; }
+    family="$family; $follow/analysis/paired.md reproduced"
   fi
 fi
 
