@@ -73,6 +73,10 @@ void LearnerConfig::validate() const {
   requireThat(l.exploration == "uniform" || l.exploration == "gaussian", "low_level.exploration", l.exploration,
               "must be uniform or gaussian");
   requireThat(l.noise > 0.0 && l.noise <= 10.0, "low_level.noise", l.noise, "must be in (0, 10]");
+  requireThat(l.scarce_samples >= 0 && l.scarce_samples <= 1000000, "low_level.scarce_samples", l.scarce_samples,
+              "must be in [0, 1000000]");
+  requireThat(l.scarce_epsilon >= 0.0 && l.scarce_epsilon <= 1.0, "low_level.scarce_epsilon", l.scarce_epsilon,
+              "must be in [0, 1]");
   requireThat(l.parameter_frame == "world" || l.parameter_frame == "object", "low_level.parameter_frame",
               l.parameter_frame, "must be world or object");
   requireThat(l.input_bounds == "workspace" || l.input_bounds == "randomization", "low_level.input_bounds",
@@ -141,6 +145,8 @@ LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const 
   l.read("steps_per_update", c.low_level.steps_per_update, 0, 1000000);
   l.readChoice("exploration", c.low_level.exploration, {"uniform", "gaussian"});
   l.read("noise", c.low_level.noise, 1e-12, 10.0);
+  l.read("scarce_samples", c.low_level.scarce_samples, 0, 1000000);
+  l.read("scarce_epsilon", c.low_level.scarce_epsilon, 0.0, 1.0);
   l.readChoice("parameter_frame", c.low_level.parameter_frame, {"world", "object"});
   l.readChoice("input_bounds", c.low_level.input_bounds, {"workspace", "randomization"});
   l.readChoice("input", c.low_level.input, {"observation", "target", "target_contents"});
@@ -256,6 +262,8 @@ std::string LearnerConfig::toYaml() const {
   // Written only when set, so that every run made before the key existed keeps
   // its config.yaml byte for byte (committed studies, docs/results/quick).
   if (low_level.input != "observation") o << "  input: " << low_level.input << "\n";
+  if (low_level.scarce_samples > 0)
+    o << "  scarce_samples: " << low_level.scarce_samples << "\n  scarce_epsilon: " << num(low_level.scarce_epsilon) << "\n";
   o << "exploration:\n";
   o << "  coin: " << num(exploration.coin) << "\n";
   o << "  high_updates: " << exploration.high_updates << "\n";

@@ -57,6 +57,15 @@ struct LowLevelConfig {
   /// Std of the gaussian draw, in the box mapped to [-1, 1] (the network's output
   /// units: 1 = half the box width); in (0, 10].
   double noise{0.2};
+  /// Exploring where samples are scarce: while the stage an episode is at next
+  /// has n < scarce_samples positive samples, the exploratory draw's
+  /// probability is epsilon + (scarce_epsilon - epsilon) * (1 - n / scarce_samples)
+  /// (when scarce_epsilon > epsilon), so a stage that exploration rarely finishes
+  /// (a third put into a full drawer) is explored hardest until it has data.
+  /// 0 = off (epsilon throughout); in [0, 1000000].
+  int scarce_samples{0};
+  double scarce_epsilon{0.9};  ///< In [0, 1].
+
   /// "world": theta in the world frame and the skill's world box; "object": the
   /// network outputs (and is trained on) theta minus the skill's reference point
   /// read from the observation, in the skill's relative box (EnvSpec::reference).

@@ -64,6 +64,7 @@ SkillSeqAgent::SkillSeqAgent(const LearnerConfig& config, const EnvSpec& spec, E
 
 std::string SkillSeqAgent::beginEpisode() {
   ++episodes_;
+  stage_ = 0;
   history_.clear();
   episode_.clear();
   std::string label;
@@ -101,14 +102,22 @@ Decision SkillSeqAgent::act(const Observation& obs) {
   const SkillIndex skill = mode_.high_explores
                             ? q_.epsilonGreedy(history_, config_.high_level.epsilon, explore_high_, &d.skill_explored)
                             : q_.greedy(history_, explore_high_);
-  const auto p = mode_.low_explores
-                     ? low_.sample(obs, skill, config_.low_level.epsilon, explore_low_, &d.params_explored)
-                     : low_.predict(obs, skill);
+  const auto p = mode_.low_explores ? low_.sample(obs, skill, lowEpsilon(), explore_low_, &d.params_explored)
+                                    : low_.predict(obs, skill);
   d.action = {skill, p[0], p[1]};
   return d;
 }
 
+double SkillSeqAgent::lowEpsilon() const {
+  const LowLevelConfig& l = config_.low_level;
+  if (l.scarce_samples <= 0 || l.scarce_epsilon <= l.epsilon || stage_ >= data_.numStages()) return l.epsilon;
+  const double n = static_cast<double>(data_.counts()[static_cast<std::size_t>(stage_)]);  // the next stage's
+  const double scarcity = std::max(0.0, 1.0 - n / static_cast<double>(l.scarce_samples));
+  return l.epsilon + (l.scarce_epsilon - l.epsilon) * scarcity;
+}
+
 void SkillSeqAgent::observe(const Observation& obs, const Decision& decision, const EnvStep& step) {
+  stage_ = step.stage;
   const History next = extendHistory(history_, decision.action.skill, config_.high_level.history, spec_.num_skills,
                                      outcomes() && step.new_stage > 0);
   episode_.push_back({history_, decision.action.skill, step.reward, next});

@@ -59,6 +59,9 @@ class SkillSeqAgent final : public Agent {
   const ParameterPolicy& lowLevel() const { return low_; }
   const Dataset& dataset() const { return data_; }
   const History& history() const { return history_; }
+  /// The low level's exploration probability now: low_level.epsilon, raised
+  /// while the stage the episode is at next has few samples (scarce_samples).
+  double lowEpsilon() const;
   std::uint64_t highUpdates() const { return high_updates_; }  ///< Episodes that updated Q.
   std::uint64_t lowUpdates() const { return low_updates_; }    ///< Episodes that trained the net.
   const std::vector<std::size_t>& lastTrainingSet() const { return last_training_set_; }
@@ -85,6 +88,7 @@ class SkillSeqAgent final : public Agent {
   Dataset data_;
   Mode mode_;
   History history_;
+  int stage_{0};  ///< Stages the current episode has reached (the next one is stage_ + 1).
   std::vector<Transition> episode_;
   std::uint64_t episodes_{0};
   std::uint64_t high_updates_{0}, low_updates_{0};

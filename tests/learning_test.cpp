@@ -531,6 +531,37 @@ BOOST_AUTO_TEST_CASE(traditional_scheme_explores_and_updates_both_levels_every_e
   BOOST_TEST(params > 90);
 }
 
+BOOST_AUTO_TEST_CASE(scarce_samples_raise_the_low_level_epsilon_until_the_next_stage_has_data) {
+  // low_level.scarce_samples N, scarce_epsilon e: epsilon + (e - epsilon) *
+  // (1 - n / N) while the next stage has n < N samples; off (N = 0): epsilon.
+  sl::LearnerConfig c = toyConfig("improved");
+  c.low_level.epsilon = 0.2;
+  BOOST_TEST(handDriven(c, sl::ExplorationScheme::kImproved).lowEpsilon() == 0.2);
+  c.low_level.scarce_samples = 4;
+  c.low_level.scarce_epsilon = 0.8;
+  sl::SkillSeqAgent agent = handDriven(c, sl::ExplorationScheme::kImproved);
+  BOOST_TEST(agent.lowEpsilon() == 0.8);  // stage 1 next, no samples
+  const sl::Decision d{{SkillId::kPull, 0.7, 0.3}, false, false};
+  sl::EnvStep win;
+  win.reward = 60;
+  win.new_stage = 1;
+  win.stage = 1;
+  win.observation = {9, 9, 9, 9, 9, 9};
+  agent.observe({1, 2, 3, 4, 5, 6}, d, win);
+  BOOST_TEST(agent.lowEpsilon() == 0.8);  // stage 2 next, none of it
+  agent.endEpisode(true);
+  agent.beginEpisode();
+  BOOST_TEST(agent.lowEpsilon() == 0.2 + 0.6 * 0.75, boost::test_tools::tolerance(1e-15));  // stage 1 again: 1 of 4
+  for (int i = 0; i < 3; ++i) agent.observe({1, 2, 3, 4, 5, 6}, d, win);
+  agent.endEpisode(true);
+  agent.beginEpisode();
+  BOOST_TEST(agent.lowEpsilon() == 0.2);  // 4 samples: no longer scarce
+  c.low_level.scarce_epsilon = 0.1;       // below epsilon: never lowers it
+  BOOST_TEST(handDriven(c, sl::ExplorationScheme::kImproved).lowEpsilon() == 0.2);
+  expectLearnerConfigError("low_level: {scarce_samples: -1}\n", {"bad.yaml", "low_level.scarce_samples"});
+  expectLearnerConfigError("low_level: {scarce_epsilon: 1.5}\n", {"bad.yaml", "low_level.scarce_epsilon"});
+}
+
 BOOST_AUTO_TEST_CASE(positive_steps_save_the_pre_step_observation_and_parameters) {
   // Drive the agent's observe() with a hand-made successful step.
   sl::LearnerConfig c = toyConfig("improved");

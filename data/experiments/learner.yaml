@@ -39,6 +39,9 @@ low_level:                  # the parameter MLP, eq. (2)
   exploration: uniform      # the draw taken with probability epsilon: uniform in the skill's box, or
                             #   gaussian: clip(net(o) + N(0, noise^2)) to the box
   noise: 0.2                # gaussian std in the box mapped to [-1, 1] (1 = half the box width)
+  scarce_samples: 0         # > 0: while the next stage has n < this many positive samples, explore with
+                            #   probability epsilon + (scarce_epsilon - epsilon) * (1 - n / scarce_samples); 0 = off
+  scarce_epsilon: 0.9
   parameter_frame: world    # world: theta in the world frame; object: the network outputs (and learns)
                             #   theta relative to the skill's reference point in the observation, in
                             #   the relative box of task.yaml's relative_bounds (the skill gets world x, y)
