@@ -19,6 +19,7 @@ struct Sample {
   std::uint64_t episode{0};   ///< Training episode it came from (1-based).
   bool theta_explored{false};  ///< theta came from an exploratory draw (else from the network).
   bool skill_explored{false};  ///< The skill came from exploration (else from the greedy Q).
+  bool confirmed{false};       ///< Its episode got low_level.confirm_stages further (Dataset::confirm).
 };
 
 /// Samples per stage.
@@ -45,12 +46,22 @@ class Dataset {
   const StageCounts& counts() const { return counts_.total; }
   /// The same split by the source of theta and of the skill.
   const SampleCounts& sourceCounts() const { return counts_; }
+  /// Confirmed samples per class (index 0 = stage 1).
+  const StageCounts& confirmedCounts() const { return confirmed_; }
+  /// Marks sample i confirmed (once; again is a no-op).
+  void confirm(std::size_t i);
   void clear();
 
  private:
   std::vector<Sample> samples_;
   SampleCounts counts_;
+  StageCounts confirmed_;
 };
+
+/// The samples that train (low_level.confirm_min): per class, its confirmed
+/// samples when it has at least `min_confirmed` of them, else all of it.
+/// Indices into data.samples(), ascending.
+std::vector<std::size_t> confirmedPool(const Dataset& data, std::size_t min_confirmed);
 
 /// Random under-sampling: every non-empty class is cut to m, the size of the
 /// smallest non-empty class, by drawing m of its samples uniformly without
@@ -62,6 +73,11 @@ class Dataset {
 /// smaller than that are kept whole (floor 0 is the paper's rule). Returns
 /// indices into data.samples(), ascending.
 std::vector<std::size_t> undersample(const Dataset& data, Rng& rng, std::size_t floor = 0);
+/// The same over the samples data[pool] only (pool ascending): classes are
+/// formed, cut and drawn from as above, so undersample(data, allIndices(data),
+/// ...) draws exactly what undersample(data, ...) does.
+std::vector<std::size_t> undersample(const Dataset& data, const std::vector<std::size_t>& pool, Rng& rng,
+                                     std::size_t floor = 0);
 
 /// 0 .. data.size()-1 (the `undersample: false` ablation).
 std::vector<std::size_t> allIndices(const Dataset& data);

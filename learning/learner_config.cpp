@@ -77,6 +77,10 @@ void LearnerConfig::validate() const {
               "must be in [0, 1000000]");
   requireThat(l.scarce_epsilon >= 0.0 && l.scarce_epsilon <= 1.0, "low_level.scarce_epsilon", l.scarce_epsilon,
               "must be in [0, 1]");
+  requireThat(l.confirm_stages >= 0 && l.confirm_stages <= 64, "low_level.confirm_stages", l.confirm_stages,
+              "must be in [0, 64]");
+  requireThat(l.confirm_min >= 1 && l.confirm_min <= 1000000, "low_level.confirm_min", l.confirm_min,
+              "must be in [1, 1000000]");
   requireThat(l.parameter_frame == "world" || l.parameter_frame == "object", "low_level.parameter_frame",
               l.parameter_frame, "must be world or object");
   requireThat(l.input_bounds == "workspace" || l.input_bounds == "randomization", "low_level.input_bounds",
@@ -147,6 +151,8 @@ LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const 
   l.read("noise", c.low_level.noise, 1e-12, 10.0);
   l.read("scarce_samples", c.low_level.scarce_samples, 0, 1000000);
   l.read("scarce_epsilon", c.low_level.scarce_epsilon, 0.0, 1.0);
+  l.read("confirm_stages", c.low_level.confirm_stages, 0, 64);
+  l.read("confirm_min", c.low_level.confirm_min, 1, 1000000);
   l.readChoice("parameter_frame", c.low_level.parameter_frame, {"world", "object"});
   l.readChoice("input_bounds", c.low_level.input_bounds, {"workspace", "randomization"});
   l.readChoice("input", c.low_level.input, {"observation", "target", "target_contents"});
@@ -264,6 +270,8 @@ std::string LearnerConfig::toYaml() const {
   if (low_level.input != "observation") o << "  input: " << low_level.input << "\n";
   if (low_level.scarce_samples > 0)
     o << "  scarce_samples: " << low_level.scarce_samples << "\n  scarce_epsilon: " << num(low_level.scarce_epsilon) << "\n";
+  if (low_level.confirm_stages > 0)
+    o << "  confirm_stages: " << low_level.confirm_stages << "\n  confirm_min: " << low_level.confirm_min << "\n";
   o << "exploration:\n";
   o << "  coin: " << num(exploration.coin) << "\n";
   o << "  high_updates: " << exploration.high_updates << "\n";

@@ -65,6 +65,15 @@ struct LowLevelConfig {
   /// 0 = off (epsilon throughout); in [0, 1000000].
   int scarce_samples{0};
   double scarce_epsilon{0.9};  ///< In [0, 1].
+  /// Training on what came next: a positive sample of stage s is confirmed
+  /// once its episode reaches stage s + confirm_stages (or the task's last
+  /// stage), and a stage with at least confirm_min confirmed samples trains on
+  /// those alone; one with fewer trains on all of its samples, as the paper's.
+  /// So a put that got its own block in but left no room for the next one (a
+  /// second block dropped against the first) stops being a target once enough
+  /// puts are known to have left room. 0 = off (every sample trains); in [0, 64].
+  int confirm_stages{0};
+  int confirm_min{5};  ///< In [1, 1000000].
 
   /// "world": theta in the world frame and the skill's world box; "object": the
   /// network outputs (and is trained on) theta minus the skill's reference point

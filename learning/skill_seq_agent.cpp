@@ -67,6 +67,7 @@ std::string SkillSeqAgent::beginEpisode() {
   stage_ = 0;
   history_.clear();
   episode_.clear();
+  unconfirmed_.clear();
   std::string label;
   // exploration.high_updates: always (an ablation) also updates Q after a low-exploring episode.
   const bool always_update_high = config_.exploration.high_updates == "always";
@@ -123,9 +124,23 @@ void SkillSeqAgent::observe(const Observation& obs, const Decision& decision, co
   episode_.push_back({history_, decision.action.skill, step.reward, next});
   history_ = next;
   // Algorithm 1/2: "if reward > 0: save (T_i, o, theta_i)", o being what theta came from.
-  if (step.reward > 0.0 && step.new_stage > 0)
+  if (step.reward > 0.0 && step.new_stage > 0) {
     data_.add({step.new_stage, decision.action.skill, obs, decision.action.x, decision.action.y, episodes_,
                decision.params_explored, decision.skill_explored});
+    if (config_.low_level.confirm_stages > 0) unconfirmed_.push_back(data_.size() - 1);
+  }
+  // low_level.confirm_stages L: a sample of stage s is confirmed once the
+  // episode has reached s + L, or the last stage (nothing further to wait for).
+  const int last = data_.numStages();
+  const int wait = config_.low_level.confirm_stages;
+  std::size_t kept = 0;
+  for (std::size_t i : unconfirmed_) {
+    if (step.stage == last || data_.samples()[i].stage + wait <= step.stage)
+      data_.confirm(i);
+    else
+      unconfirmed_[kept++] = i;
+  }
+  unconfirmed_.resize(kept);
 }
 
 void SkillSeqAgent::endEpisode(bool truncated) {
@@ -143,7 +158,11 @@ void SkillSeqAgent::endEpisode(bool truncated) {
     // The data <- under_sample(data) line of Algorithms 1 and 2, as a view:
     // the archive keeps every sample, each update trains on a fresh balanced draw.
     const auto floor = static_cast<std::size_t>(config_.low_level.undersample_floor);
-    last_training_set_ = config_.low_level.undersample ? undersample(data_, undersample_, floor) : allIndices(data_);
+    const std::vector<std::size_t> pool =
+        config_.low_level.confirm_stages > 0
+            ? confirmedPool(data_, static_cast<std::size_t>(config_.low_level.confirm_min))
+            : allIndices(data_);
+    last_training_set_ = config_.low_level.undersample ? undersample(data_, pool, undersample_, floor) : pool;
     last_loss_ = last_training_set_.empty() ? 0.0 : low_.train(data_, last_training_set_, train_);
     ++low_updates_;
   }
@@ -240,7 +259,9 @@ void SkillSeqAgent::save(CheckpointWriter& w) const {
     line << ' ' << s.stage << ' ' << s.skill << ' ' << s.episode << ' ' << CheckpointWriter::hex(s.x)
          << ' ' << CheckpointWriter::hex(s.y) << ' ' << s.observation.size();
     for (double v : s.observation) line << ' ' << CheckpointWriter::hex(v);
-    line << ' ' << (s.theta_explored ? 1 : 0) << ' ' << (s.skill_explored ? 1 : 0) << '\n';
+    line << ' ' << (s.theta_explored ? 1 : 0) << ' ' << (s.skill_explored ? 1 : 0);
+    if (config_.low_level.confirm_stages > 0) line << ' ' << (s.confirmed ? 1 : 0);  // only then: old bytes kept
+    line << '\n';
   }
 }
 
@@ -297,14 +318,18 @@ void SkillSeqAgent::load(CheckpointReader& r) {
     s.x = CheckpointReader::parseDouble(f[3], &r);
     s.y = CheckpointReader::parseDouble(f[4], &r);
     const std::uint64_t n = r.parseU64(f[5]);
-    // Checkpoints before the sources flags end after the observation (flags false).
-    if (n != static_cast<std::uint64_t>(spec_.observation_size) || (f.size() != 6 + n && f.size() != 8 + n))
+    // Checkpoints before the sources flags end after the observation (flags false);
+    // with confirm_stages on, a confirmed flag follows them.
+    const bool confirm_field = config_.low_level.confirm_stages > 0;
+    if (n != static_cast<std::uint64_t>(spec_.observation_size) ||
+        (f.size() != 6 + n && f.size() != (confirm_field ? 9 : 8) + n))
       r.fail("sample observation size differs from the environment's");
     for (std::uint64_t k = 0; k < n; ++k) s.observation.push_back(CheckpointReader::parseDouble(f[6 + k], &r));
-    if (f.size() == 8 + n) {
+    if (f.size() >= 8 + n) {
       s.theta_explored = r.parseU64(f[6 + n]) != 0;
       s.skill_explored = r.parseU64(f[7 + n]) != 0;
     }
+    if (confirm_field && f.size() == 9 + n) s.confirmed = r.parseU64(f[8 + n]) != 0;
     data_.add(std::move(s));
   }
   episode_.clear();

@@ -89,6 +89,7 @@ class SkillSeqAgent final : public Agent {
   Mode mode_;
   History history_;
   int stage_{0};  ///< Stages the current episode has reached (the next one is stage_ + 1).
+  std::vector<std::size_t> unconfirmed_;  ///< This episode's samples awaiting confirm_stages more stages.
   std::vector<Transition> episode_;
   std::uint64_t episodes_{0};
   std::uint64_t high_updates_{0}, low_updates_{0};

@@ -562,6 +562,105 @@ BOOST_AUTO_TEST_CASE(scarce_samples_raise_the_low_level_epsilon_until_the_next_s
   expectLearnerConfigError("low_level: {scarce_epsilon: 1.5}\n", {"bad.yaml", "low_level.scarce_epsilon"});
 }
 
+BOOST_AUTO_TEST_CASE(confirm_stages_train_a_stage_on_samples_whose_episode_got_further) {
+  // low_level.confirm_stages L, confirm_min m: a sample of stage s is confirmed
+  // once its episode reaches s + L (or the last stage); a stage with >= m
+  // confirmed samples trains on those alone, one with fewer on all of them.
+  sl::LearnerConfig c = toyConfig("traditional");
+  c.low_level.undersample = false;  // the training set is the pool itself
+  c.low_level.confirm_stages = 2;
+  c.low_level.confirm_min = 1;
+  sl::SkillSeqAgent agent = handDriven(c, sl::ExplorationScheme::kTraditional);
+  const sl::Observation o = {1, 2, 3, 4, 5, 6};
+  auto win = [](int stage) {
+    sl::EnvStep s;
+    s.reward = 50;
+    s.new_stage = stage;
+    s.stage = stage;
+    s.observation = {0, 0, 0, 0, 0, 0};
+    return s;
+  };
+  const sl::Decision d{{SkillId::kPull, 0.7, 0.3}, false, false};
+  // Episode 1 stops at stage 2: nothing is confirmed, every sample trains.
+  agent.observe(o, d, win(1));
+  agent.observe(o, d, win(2));
+  BOOST_TEST((agent.dataset().confirmedCounts() == sl::StageCounts{0, 0, 0, 0}));
+  agent.endEpisode(true);
+  BOOST_TEST((agent.lastTrainingSet() == std::vector<std::size_t>{0, 1}));
+  // Episode 2 reaches stage 3 (confirms its stage 1) and then the last stage (confirms everything left).
+  agent.beginEpisode();
+  agent.observe(o, d, win(1));  // sample 2
+  agent.observe(o, d, win(2));  // sample 3
+  agent.observe(o, d, win(3));  // sample 4
+  BOOST_TEST(agent.dataset().samples()[2].confirmed);
+  BOOST_TEST(!agent.dataset().samples()[3].confirmed);
+  BOOST_TEST((agent.dataset().confirmedCounts() == sl::StageCounts{1, 0, 0, 0}));
+  agent.observe(o, d, win(4));  // sample 5, the last stage
+  BOOST_TEST((agent.dataset().confirmedCounts() == sl::StageCounts{1, 1, 1, 1}));
+  agent.endEpisode(false);
+  // Episode 1's stage-1 and stage-2 samples no longer train: their stages have a confirmed one.
+  BOOST_TEST((agent.lastTrainingSet() == std::vector<std::size_t>{2, 3, 4, 5}));
+  // confirm_min 2: one confirmed sample is not enough, every sample trains again.
+  sl::Dataset data = agent.dataset();
+  BOOST_TEST((sl::confirmedPool(data, 2) == std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
+  sl::Sample more;
+  more.stage = 1;
+  more.confirmed = true;
+  data.add(more);  // sample 6: stage 1 now has two confirmed, so its unconfirmed 0 drops out
+  BOOST_TEST((sl::confirmedPool(data, 2) == std::vector<std::size_t>{1, 2, 3, 4, 5, 6}));
+  BOOST_TEST((sl::confirmedPool(data, 3) == std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6}));
+  data.confirm(2);  // again: a no-op
+  data.confirm(1);
+  BOOST_TEST((data.confirmedCounts() == sl::StageCounts{2, 2, 1, 1}));
+  BOOST_TEST((sl::confirmedPool(data, 1) == std::vector<std::size_t>{1, 2, 3, 4, 5, 6}));
+  // The flag survives a checkpoint.
+  std::stringstream ck;
+  sl::CheckpointWriter w(ck);
+  agent.save(w);
+  sl::SkillSeqAgent back(c, sl::ToyEnv().spec(), sl::ExplorationScheme::kTraditional, Rng(1));
+  sl::CheckpointReader r(ck, "test");
+  back.load(r);
+  BOOST_TEST((back.dataset().confirmedCounts() == agent.dataset().confirmedCounts()));
+  // Off (0): no sample is ever confirmed and every one trains.
+  c.low_level.confirm_stages = 0;
+  sl::SkillSeqAgent off = handDriven(c, sl::ExplorationScheme::kTraditional);
+  for (int stage = 1; stage <= 4; ++stage) off.observe(o, d, win(stage));
+  off.endEpisode(false);
+  BOOST_TEST((off.dataset().confirmedCounts() == sl::StageCounts{0, 0, 0, 0}));
+  BOOST_TEST((off.lastTrainingSet() == std::vector<std::size_t>{0, 1, 2, 3}));
+  expectLearnerConfigError("low_level: {confirm_stages: 65}\n", {"bad.yaml", "low_level.confirm_stages"});
+  expectLearnerConfigError("low_level: {confirm_min: 0}\n", {"bad.yaml", "low_level.confirm_min"});
+}
+
+BOOST_AUTO_TEST_CASE(undersampling_a_pool_of_every_sample_draws_what_undersampling_the_dataset_does) {
+  // The pool overload (confirm_stages) must not change the paper's rule's draws.
+  sl::Dataset data(3);
+  Rng fill(7);
+  for (int i = 0; i < 40; ++i) {
+    sl::Sample s;
+    s.stage = 1 + static_cast<int>(fill.below(i < 30 ? 3 : 2));
+    s.x = static_cast<double>(i);
+    data.add(s);
+  }
+  Rng a(11), b(11);
+  const auto direct = sl::undersample(data, a, 0);
+  const auto pooled = sl::undersample(data, sl::allIndices(data), b, 0);
+  BOOST_TEST(direct == pooled);
+  BOOST_TEST(a.state() == b.state());
+  // A pool without stage 3's samples cuts the others to stage 2's count instead.
+  std::vector<std::size_t> no3;
+  for (std::size_t i = 0; i < data.size(); ++i)
+    if (data.samples()[i].stage != 3) no3.push_back(i);
+  const auto cut = sl::undersample(data, no3, a, 0);
+  std::size_t twos = 0;
+  for (std::size_t i : cut) {
+    BOOST_TEST(data.samples()[i].stage != 3);
+    twos += data.samples()[i].stage == 2 ? 1 : 0;
+  }
+  BOOST_TEST(cut.size() == 2 * std::min(data.counts()[0], data.counts()[1]));
+  BOOST_TEST(twos == std::min(data.counts()[0], data.counts()[1]));
+}
+
 BOOST_AUTO_TEST_CASE(positive_steps_save_the_pre_step_observation_and_parameters) {
   // Drive the agent's observe() with a hand-made successful step.
   sl::LearnerConfig c = toyConfig("improved");

@@ -42,6 +42,10 @@ low_level:                  # the parameter MLP, eq. (2)
   scarce_samples: 0         # > 0: while the next stage has n < this many positive samples, explore with
                             #   probability epsilon + (scarce_epsilon - epsilon) * (1 - n / scarce_samples); 0 = off
   scarce_epsilon: 0.9
+  confirm_stages: 0         # > 0: a positive sample of stage s is confirmed once its episode reaches s + this
+                            #   (or the last stage); a stage with >= confirm_min confirmed samples trains on
+                            #   those alone (a put that left room for the next put); 0 = off
+  confirm_min: 5
   parameter_frame: world    # world: theta in the world frame; object: the network outputs (and learns)
                             #   theta relative to the skill's reference point in the observation, in
                             #   the relative box of task.yaml's relative_bounds (the skill gets world x, y)
