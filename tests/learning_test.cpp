@@ -85,6 +85,17 @@ sl::SkillSeqAgent handDriven(const sl::LearnerConfig& c, sl::ExplorationScheme s
   return agent;
 }
 
+/// `agent` saved to a checkpoint and loaded into a fresh traditional toy agent of config `c`.
+sl::SkillSeqAgent reloaded(const sl::SkillSeqAgent& agent, const sl::LearnerConfig& c) {
+  std::stringstream ck;
+  sl::CheckpointWriter w(ck);
+  agent.save(w);
+  sl::SkillSeqAgent back(c, sl::ToyEnv().spec(), sl::ExplorationScheme::kTraditional, Rng(1));
+  sl::CheckpointReader r(ck, "test");
+  back.load(r);
+  return back;
+}
+
 /// Loads `text` as a learner config file bad.yaml; expects a ConfigError naming every one of `parts`.
 void expectLearnerConfigError(const std::string& text, const std::vector<std::string>& parts) {
   const fs::path d = freshDir("config");
@@ -614,12 +625,7 @@ BOOST_AUTO_TEST_CASE(confirm_stages_train_a_stage_on_samples_whose_episode_got_f
   BOOST_TEST((data.confirmedCounts() == sl::StageCounts{2, 2, 1, 1}));
   BOOST_TEST((sl::confirmedPool(data, 1) == std::vector<std::size_t>{1, 2, 3, 4, 5, 6}));
   // The flag survives a checkpoint.
-  std::stringstream ck;
-  sl::CheckpointWriter w(ck);
-  agent.save(w);
-  sl::SkillSeqAgent back(c, sl::ToyEnv().spec(), sl::ExplorationScheme::kTraditional, Rng(1));
-  sl::CheckpointReader r(ck, "test");
-  back.load(r);
+  const sl::SkillSeqAgent back = reloaded(agent, c);
   BOOST_TEST((back.dataset().confirmedCounts() == agent.dataset().confirmedCounts()));
   // Off (0): no sample is ever confirmed and every one trains.
   c.low_level.confirm_stages = 0;
@@ -1316,12 +1322,7 @@ BOOST_AUTO_TEST_CASE(positive_samples_record_where_their_theta_and_skill_came_fr
   BOOST_TEST((counts.theta_explored == sl::StageCounts{1, 0, 1, 0}));
   BOOST_TEST((counts.skill_explored == sl::StageCounts{0, 1, 1, 0}));
   // The flags survive a checkpoint.
-  std::stringstream ck;
-  sl::CheckpointWriter w(ck);
-  agent.save(w);
-  sl::SkillSeqAgent back(c, sl::ToyEnv().spec(), sl::ExplorationScheme::kTraditional, Rng(1));
-  sl::CheckpointReader r(ck, "test");
-  back.load(r);
+  const sl::SkillSeqAgent back = reloaded(agent, c);
   const sl::SampleCounts again = back.positiveSampleSources();
   BOOST_TEST((again.theta_explored == counts.theta_explored));
   BOOST_TEST((again.skill_explored == counts.skill_explored));
