@@ -1377,6 +1377,29 @@ BOOST_AUTO_TEST_CASE(training_writes_sources_csv_beside_episodes_csv) {
   BOOST_TEST(explored < total);  // the network's own outputs succeed too
 }
 
+BOOST_AUTO_TEST_CASE(scarce_and_confirm_keys_reach_config_yaml_only_when_set) {
+  // A run's config.yaml records them when set (and reads back to the same
+  // config); unset, it keeps the bytes of runs made before the keys existed.
+  sl::LearnerConfig c;
+  const std::string plain = c.toYaml();
+  BOOST_TEST(plain.find("scarce_") == std::string::npos);
+  BOOST_TEST(plain.find("confirm_") == std::string::npos);
+  c.low_level.scarce_samples = 50;
+  c.low_level.scarce_epsilon = 0.8;
+  c.low_level.confirm_stages = 2;
+  c.low_level.confirm_min = 7;
+  const std::string set = c.toYaml();
+  BOOST_TEST(set.find("  scarce_samples: 50\n  scarce_epsilon: 0.8\n") != std::string::npos);
+  BOOST_TEST(set.find("  confirm_stages: 2\n  confirm_min: 7\n") != std::string::npos);
+  skillseq::ConfigMap map = skillseq::ConfigMap::fromString(set, "roundtrip");
+  const sl::LearnerConfig back = sl::LearnerConfig::read(map, "/");
+  map.finish();
+  BOOST_TEST(back.low_level.confirm_stages == 2);
+  BOOST_TEST(back.low_level.confirm_min == 7);
+  BOOST_TEST(back.low_level.scarce_samples == 50);
+  BOOST_TEST(back.toYaml() == set);
+}
+
 BOOST_AUTO_TEST_CASE(new_axes_keys_round_trip_and_reject_bad_values_with_file_line) {
   // Every new key, set to a non-default value, survives toYaml() -> read().
   const fs::path d = freshDir("axes");
