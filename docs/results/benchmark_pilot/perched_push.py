@@ -1,0 +1,24 @@
+"""three_blocks: a second block dropped onto the first perches on it, and
+closing the drawer then knocks it in (the sixth pilot's premise, outcomes.yaml).
+
+The expert's steps on scenes 3000000000-3000000015, except that blue is put
+where the expert put red (the drawer centre); then push:drawer at the expert's
+parameters. Prints, per scene, the put's reward and stage, then the push's.
+
+    PYTHONPATH=build/python /usr/bin/python3 docs/results/benchmark_pilot/perched_push.py > docs/results/benchmark_pilot/perched_push.txt
+"""
+import skillseq
+
+env = skillseq.TaskEnv(task="three_blocks")
+print("scene put_reward stage_after_put push_reward stage_after_push")
+for scene in range(3000000000, 3000000016):
+    env.reset(seed=scene)
+    env.step(env.expert_action())  # pull:drawer
+    env.step(env.expert_action())  # grasp:red
+    red_spot = tuple(env.expert_parameters("put:drawer"))
+    env.step(("put:drawer",) + red_spot)
+    env.step(env.expert_action())  # grasp:blue
+    _, put_reward, _, _, _ = env.step(("put:drawer",) + red_spot)
+    put_stage = env.stage
+    _, push_reward, _, _, _ = env.step(("push:drawer",) + tuple(env.expert_parameters("push:drawer")))
+    print(scene, put_reward, put_stage, push_reward, env.stage)
