@@ -1,12 +1,20 @@
 #!/usr/bin/env python3
-"""The follow-up's declared test (data/experiments/benchmark_three_blocks.yaml):
-three_blocks' final-stage success of contents-uniform against the family
-benchmark's improved-best, paired by seed (same seeds, same 100 scenes), with
-the one-sided exact sign-flip p over the paired differences. Reads each
-finished run's eval.csv (a run counts once its .done marker exists); a seed
-without both runs is listed as pending and the test waits for all five.
+"""The declared paired tests of the three_blocks follow-ups: final-stage
+success of each tested variant against improved-best, paired by seed (same
+seeds, same 100 scenes), with the one-sided exact sign-flip p over the paired
+differences. Reads each finished run's eval.csv (a run counts once its .done
+marker exists); a seed without both runs is listed as pending and the test
+waits for all five.
+
+- benchmark_three_blocks (data/experiments/benchmark_three_blocks.yaml, the
+  default): contents-uniform against the family benchmark's improved-best.
+- benchmark_outcomes (data/experiments/benchmark_outcomes.yaml): H1
+  target-outcomes, then H2 contents-uniform-outcomes, against improved-best at
+  the same seeds in the same study, in a fixed sequence (H2 is tested only if
+  H1 holds).
 
 Usage: paired.py [FOLLOWUP_DIR [BENCHMARK_DIR]] > FOLLOWUP_DIR/analysis/paired.md
+       paired.py --study benchmark_outcomes [STUDY_DIR] > STUDY_DIR/analysis/paired.md
 """
 import csv
 import itertools
@@ -14,9 +22,9 @@ import math
 import os
 import sys
 
-SEEDS = [3001, 3002, 3003, 3004, 3005]
 # Two-sided 95 % Student t quantiles by degrees of freedom.
 T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776}
+ALPHA = 0.05
 
 
 def final_success(run):
@@ -37,42 +45,101 @@ def interval(xs):
     return m, (m - h, m + h)
 
 
-def main():
-    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-    follow = sys.argv[1] if len(sys.argv) > 1 else here
-    bench = sys.argv[2] if len(sys.argv) > 2 else os.path.join(follow, "..", "benchmark")
-    a = {s: final_success(os.path.join(follow, "three_blocks", "runs", "contents-uniform", f"seed{s}")) for s in SEEDS}
-    b = {s: final_success(os.path.join(bench, "three_blocks", "runs", "improved-best", f"seed{s}")) for s in SEEDS}
+def successes(study_dir, variant, seeds):
+    return {s: final_success(os.path.join(study_dir, "three_blocks", "runs", variant, f"seed{s}")) for s in seeds}
+
+
+def fmt(x):
+    return "pending" if x is None else f"{x:.2f}"
+
+
+def print_means(columns):
+    for name, values in columns:
+        xs = [x for x in values.values() if x is not None]
+        if xs:
+            m, ci = interval(xs)
+            print(f"\n{name}: mean {m:.3f}" + (f", 95 % t-interval [{max(0, ci[0]):.3f}, {min(1, ci[1]):.3f}]" if ci else "")
+                  + f" ({len(xs)} seed{'s' if len(xs) > 1 else ''})", end="")
+    print("\n")
+
+
+def sign_flip(pairs):
+    """The paired difference's t-interval and the one-sided exact sign-flip p."""
+    observed = sum(pairs)
+    hits = sum(1 for signs in itertools.product((1, -1), repeat=len(pairs))
+               if sum(s * d for s, d in zip(signs, pairs)) >= observed - 1e-12)
+    p = hits / 2 ** len(pairs)
+    m, ci = interval(pairs)
+    return (f"Paired difference {m:+.3f} [{ci[0]:+.3f}, {ci[1]:+.3f}] (95 % t, n = {len(pairs)}); "
+            f"one-sided exact sign-flip p = {p:.4f} ({hits} of {2 ** len(pairs)} sign patterns)"), p
+
+
+def first_followup(follow, bench):
+    seeds = [3001, 3002, 3003, 3004, 3005]
+    a = successes(follow, "contents-uniform", seeds)
+    b = successes(bench, "improved-best", seeds)
     print("# three_blocks: contents-uniform against the benchmark's improved-best\n")
     print("Final-stage success on the benchmark's 100 scenes after 16 000 env steps, per seed; "
           "`docs/results/benchmark_three_blocks/analysis/paired.py` (declared in "
           "data/experiments/benchmark_three_blocks.yaml).\n")
     print("| seed | contents-uniform | improved-best | difference |")
     print("|---|---|---|---|")
-    fmt = lambda x: "pending" if x is None else f"{x:.2f}"
-    for s in SEEDS:
+    for s in seeds:
         d = None if a[s] is None or b[s] is None else a[s] - b[s]
         print(f"| {s} | {fmt(a[s])} | {fmt(b[s])} | {'pending' if d is None else f'{d:+.2f}'} |")
-    for name, xs in (("contents-uniform", [x for x in a.values() if x is not None]),
-                     ("improved-best", [x for x in b.values() if x is not None])):
-        if xs:
-            m, ci = interval(xs)
-            print(f"\n{name}: mean {m:.3f}" + (f", 95 % t-interval [{max(0, ci[0]):.3f}, {min(1, ci[1]):.3f}]" if ci else "")
-                  + f" ({len(xs)} seed{'s' if len(xs) > 1 else ''})", end="")
-    print("\n")
-    pairs = [a[s] - b[s] for s in SEEDS if a[s] is not None and b[s] is not None]
-    if len(pairs) < len(SEEDS):
-        print(f"The test waits for all {len(SEEDS)} pairs: {len(pairs)} finished.")
+    print_means((("contents-uniform", a), ("improved-best", b)))
+    pairs = [a[s] - b[s] for s in seeds if a[s] is not None and b[s] is not None]
+    if len(pairs) < len(seeds):
+        print(f"The test waits for all {len(seeds)} pairs: {len(pairs)} finished.")
         return
-    observed = sum(pairs)
-    hits = sum(1 for signs in itertools.product((1, -1), repeat=len(pairs))
-               if sum(s * d for s, d in zip(signs, pairs)) >= observed - 1e-12)
-    p = hits / 2 ** len(pairs)
-    m, ci = interval(pairs)
-    verdict = "holds" if p <= 0.05 else "does not hold"
-    print(f"Paired difference {m:+.3f} [{ci[0]:+.3f}, {ci[1]:+.3f}] (95 % t, n = {len(pairs)}); "
-          f"one-sided exact sign-flip p = {p:.4f} ({hits} of {2 ** len(pairs)} sign patterns): "
-          f"the declared test at alpha 0.05 **{verdict}**.")
+    text, p = sign_flip(pairs)
+    verdict = "holds" if p <= ALPHA else "does not hold"
+    print(f"{text}: the declared test at alpha 0.05 **{verdict}**.")
+
+
+def outcomes_followup(study):
+    seeds = [4001, 4002, 4003, 4004, 4005]
+    control = successes(study, "improved-best", seeds)
+    tested = [("H1", "target-outcomes"), ("H2", "contents-uniform-outcomes")]
+    values = {name: successes(study, name, seeds) for _, name in tested}
+    print("# three_blocks: high_level.state skills_outcomes against improved-best\n")
+    print("Final-stage success on the benchmark's 100 scenes after 16 000 env steps, per seed (training seeds "
+          "4001-4005); `docs/results/benchmark_three_blocks/analysis/paired.py --study benchmark_outcomes` "
+          "(declared in data/experiments/benchmark_outcomes.yaml).\n")
+    print("| seed | target-outcomes | contents-uniform-outcomes | improved-best |")
+    print("|---|---|---|---|")
+    for s in seeds:
+        print(f"| {s} | {fmt(values['target-outcomes'][s])} | {fmt(values['contents-uniform-outcomes'][s])} | "
+              f"{fmt(control[s])} |")
+    print_means([(name, values[name]) for _, name in tested] + [("improved-best", control)])
+    print("Tests in the declared fixed sequence at alpha 0.05 (a hypothesis is tested only if every earlier one held):\n")
+    still = True
+    for label, name in tested:
+        pairs = [values[name][s] - control[s] for s in seeds if values[name][s] is not None and control[s] is not None]
+        if len(pairs) < len(seeds):
+            print(f"- {label}, {name} above improved-best: waits for all {len(seeds)} pairs ({len(pairs)} finished).")
+            still = False
+            continue
+        text, p = sign_flip(pairs)
+        if not still:
+            print(f"- {label}, {name} above improved-best: not tested (an earlier hypothesis did not hold). {text}.")
+            continue
+        holds = p <= ALPHA
+        print(f"- {label}, {name} above improved-best: {text}: **{'holds' if holds else 'does not hold'}**.")
+        still = still and holds
+
+
+def main():
+    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+    args = sys.argv[1:]
+    if args[:1] == ["--study"]:
+        if len(args) < 2 or args[1] != "benchmark_outcomes":
+            sys.exit("paired.py: --study expects benchmark_outcomes")
+        outcomes_followup(args[2] if len(args) > 2 else os.path.join(here, "..", "benchmark_outcomes"))
+        return
+    follow = args[0] if args else here
+    bench = args[1] if len(args) > 1 else os.path.join(follow, "..", "benchmark")
+    first_followup(follow, bench)
 
 
 if __name__ == "__main__":
