@@ -103,10 +103,10 @@ if [ -d "$work/$bench" ]; then
     family="$family; $follow/analysis/paired.md reproduced"
   fi
 fi
-# The second follow-up's declared tests (improved-best is its own control).
+# The second follow-up's declared tests (improved-best is its own control;
+# its committed runs are in $work already, copied by the family loop above).
 outcomes=docs/results/benchmark_outcomes
 if [ -f "$outcomes/analysis/paired.md" ]; then
-  git ls-files "$outcomes" | while IFS= read -r f; do mkdir -p "$work/$(dirname "$f")" && cp "$f" "$work/$f"; done
   /usr/bin/python3 docs/results/benchmark_three_blocks/analysis/paired.py --study benchmark_outcomes "$work/$outcomes" > "$work/paired_outcomes.md" 2>&1 &&
     cmp -s "$outcomes/analysis/paired.md" "$work/paired_outcomes.md" ||
     { bad "$outcomes/analysis/paired.md differs from paired.py --study benchmark_outcomes of the committed runs:"; diff "$outcomes/analysis/paired.md" "$work/paired_outcomes.md" | head -20; }
