@@ -19,6 +19,7 @@ add_library(skillseq_learning
   adam.cpp
   dataset.cpp
   parameter_policy.cpp
+  grid_head.cpp
   learner_config.cpp
   checkpoint.cpp
   agent.cpp

@@ -87,6 +87,14 @@ void LearnerConfig::validate() const {
               l.input_bounds, "must be workspace or randomization");
   requireThat(l.input == "observation" || l.input == "target" || l.input == "target_contents", "low_level.input",
               l.input, "must be observation, target or target_contents");
+  for (std::size_t i = 0; i < l.grid_skills.size(); ++i) {
+    const std::string& g = l.grid_skills[i];
+    requireThat(g == "pull" || g == "grasp" || g == "push" || g == "put", "low_level.grid_skills", g,
+                "entries must be pull, grasp, push or put");
+    for (std::size_t j = 0; j < i; ++j)
+      requireThat(l.grid_skills[j] != g, "low_level.grid_skills", g, "entries must not repeat");
+  }
+  requireThat(l.grid_cells >= 2 && l.grid_cells <= 64, "low_level.grid_cells", l.grid_cells, "must be in [2, 64]");
   requireThat(exploration.coin >= 0.0 && exploration.coin <= 1.0, "exploration.coin", exploration.coin,
               "must be in [0, 1]");
   requireThat(exploration.high_updates == "paper" || exploration.high_updates == "always",
@@ -156,6 +164,15 @@ LearnerConfig LearnerConfig::read(ConfigMap& top, const std::string& dir, const 
   l.readChoice("parameter_frame", c.low_level.parameter_frame, {"world", "object"});
   l.readChoice("input_bounds", c.low_level.input_bounds, {"workspace", "randomization"});
   l.readChoice("input", c.low_level.input, {"observation", "target", "target_contents"});
+  l.read("grid_skills", c.low_level.grid_skills);
+  for (std::size_t i = 0; i < c.low_level.grid_skills.size(); ++i) {
+    const std::string& g = c.low_level.grid_skills[i];
+    if (g != "pull" && g != "grasp" && g != "push" && g != "put")
+      l.fail("grid_skills", "unknown skill '" + g + "'; expected a list of pull, grasp, push, put");
+    for (std::size_t j = 0; j < i; ++j)
+      if (c.low_level.grid_skills[j] == g) l.fail("grid_skills", "'" + g + "' listed twice");
+  }
+  l.read("grid_cells", c.low_level.grid_cells, 2, 64);
 
   ConfigMap x = top.section("exploration");
   x.read("coin", c.exploration.coin, 0.0, 1.0);
@@ -272,6 +289,11 @@ std::string LearnerConfig::toYaml() const {
     o << "  scarce_samples: " << low_level.scarce_samples << "\n  scarce_epsilon: " << num(low_level.scarce_epsilon) << "\n";
   if (low_level.confirm_stages > 0)
     o << "  confirm_stages: " << low_level.confirm_stages << "\n  confirm_min: " << low_level.confirm_min << "\n";
+  if (!low_level.grid_skills.empty()) {
+    o << "  grid_skills: [";
+    for (std::size_t i = 0; i < low_level.grid_skills.size(); ++i) o << (i ? ", " : "") << low_level.grid_skills[i];
+    o << "]\n  grid_cells: " << low_level.grid_cells << "\n";
+  }
   o << "exploration:\n";
   o << "  coin: " << num(exploration.coin) << "\n";
   o << "  high_updates: " << exploration.high_updates << "\n";

@@ -90,6 +90,14 @@ struct LowLevelConfig {
   /// or "target_contents" (the target, plus the blocks already inside it, up to
   /// three: a drawer's second and third Put then see where there is room).
   std::string input{"observation"};
+  /// The skills (pull, grasp, push, put) whose theta comes from a grid head
+  /// (learning/grid_head.h): a second network, same inputs, whose outputs are
+  /// the logits of grid_cells x grid_cells cells over the skill's box, trained
+  /// by cross-entropy on the cell of each positive sample; theta is the centre
+  /// of the most probable cell (the gaussian draw is centred there). Empty: every
+  /// skill regresses theta (the paper's eq. 2).
+  std::vector<std::string> grid_skills;
+  int grid_cells{15};  ///< Cells per side of the grid head; in [2, 64].
 };
 
 /// `exploration:` Algorithm 2's coin (methods improved and improved-literal).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "learning/grid_head.h"
 #include "world/error.h"
 
 namespace skillseq::learning {
@@ -56,6 +57,25 @@ ParameterPolicy::ParameterPolicy(const LowLevelConfig& config, const EnvSpec& sp
     Mlp net(inputs, config_.hidden, 2, act);
     net.initialize(init);
     adams_.emplace_back(config_.adam, net.numParameters());
+    nets_.push_back(std::move(net));
+  }
+  regression_nets_ = count;
+  // Grid heads after the regression networks, so that with no grid skills the
+  // draws from `init` (and every run's weights) are what they were before.
+  grid_net_.assign(static_cast<std::size_t>(spec_.num_skills), -1);
+  const int cells = config_.grid_cells * config_.grid_cells;
+  for (SkillIndex s = 0; s < spec_.num_skills; ++s) {
+    const std::string_view kind = skillKindName(spec_.skillName(s));
+    if (std::find(config_.grid_skills.begin(), config_.grid_skills.end(), kind) == config_.grid_skills.end())
+      continue;
+    if (config_.shared && count < static_cast<int>(nets_.size())) {
+      grid_net_[static_cast<std::size_t>(s)] = count;
+      continue;
+    }
+    Mlp net(inputs, config_.hidden, cells, act);
+    net.initialize(init);
+    adams_.emplace_back(config_.adam, net.numParameters());
+    grid_net_[static_cast<std::size_t>(s)] = static_cast<int>(nets_.size());
     nets_.push_back(std::move(net));
   }
 }
@@ -143,8 +163,17 @@ std::array<double, 2> ParameterPolicy::fromUnits(const Observation& obs, SkillIn
   return toWorld(obs, skill, b.x[0] + 0.5 * (u + 1.0) * (b.x[1] - b.x[0]), b.y[0] + 0.5 * (v + 1.0) * (b.y[1] - b.y[0]));
 }
 
-std::array<double, 2> ParameterPolicy::predict(const Observation& obs, SkillIndex skill) const {
+Eigen::Vector2d ParameterPolicy::outputUnits(const Observation& obs, SkillIndex skill) const {
+  const int grid = gridNetworkOf(skill);
+  if (grid >= 0)
+    return gridCentre(mostProbableCell(nets_[static_cast<std::size_t>(grid)].forward(input(obs, skill))),
+                      config_.grid_cells);
   const Eigen::VectorXd out = nets_[static_cast<std::size_t>(networkOf(skill))].forward(input(obs, skill));
+  return {out[0], out[1]};
+}
+
+std::array<double, 2> ParameterPolicy::predict(const Observation& obs, SkillIndex skill) const {
+  const Eigen::Vector2d out = outputUnits(obs, skill);
   return fromUnits(obs, skill, out[0], out[1]);
 }
 
@@ -154,7 +183,7 @@ std::array<double, 2> ParameterPolicy::sample(const Observation& obs, SkillIndex
   if (explored) *explored = explore;
   if (!explore) return predict(obs, skill);
   if (gaussian_) {
-    const Eigen::VectorXd out = nets_[static_cast<std::size_t>(networkOf(skill))].forward(input(obs, skill));
+    const Eigen::Vector2d out = outputUnits(obs, skill);
     const double u = out[0] + config_.noise * rng.normal();
     const double v = out[1] + config_.noise * rng.normal();
     return fromUnits(obs, skill, u, v);
@@ -166,22 +195,37 @@ std::array<double, 2> ParameterPolicy::sample(const Observation& obs, SkillIndex
 }
 
 double ParameterPolicy::train(const Dataset& data, const std::vector<std::size_t>& indices, Rng& rng) {
-  if (config_.shared) return trainNetwork(0, data, indices, rng);
   double total = 0.0;
   int trained = 0;
-  for (int s = 0; s < spec_.num_skills; ++s) {
+  if (config_.shared) {
+    total = trainNetwork(0, false, data, indices, rng);
+    trained = 1;
+  } else {
+    for (int s = 0; s < spec_.num_skills; ++s) {
+      std::vector<std::size_t> mine;
+      for (std::size_t i : indices)
+        if (data.samples()[i].skill == s) mine.push_back(i);
+      if (mine.empty()) continue;
+      total += trainNetwork(s, false, data, std::move(mine), rng);
+      ++trained;
+    }
+  }
+  // Then each grid head on the samples of its skills (the regression network
+  // keeps every sample: with no grid skills nothing here draws from rng).
+  for (int g = regression_nets_; g < static_cast<int>(nets_.size()); ++g) {
     std::vector<std::size_t> mine;
     for (std::size_t i : indices)
-      if (data.samples()[i].skill == s) mine.push_back(i);
+      if (gridNetworkOf(data.samples()[i].skill) == g) mine.push_back(i);
     if (mine.empty()) continue;
-    total += trainNetwork(s, data, std::move(mine), rng);
+    total += trainNetwork(g, true, data, std::move(mine), rng);
     ++trained;
   }
   return trained ? total / trained : 0.0;
 }
 
-double ParameterPolicy::trainStep(int net_index, const Dataset& data, const std::vector<std::size_t>& indices,
-                                  std::size_t begin, std::size_t end, Eigen::VectorXd& grad) {
+double ParameterPolicy::trainStep(int net_index, bool grid, const Dataset& data,
+                                  const std::vector<std::size_t>& indices, std::size_t begin, std::size_t end,
+                                  Eigen::VectorXd& grad) {
   Mlp& net = nets_[static_cast<std::size_t>(net_index)];
   Eigen::MatrixXd x(net.inputs(), static_cast<Eigen::Index>(end - begin));
   Eigen::MatrixXd y(2, static_cast<Eigen::Index>(end - begin));
@@ -193,13 +237,20 @@ double ParameterPolicy::trainStep(int net_index, const Dataset& data, const std:
     const auto t = toFrame(s.observation, s.skill, s.x, s.y);
     y.col(static_cast<Eigen::Index>(j - begin)) = normalizeTheta(s.skill, t[0], t[1]);
   }
-  const double loss = net.lossAndGradient(x, y, grad);
+  double loss = 0.0;
+  if (grid) {
+    std::vector<int> cells(static_cast<std::size_t>(y.cols()));
+    for (Eigen::Index j = 0; j < y.cols(); ++j) cells[static_cast<std::size_t>(j)] = gridCell(y(0, j), y(1, j), config_.grid_cells);
+    loss = gridLossAndGradient(net, x, cells, grad);
+  } else {
+    loss = net.lossAndGradient(x, y, grad);
+  }
   adams_[static_cast<std::size_t>(net_index)].step(net.parameters(), grad);
   return loss;
 }
 
-double ParameterPolicy::trainNetwork(int net_index, const Dataset& data, std::vector<std::size_t> indices,
-                                     Rng& rng) {
+double ParameterPolicy::trainNetwork(int net_index, bool grid, const Dataset& data,
+                                     std::vector<std::size_t> indices, Rng& rng) {
   const std::size_t batch = static_cast<std::size_t>(config_.batch_size);
   Eigen::VectorXd grad;
   if (indices.empty()) return 0.0;
@@ -210,7 +261,7 @@ double ParameterPolicy::trainNetwork(int net_index, const Dataset& data, std::ve
     for (int k = 0; k < config_.steps_per_update; ++k) {
       for (std::size_t j = 0; j < m; ++j)  // partial Fisher-Yates: m distinct samples in indices[0, m)
         std::swap(indices[j], indices[j + static_cast<std::size_t>(rng.below(indices.size() - j))]);
-      sum += trainStep(net_index, data, indices, 0, m, grad);
+      sum += trainStep(net_index, grid, data, indices, 0, m, grad);
     }
     return sum / config_.steps_per_update;
   }
@@ -222,7 +273,7 @@ double ParameterPolicy::trainNetwork(int net_index, const Dataset& data, std::ve
     double sum = 0.0;
     int batches = 0;
     for (std::size_t start = 0; start < indices.size(); start += batch) {
-      sum += trainStep(net_index, data, indices, start, std::min(indices.size(), start + batch), grad);
+      sum += trainStep(net_index, grid, data, indices, start, std::min(indices.size(), start + batch), grad);
       ++batches;
     }
     last_epoch = sum / batches;

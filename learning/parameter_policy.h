@@ -26,6 +26,11 @@ namespace skillseq::learning {
 /// point) mapped to [-1, 1] by that frame's box, so J is the paper's cost with
 /// each coordinate scaled by 2 / (box width); actions are clipped to the box.
 /// Every returned theta is in the world frame, which is what the skill receives.
+/// Skills listed in low_level.grid_skills take theta from a grid head instead
+/// (learning/grid_head.h): a network of the same inputs whose outputs are the
+/// logits of the cells over the same box; predict() gives the most probable
+/// cell's centre. Its networks follow the regression ones in network(i) (one
+/// if shared, else one per instance of a grid skill), so checkpoints hold both.
 class ParameterPolicy {
  public:
   /// input: target: the target's x, y, z.
@@ -48,8 +53,10 @@ class ParameterPolicy {
   /// low_level.steps_per_update 0: `epochs` passes over data[indices] (each pass
   /// shuffled with `rng`, minibatches of batch_size, one Adam step each); K > 0:
   /// K Adam steps per network, each on min(batch_size, n) of its samples drawn
-  /// without replacement with `rng`. Returns the mean minibatch loss of the last
-  /// pass (of the K steps), 0 if nothing was trained.
+  /// without replacement with `rng`. Grid heads train after the regression
+  /// networks, the same way, on their skills' samples. Returns the mean over the
+  /// trained networks of the mean minibatch loss of the last pass (of the K
+  /// steps; cross-entropy for a grid head), 0 if nothing was trained.
   double train(const Dataset& data, const std::vector<std::size_t>& indices, Rng& rng);
 
   /// Network input for `obs` and `skill` (exposed for unit testing only).
@@ -74,12 +81,17 @@ class ParameterPolicy {
   Adam& optimizer(int i) { return adams_[static_cast<std::size_t>(i)]; }
   const Adam& optimizer(int i) const { return adams_[static_cast<std::size_t>(i)]; }
   int networkOf(SkillIndex skill) const { return config_.shared ? 0 : skill; }
+  /// The grid head's network for `skill` in network(i), or -1 if it regresses theta.
+  int gridNetworkOf(SkillIndex skill) const { return grid_net_[static_cast<std::size_t>(skill)]; }
+  /// The network's output for `skill` at `obs` in [-1, 1] units (unclipped for
+  /// regression; the most probable cell's centre for a grid skill).
+  Eigen::Vector2d outputUnits(const Observation& obs, SkillIndex skill) const;
 
  private:
-  double trainNetwork(int net, const Dataset& data, std::vector<std::size_t> indices, Rng& rng);
+  double trainNetwork(int net, bool grid, const Dataset& data, std::vector<std::size_t> indices, Rng& rng);
   /// One Adam step on data[indices[begin, end)]; returns the minibatch loss.
-  double trainStep(int net, const Dataset& data, const std::vector<std::size_t>& indices, std::size_t begin,
-                   std::size_t end, Eigen::VectorXd& grad);
+  double trainStep(int net, bool grid, const Dataset& data, const std::vector<std::size_t>& indices,
+                   std::size_t begin, std::size_t end, Eigen::VectorXd& grad);
   /// [-1, 1] network units (clipped) -> world theta.
   std::array<double, 2> fromUnits(const Observation& obs, SkillIndex skill, double u, double v) const;
   LowLevelConfig config_;
@@ -90,6 +102,8 @@ class ParameterPolicy {
   bool target_inputs_{false};   ///< input: target or target_contents (the instance's target, a skill one-hot).
   bool contents_inputs_{false};  ///< input: target_contents (and the blocks inside the target).
   std::vector<int> skill_kinds_;  ///< input: target; per instance, its skill (SkillId) for the one-hot.
+  std::vector<int> grid_net_;  ///< Per instance: its grid network's index in nets_, or -1.
+  int regression_nets_{0};     ///< nets_[0, this) regress theta; the rest are grid heads.
   std::vector<Mlp> nets_;
   std::vector<Adam> adams_;
 };

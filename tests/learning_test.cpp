@@ -20,6 +20,7 @@
 #include "learning/agent.h"
 #include "learning/dataset.h"
 #include "learning/evaluation.h"
+#include "learning/grid_head.h"
 #include "learning/history.h"
 #include "learning/learner_config.h"
 #include "learning/mlp.h"
@@ -1509,4 +1510,170 @@ BOOST_AUTO_TEST_CASE(claims_task_shifted_is_task_yaml_but_for_the_relative_boxes
     BOOST_TEST(std::abs((rb.x[0] - ra.x[0]) - 0.25 * (ra.x[1] - ra.x[0])) < 1e-12);
     BOOST_TEST(std::abs((rb.y[0] - ra.y[0]) - 0.25 * (ra.y[1] - ra.y[0])) < 1e-12);
   }
+}
+
+// ---------------------------------------------------------------- the grid head (low_level.grid_skills)
+
+BOOST_AUTO_TEST_CASE(grid_cells_tile_the_box_and_their_centres_map_back) {
+  constexpr int n = 15;
+  for (int k = 0; k < n * n; ++k) {
+    const Eigen::Vector2d c = sl::gridCentre(k, n);
+    BOOST_TEST(sl::gridCell(c[0], c[1], n) == k);
+    BOOST_TEST((std::abs(c[0]) < 1.0 && std::abs(c[1]) < 1.0));
+  }
+  BOOST_TEST(sl::gridCell(-1.0, -1.0, n) == 0);
+  BOOST_TEST(sl::gridCell(1.0, 1.0, n) == n * n - 1);        // the upper edge is in the last cell
+  BOOST_TEST(sl::gridCell(5.0, -3.0, n) == n - 1);           // outside: the nearest cell
+  BOOST_TEST(sl::gridCell(1.0, -1.0, n) == n - 1);           // u picks the column, v the row
+  BOOST_TEST(sl::gridCell(-1.0, 1.0, n) == n * (n - 1));
+  BOOST_TEST(sl::gridCentre(7, n)[0] == 0.0);                // odd cells: a cell centred on 0
+  BOOST_TEST(sl::gridCell(0.0, 0.0, 4) == 2 * 4 + 2);        // even: 0 is the upper half's first cell
+  Eigen::VectorXd logits(4);
+  logits << 0.5, 2.0, 2.0, -1.0;
+  BOOST_TEST(sl::mostProbableCell(logits) == 1);             // the first of a tie
+}
+
+BOOST_AUTO_TEST_CASE(grid_cross_entropy_gradient_equals_finite_differences) {
+  sl::Mlp net(6, {16, 24}, 9, sl::Activation::kTanh);
+  Rng rng(8);
+  net.initialize(rng);
+  Eigen::MatrixXd x(6, 7);
+  for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = rng.uniform(-1, 1);
+  const std::vector<int> labels{0, 8, 3, 3, 5, 1, 7};
+  Eigen::VectorXd grad;
+  const double loss = sl::gridLossAndGradient(net, x, labels, grad);
+  BOOST_TEST(loss == sl::gridLoss(net, x, labels));
+  BOOST_TEST(loss > 0.0);
+  const double h = 1e-6;
+  Eigen::VectorXd numeric(net.numParameters());
+  for (Eigen::Index i = 0; i < net.numParameters(); ++i) {
+    const double p = net.parameters()[i];
+    net.parameters()[i] = p + h;
+    const double up = sl::gridLoss(net, x, labels);
+    net.parameters()[i] = p - h;
+    const double down = sl::gridLoss(net, x, labels);
+    net.parameters()[i] = p;
+    numeric[i] = (up - down) / (2 * h);
+  }
+  for (int l = 0; l < net.numLayers(); ++l) {
+    const Eigen::Index begin = net.layerOffset(l);
+    const Eigen::Index end = l + 1 < net.numLayers() ? net.layerOffset(l + 1) : net.numParameters();
+    const Eigen::VectorXd a = grad.segment(begin, end - begin), d = numeric.segment(begin, end - begin);
+    BOOST_TEST_INFO("layer " << l);
+    BOOST_TEST((a - d).norm() / (a.norm() + d.norm()) < 1e-6);
+    BOOST_TEST(a.norm() > 0.0);
+  }
+  // Huge logits do not overflow the softmax.
+  net.parameters() *= 200.0;
+  BOOST_TEST(std::isfinite(sl::gridLossAndGradient(net, x, labels, grad)));
+  BOOST_TEST(grad.allFinite());
+}
+
+BOOST_FIXTURE_TEST_CASE(a_grid_head_aims_at_one_of_two_clusters_where_regression_aims_between, ToyLowLevel) {
+  // Put's successes at two spots, 60 % at u = +0.6 and 40 % at u = -0.6 of its
+  // box (v = 0), from one observation: the regression fits their mean (u near
+  // 0.12, a spot that succeeded never), the grid head the larger cluster.
+  const sl::SkillIndex put = SkillId::kPut;
+  const auto& b = spec.boundsOf(put);
+  const auto at = [&](double u) { return b.x[0] + 0.5 * (u + 1.0) * (b.x[1] - b.x[0]); };
+  sl::Dataset data(4);
+  for (int i = 0; i < 50; ++i) {
+    sl::Sample s;
+    s.stage = 3;
+    s.skill = put;
+    s.observation = kToyObs;
+    s.x = at(i % 5 < 3 ? 0.6 : -0.6);
+    s.y = 0.5 * (b.y[0] + b.y[1]);
+    s.episode = static_cast<std::uint64_t>(i + 1);
+    data.add(s);
+  }
+  std::vector<std::size_t> all(data.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  lc.adam.learning_rate = 3e-3;
+  lc.epochs = 60;
+  sl::ParameterPolicy regression = makePolicy(lc, spec);
+  lc.grid_skills = {"put"};
+  sl::ParameterPolicy grid = makePolicy(lc, spec);
+  BOOST_TEST(regression.numNetworks() == 1);
+  BOOST_REQUIRE(grid.numNetworks() == 2);  // the shared regression network, then the grid head
+  BOOST_TEST(grid.gridNetworkOf(put) == 1);
+  BOOST_TEST(grid.gridNetworkOf(SkillId::kGrasp) == -1);
+  BOOST_TEST(grid.network(1).outputs() == 15 * 15);
+  // Before training, the regression network's weights are the ones drawn without a grid head.
+  BOOST_TEST((grid.network(0).parameters() == regression.network(0).parameters()));
+  Rng r1(4), r2(4);
+  regression.train(data, all, r1);
+  grid.train(data, all, r2);
+  const double cell = 2.0 / 15;
+  const double u_reg = regression.normalizeTheta(put, regression.predict(kToyObs, put)[0], 0)[0];
+  const double u_grid = grid.normalizeTheta(put, grid.predict(kToyObs, put)[0], 0)[0];
+  BOOST_TEST(std::abs(u_reg - 0.12) < 0.1, "regression u " << u_reg);
+  BOOST_TEST(std::abs(u_grid - 0.6) <= cell, "grid u " << u_grid);
+  // Other skills still regress: the grid head leaves grasp to network 0.
+  BOOST_TEST((grid.outputUnits(kToyObs, SkillId::kGrasp) ==
+              Eigen::Vector2d(grid.network(0).forward(grid.input(kToyObs, SkillId::kGrasp)).head<2>())));
+  // Unshared: one grid network per put instance, after the four regression ones.
+  lc.shared = false;
+  const sl::ParameterPolicy per = makePolicy(lc, spec);
+  BOOST_TEST(per.numNetworks() == 5);
+  BOOST_TEST(per.gridNetworkOf(put) == 4);
+}
+
+BOOST_AUTO_TEST_CASE(grid_keys_reach_config_yaml_only_when_set_and_bad_entries_name_the_key) {
+  sl::LearnerConfig c;
+  BOOST_TEST(c.toYaml().find("grid_") == std::string::npos);
+  c.low_level.grid_skills = {"put", "grasp"};
+  c.low_level.grid_cells = 9;
+  const std::string set = c.toYaml();
+  BOOST_TEST(set.find("  grid_skills: [put, grasp]\n  grid_cells: 9\n") != std::string::npos);
+  skillseq::ConfigMap map = skillseq::ConfigMap::fromString(set, "roundtrip");
+  const sl::LearnerConfig back = sl::LearnerConfig::read(map, "/");
+  map.finish();
+  BOOST_TEST((back.low_level.grid_skills == std::vector<std::string>{"put", "grasp"}));
+  BOOST_TEST(back.toYaml() == set);
+  const auto expect = expectLearnerConfigError;
+  expect("low_level:\n  grid_skills: [place]\n", {"bad.yaml:2:", "low_level.grid_skills", "place", "put"});
+  expect("low_level:\n  grid_skills: [put, put]\n", {"bad.yaml:2:", "low_level.grid_skills", "twice"});
+  expect("low_level:\n  grid_cells: 1\n", {"bad.yaml:2:", "low_level.grid_cells"});
+  expect("low_level:\n  grid_cells: 65\n", {"bad.yaml:2:", "low_level.grid_cells"});
+  sl::LearnerConfig v;
+  v.low_level.grid_skills = {"lift"};
+  BOOST_CHECK_THROW(v.validate(), skillseq::ConfigError);
+}
+
+BOOST_AUTO_TEST_CASE(grid_heads_survive_a_checkpoint) {
+  sl::LearnerConfig c = toyConfig("traditional");
+  c.low_level.grid_skills = {"put"};
+  c.low_level.epsilon = 0.5;
+  sl::ToyEnv env;
+  sl::SkillSeqAgent agent(c, env.spec(), sl::ExplorationScheme::kTraditional, Rng(1));
+  // Train on a few hand-made put successes so the grid head moves off its initial weights.
+  const sl::Observation o = kToyObs;
+  sl::EnvStep s;
+  s.new_stage = 3;
+  s.stage = 3;
+  s.reward = 80;
+  s.observation = o;
+  const sl::SkillSeqAgent fresh = reloaded(agent, c);
+  for (int i = 0; i < 3; ++i) {
+    agent.beginEpisode();
+    agent.observe(o, {{SkillId::kPut, 0.8, 0.3}, false, true}, s);
+    agent.endEpisode(false);
+  }
+  BOOST_REQUIRE(agent.dataset().size() == 3u);
+  BOOST_TEST((agent.lowLevel().network(1).parameters() != fresh.lowLevel().network(1).parameters()));
+  const sl::SkillSeqAgent back = reloaded(agent, c);
+  BOOST_REQUIRE(back.lowLevel().numNetworks() == 2);
+  BOOST_TEST((back.lowLevel().network(1).parameters() == agent.lowLevel().network(1).parameters()));
+  BOOST_TEST((back.lowLevel().predict(o, SkillId::kPut) == agent.lowLevel().predict(o, SkillId::kPut)));
+  // A checkpoint without the grid head does not load into a config with one.
+  sl::LearnerConfig plain = c;
+  plain.low_level.grid_skills.clear();
+  sl::SkillSeqAgent without(plain, env.spec(), sl::ExplorationScheme::kTraditional, Rng(1));
+  std::stringstream ck;
+  sl::CheckpointWriter w(ck);
+  without.save(w);
+  sl::SkillSeqAgent into(c, env.spec(), sl::ExplorationScheme::kTraditional, Rng(1));
+  sl::CheckpointReader r(ck, "test");
+  BOOST_CHECK_THROW(into.load(r), skillseq::Error);
 }

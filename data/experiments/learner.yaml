@@ -55,6 +55,9 @@ low_level:                  # the parameter MLP, eq. (2)
   input: observation        # what the network reads: observation (every object's state, the paper's)
                             #   or target (the skill instance's target and a skill one-hot: one size for every task)
                             #   or target_contents (the target and up to 3 blocks already inside it)
+  grid_skills: []           # skills (pull, grasp, push, put) whose theta is the most probable cell of a grid
+                            #   head over the box (cross-entropy on the positives' cells), not a regression
+  grid_cells: 15            # cells per side of that grid
 
 exploration:                # Algorithm 2 (improved, improved-literal)
   coin: 0.5                 # P(an episode takes the low-exploring branch)
