@@ -12,9 +12,14 @@ waits for all five.
   target-outcomes, then H2 contents-uniform-outcomes, against improved-best at
   the same seeds in the same study, in a fixed sequence (H2 is tested only if
   H1 holds).
+- benchmark_control_4001 (data/experiments/benchmark_control_4001.yaml): the
+  outcome-marked family study's improved-best-outcomes against improved-best
+  at the same seeds on the ten tasks besides three_blocks; H1 (skills_outcomes
+  lowers the ten tasks' mean) over the per-seed means.
 
 Usage: paired.py [FOLLOWUP_DIR [BENCHMARK_DIR]] > FOLLOWUP_DIR/analysis/paired.md
        paired.py --study benchmark_outcomes [STUDY_DIR] > STUDY_DIR/analysis/paired.md
+       paired.py --study benchmark_control_4001 [STUDY_DIR [FAMILY_DIR [OUTCOMES_DIR]]] > STUDY_DIR/analysis/paired.md
 """
 import csv
 import itertools
@@ -45,8 +50,8 @@ def interval(xs):
     return m, (m - h, m + h)
 
 
-def successes(study_dir, variant, seeds):
-    return {s: final_success(os.path.join(study_dir, "three_blocks", "runs", variant, f"seed{s}")) for s in seeds}
+def successes(study_dir, variant, seeds, task="three_blocks"):
+    return {s: final_success(os.path.join(study_dir, task, "runs", variant, f"seed{s}")) for s in seeds}
 
 
 def fmt(x):
@@ -129,13 +134,67 @@ def outcomes_followup(study):
         still = still and holds
 
 
+CONTROL_TASKS = ["block_in_open_drawer", "block_out_of_drawer", "close_drawer", "drawer_block", "drawer_to_drawer",
+                 "open_drawer", "sort_by_colour", "stack_blocks", "two_blocks", "two_blocks_blue_first"]
+
+
+def control_followup(study, family, outcomes):
+    seeds = [4001, 4002, 4003, 4004, 4005]
+    ctrl = {t: successes(study, "improved-best", seeds, t) for t in CONTROL_TASKS}
+    marked = {t: successes(family, "improved-best-outcomes", seeds, t) for t in CONTROL_TASKS}
+    print("# The family at seeds 4001-4005: improved-best against improved-best-outcomes\n")
+    print("Final-stage success on the benchmark's 100 scenes at the budget rule's last evaluation, mean over the "
+          "training seeds 4001-4005; improved-best from docs/results/benchmark_control_4001, improved-best-outcomes "
+          "(high_level.state skills_outcomes) from docs/results/benchmark_outcomes_family; "
+          "`docs/results/benchmark_three_blocks/analysis/paired.py --study benchmark_control_4001` (declared in "
+          "data/experiments/benchmark_control_4001.yaml).\n")
+    print("| task | improved-best | improved-best-outcomes | paired difference (outcomes - best), 95 % t |")
+    print("|---|---|---|---|")
+    for t in CONTROL_TASKS:
+        a = [ctrl[t][s] for s in seeds if ctrl[t][s] is not None]
+        b = [marked[t][s] for s in seeds if marked[t][s] is not None]
+        d = [marked[t][s] - ctrl[t][s] for s in seeds if ctrl[t][s] is not None and marked[t][s] is not None]
+        cell = lambda xs: "pending" if not xs else f"{sum(xs) / len(xs):.2f} ({len(xs)})"
+        if len(d) >= 2:
+            m, ci = interval(d)
+            diff = f"{m:+.2f} [{ci[0]:+.2f}, {ci[1]:+.2f}] ({len(d)})"
+        else:
+            diff = "pending"
+        print(f"| {t} | {cell(a)} | {cell(b)} | {diff} |")
+    three = successes(outcomes, "improved-best", seeds)
+    done = [t for t in CONTROL_TASKS if all(ctrl[t][s] is not None for s in seeds)]
+    if len(done) == len(CONTROL_TASKS) and all(three[s] is not None for s in seeds):
+        means = [(sum(ctrl[t][s] for t in CONTROL_TASKS) + three[s]) / (len(CONTROL_TASKS) + 1) for s in seeds]
+        m, ci = interval(means)
+        print(f"\nimproved-best's family mean over all 11 tasks at 4001-4005 (three_blocks from "
+              f"docs/results/benchmark_outcomes): {m:.3f} [{ci[0]:.3f}, {ci[1]:.3f}] (95 % t over the seeds' means); "
+              f"{sum(1 for t in CONTROL_TASKS if sum(ctrl[t].values()) / len(seeds) >= 0.80) + (sum(three.values()) / len(seeds) >= 0.80)}"
+              f" of 11 tasks >= 0.80.")
+    print("\nH1 (declared): skills_outcomes lowers the mean over the ten tasks; the one-sided exact sign-flip test "
+          "over the per-seed differences improved-best minus improved-best-outcomes, alpha 0.05.\n")
+    ready = all(ctrl[t][s] is not None and marked[t][s] is not None for t in CONTROL_TASKS for s in seeds)
+    if not ready:
+        print(f"The test waits for all {len(CONTROL_TASKS) * len(seeds)} pairs of runs.")
+        return
+    pairs = [sum(ctrl[t][s] - marked[t][s] for t in CONTROL_TASKS) / len(CONTROL_TASKS) for s in seeds]
+    print("Per-seed differences: " + ", ".join(f"{s} {d:+.3f}" for s, d in zip(seeds, pairs)) + ".\n")
+    text, p = sign_flip(pairs)
+    print(f"{text}: H1 **{'holds' if p <= ALPHA else 'does not hold'}**.")
+
+
 def main():
     here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
     args = sys.argv[1:]
     if args[:1] == ["--study"]:
-        if len(args) < 2 or args[1] != "benchmark_outcomes":
-            sys.exit("paired.py: --study expects benchmark_outcomes")
-        outcomes_followup(args[2] if len(args) > 2 else os.path.join(here, "..", "benchmark_outcomes"))
+        results = os.path.join(here, "..")
+        if len(args) >= 2 and args[1] == "benchmark_outcomes":
+            outcomes_followup(args[2] if len(args) > 2 else os.path.join(results, "benchmark_outcomes"))
+        elif len(args) >= 2 and args[1] == "benchmark_control_4001":
+            dirs = args[2:] + [os.path.join(results, d) for d in
+                               ("benchmark_control_4001", "benchmark_outcomes_family", "benchmark_outcomes")][len(args) - 2:]
+            control_followup(*dirs[:3])
+        else:
+            sys.exit("paired.py: --study expects benchmark_outcomes or benchmark_control_4001")
         return
     follow = args[0] if args else here
     bench = args[1] if len(args) > 1 else os.path.join(follow, "..", "benchmark")
