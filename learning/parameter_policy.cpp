@@ -240,7 +240,8 @@ double ParameterPolicy::trainStep(int net_index, bool grid, const Dataset& data,
   double loss = 0.0;
   if (grid) {
     std::vector<int> cells(static_cast<std::size_t>(y.cols()));
-    for (Eigen::Index j = 0; j < y.cols(); ++j) cells[static_cast<std::size_t>(j)] = gridCell(y(0, j), y(1, j), config_.grid_cells);
+    for (Eigen::Index j = 0; j < y.cols(); ++j)
+      cells[static_cast<std::size_t>(j)] = gridCell(y(0, j), y(1, j), config_.grid_cells);
     loss = gridLossAndGradient(net, x, cells, grad);
   } else {
     loss = net.lossAndGradient(x, y, grad);

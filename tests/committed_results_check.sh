@@ -112,6 +112,16 @@ if [ -f "$outcomes/analysis/paired.md" ]; then
     { bad "$outcomes/analysis/paired.md differs from paired.py --study benchmark_outcomes of the committed runs:"; diff "$outcomes/analysis/paired.md" "$work/paired_outcomes.md" | head -20; }
   family="$family; $outcomes/analysis/paired.md reproduced"
 fi
+# The control at seeds 4001-4005 (benchmark_control_4001.yaml): its declared
+# test pairs its runs with the outcome-marked family study's, both copied above.
+control=docs/results/benchmark_control_4001
+if [ -f "$control/analysis/paired.md" ]; then
+  /usr/bin/python3 docs/results/benchmark_three_blocks/analysis/paired.py --study benchmark_control_4001 "$work/$control" \
+    "$work/docs/results/benchmark_outcomes_family" "$work/$outcomes" > "$work/paired_control.md" 2>&1 &&
+    cmp -s "$control/analysis/paired.md" "$work/paired_control.md" ||
+    { bad "$control/analysis/paired.md differs from paired.py --study benchmark_control_4001 of the committed runs:"; diff "$control/analysis/paired.md" "$work/paired_control.md" | head -20; }
+  family="$family; $control/analysis/paired.md reproduced"
+fi
 
 rows=0
 while IFS= read -r line; do
