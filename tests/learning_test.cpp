@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -207,6 +208,36 @@ BOOST_AUTO_TEST_CASE(epsilon_greedy_rates_hold) {
 
 // ---------------------------------------------------------------- MLP and Adam
 
+namespace {
+
+/// Per layer of `net`: `grad` equals the central differences (step 1e-6) of
+/// `loss` in each parameter to 1e-6 relative, and is not zero.
+void expectGradientMatchesFiniteDifferences(sl::Mlp& net, const Eigen::VectorXd& grad,
+                                            const std::function<double()>& loss, const std::string& what) {
+  Eigen::VectorXd numeric(net.numParameters());
+  const double h = 1e-6;
+  for (Eigen::Index i = 0; i < net.numParameters(); ++i) {
+    const double p = net.parameters()[i];
+    net.parameters()[i] = p + h;
+    const double up = loss();
+    net.parameters()[i] = p - h;
+    const double down = loss();
+    net.parameters()[i] = p;
+    numeric[i] = (up - down) / (2 * h);
+  }
+  for (int l = 0; l < net.numLayers(); ++l) {
+    const Eigen::Index begin = net.layerOffset(l);
+    const Eigen::Index end = l + 1 < net.numLayers() ? net.layerOffset(l + 1) : net.numParameters();
+    const Eigen::VectorXd a = grad.segment(begin, end - begin), n = numeric.segment(begin, end - begin);
+    const double rel = (a - n).norm() / std::max(1e-300, a.norm() + n.norm());
+    BOOST_TEST_INFO(what << " layer " << l << " |grad| " << a.norm());
+    BOOST_TEST(rel < 1e-6);
+    BOOST_TEST(a.norm() > 0.0);
+  }
+}
+
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(mlp_backprop_equals_finite_differences_in_every_layer) {
   for (sl::Activation act : {sl::Activation::kTanh, sl::Activation::kRelu}) {
     sl::Mlp net(10, {32, 64, 32}, 2, act);
@@ -218,26 +249,7 @@ BOOST_AUTO_TEST_CASE(mlp_backprop_equals_finite_differences_in_every_layer) {
     for (Eigen::Index i = 0; i < y.size(); ++i) y.data()[i] = rng.uniform(-1, 1);
     Eigen::VectorXd grad;
     net.lossAndGradient(x, y, grad);
-    Eigen::VectorXd numeric(net.numParameters());
-    const double h = 1e-6;
-    for (Eigen::Index i = 0; i < net.numParameters(); ++i) {
-      const double p = net.parameters()[i];
-      net.parameters()[i] = p + h;
-      const double up = net.loss(x, y);
-      net.parameters()[i] = p - h;
-      const double down = net.loss(x, y);
-      net.parameters()[i] = p;
-      numeric[i] = (up - down) / (2 * h);
-    }
-    for (int l = 0; l < net.numLayers(); ++l) {
-      const Eigen::Index begin = net.layerOffset(l);
-      const Eigen::Index end = l + 1 < net.numLayers() ? net.layerOffset(l + 1) : net.numParameters();
-      const Eigen::VectorXd a = grad.segment(begin, end - begin), n = numeric.segment(begin, end - begin);
-      const double rel = (a - n).norm() / std::max(1e-300, a.norm() + n.norm());
-      BOOST_TEST_INFO(sl::toString(act) << " layer " << l << " |grad| " << a.norm());
-      BOOST_TEST(rel < 1e-6);
-      BOOST_TEST(a.norm() > 0.0);
-    }
+    expectGradientMatchesFiniteDifferences(net, grad, [&] { return net.loss(x, y); }, std::string(sl::toString(act)));
   }
 }
 
@@ -1544,25 +1556,7 @@ BOOST_AUTO_TEST_CASE(grid_cross_entropy_gradient_equals_finite_differences) {
   const double loss = sl::gridLossAndGradient(net, x, labels, grad);
   BOOST_TEST(loss == sl::gridLoss(net, x, labels));
   BOOST_TEST(loss > 0.0);
-  const double h = 1e-6;
-  Eigen::VectorXd numeric(net.numParameters());
-  for (Eigen::Index i = 0; i < net.numParameters(); ++i) {
-    const double p = net.parameters()[i];
-    net.parameters()[i] = p + h;
-    const double up = sl::gridLoss(net, x, labels);
-    net.parameters()[i] = p - h;
-    const double down = sl::gridLoss(net, x, labels);
-    net.parameters()[i] = p;
-    numeric[i] = (up - down) / (2 * h);
-  }
-  for (int l = 0; l < net.numLayers(); ++l) {
-    const Eigen::Index begin = net.layerOffset(l);
-    const Eigen::Index end = l + 1 < net.numLayers() ? net.layerOffset(l + 1) : net.numParameters();
-    const Eigen::VectorXd a = grad.segment(begin, end - begin), d = numeric.segment(begin, end - begin);
-    BOOST_TEST_INFO("layer " << l);
-    BOOST_TEST((a - d).norm() / (a.norm() + d.norm()) < 1e-6);
-    BOOST_TEST(a.norm() > 0.0);
-  }
+  expectGradientMatchesFiniteDifferences(net, grad, [&] { return sl::gridLoss(net, x, labels); }, "grid");
   // Huge logits do not overflow the softmax.
   net.parameters() *= 200.0;
   BOOST_TEST(std::isfinite(sl::gridLossAndGradient(net, x, labels, grad)));
