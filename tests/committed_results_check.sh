@@ -112,6 +112,14 @@ if [ -f "$outcomes/analysis/paired.md" ]; then
     { bad "$outcomes/analysis/paired.md differs from paired.py --study benchmark_outcomes of the committed runs:"; diff "$outcomes/analysis/paired.md" "$work/paired_outcomes.md" | head -20; }
   family="$family; $outcomes/analysis/paired.md reproduced"
 fi
+# The third follow-up's declared test (its control is in the same study).
+grid=docs/results/benchmark_grid
+if [ -f "$grid/analysis/paired.md" ]; then
+  /usr/bin/python3 docs/results/benchmark_three_blocks/analysis/paired.py --study benchmark_grid "$work/$grid" > "$work/paired_grid.md" 2>&1 &&
+    cmp -s "$grid/analysis/paired.md" "$work/paired_grid.md" ||
+    { bad "$grid/analysis/paired.md differs from paired.py --study benchmark_grid of the committed runs:"; diff "$grid/analysis/paired.md" "$work/paired_grid.md" | head -20; }
+  family="$family; $grid/analysis/paired.md reproduced"
+fi
 # The control at seeds 4001-4005 (benchmark_control_4001.yaml): its declared
 # test pairs its runs with the outcome-marked family study's, both copied above.
 control=docs/results/benchmark_control_4001

@@ -12,6 +12,8 @@ waits for all five.
   target-outcomes, then H2 contents-uniform-outcomes, against improved-best at
   the same seeds in the same study, in a fixed sequence (H2 is tested only if
   H1 holds).
+- benchmark_grid (data/experiments/benchmark_grid.yaml): H1
+  contents-uniform-outcomes-grid5 against contents-uniform-outcomes.
 - benchmark_control_4001 (data/experiments/benchmark_control_4001.yaml): the
   outcome-marked family study's improved-best-outcomes against improved-best
   at the same seeds on the ten tasks besides three_blocks; H1 (skills_outcomes
@@ -19,6 +21,7 @@ waits for all five.
 
 Usage: paired.py [FOLLOWUP_DIR [BENCHMARK_DIR]] > FOLLOWUP_DIR/analysis/paired.md
        paired.py --study benchmark_outcomes [STUDY_DIR] > STUDY_DIR/analysis/paired.md
+       paired.py --study benchmark_grid [STUDY_DIR] > STUDY_DIR/analysis/paired.md
        paired.py --study benchmark_control_4001 [STUDY_DIR [FAMILY_DIR [OUTCOMES_DIR]]] > STUDY_DIR/analysis/paired.md
 """
 import csv
@@ -102,36 +105,48 @@ def first_followup(follow, bench):
     print(f"{text}: the declared test at alpha 0.05 **{verdict}**.")
 
 
-def outcomes_followup(study):
-    seeds = [4001, 4002, 4003, 4004, 4005]
-    control = successes(study, "improved-best", seeds)
-    tested = [("H1", "target-outcomes"), ("H2", "contents-uniform-outcomes")]
+def sequence_followup(study, key, title, seeds, tested, control_name):
+    """A follow-up's declared tests of `tested` ((label, variant) in their fixed
+    sequence) against `control_name`, all in `study` at `seeds`."""
+    control = successes(study, control_name, seeds)
     values = {name: successes(study, name, seeds) for _, name in tested}
-    print("# three_blocks: high_level.state skills_outcomes against improved-best\n")
+    print(f"# three_blocks: {title}\n")
     print("Final-stage success on the benchmark's 100 scenes after 16 000 env steps, per seed (training seeds "
-          "4001-4005); `docs/results/benchmark_three_blocks/analysis/paired.py --study benchmark_outcomes` "
-          "(declared in data/experiments/benchmark_outcomes.yaml).\n")
-    print("| seed | target-outcomes | contents-uniform-outcomes | improved-best |")
-    print("|---|---|---|---|")
+          f"{seeds[0]}-{seeds[-1]}); `docs/results/benchmark_three_blocks/analysis/paired.py --study {key}` "
+          f"(declared in data/experiments/{key}.yaml).\n")
+    names = [name for _, name in tested] + [control_name]
+    print("| seed | " + " | ".join(names) + " |")
+    print("|---" * len(names) + "|---|")
     for s in seeds:
-        print(f"| {s} | {fmt(values['target-outcomes'][s])} | {fmt(values['contents-uniform-outcomes'][s])} | "
-              f"{fmt(control[s])} |")
-    print_means([(name, values[name]) for _, name in tested] + [("improved-best", control)])
+        print(f"| {s} | " + " | ".join(fmt(values[n][s] if n in values else control[s]) for n in names) + " |")
+    print_means([(name, values[name]) for _, name in tested] + [(control_name, control)])
     print("Tests in the declared fixed sequence at alpha 0.05 (a hypothesis is tested only if every earlier one held):\n")
     still = True
     for label, name in tested:
         pairs = [values[name][s] - control[s] for s in seeds if values[name][s] is not None and control[s] is not None]
         if len(pairs) < len(seeds):
-            print(f"- {label}, {name} above improved-best: waits for all {len(seeds)} pairs ({len(pairs)} finished).")
+            print(f"- {label}, {name} above {control_name}: waits for all {len(seeds)} pairs ({len(pairs)} finished).")
             still = False
             continue
         text, p = sign_flip(pairs)
         if not still:
-            print(f"- {label}, {name} above improved-best: not tested (an earlier hypothesis did not hold). {text}.")
+            print(f"- {label}, {name} above {control_name}: not tested (an earlier hypothesis did not hold). {text}.")
             continue
         holds = p <= ALPHA
-        print(f"- {label}, {name} above improved-best: {text}: **{'holds' if holds else 'does not hold'}**.")
+        print(f"- {label}, {name} above {control_name}: {text}: **{'holds' if holds else 'does not hold'}**.")
         still = still and holds
+
+
+def outcomes_followup(study):
+    sequence_followup(study, "benchmark_outcomes", "high_level.state skills_outcomes against improved-best",
+                      [4001, 4002, 4003, 4004, 4005],
+                      [("H1", "target-outcomes"), ("H2", "contents-uniform-outcomes")], "improved-best")
+
+
+def grid_followup(study):
+    sequence_followup(study, "benchmark_grid", "a 5 x 5 grid head for Put against contents-uniform-outcomes",
+                      [4006, 4007, 4008, 4009, 4010], [("H1", "contents-uniform-outcomes-grid5")],
+                      "contents-uniform-outcomes")
 
 
 CONTROL_TASKS = ["block_in_open_drawer", "block_out_of_drawer", "close_drawer", "drawer_block", "drawer_to_drawer",
@@ -189,12 +204,14 @@ def main():
         results = os.path.join(here, "..")
         if len(args) >= 2 and args[1] == "benchmark_outcomes":
             outcomes_followup(args[2] if len(args) > 2 else os.path.join(results, "benchmark_outcomes"))
+        elif len(args) >= 2 and args[1] == "benchmark_grid":
+            grid_followup(args[2] if len(args) > 2 else os.path.join(results, "benchmark_grid"))
         elif len(args) >= 2 and args[1] == "benchmark_control_4001":
             dirs = args[2:] + [os.path.join(results, d) for d in
                                ("benchmark_control_4001", "benchmark_outcomes_family", "benchmark_outcomes")][len(args) - 2:]
             control_followup(*dirs[:3])
         else:
-            sys.exit("paired.py: --study expects benchmark_outcomes or benchmark_control_4001")
+            sys.exit("paired.py: --study expects benchmark_outcomes, benchmark_grid or benchmark_control_4001")
         return
     follow = args[0] if args else here
     bench = args[1] if len(args) > 1 else os.path.join(follow, "..", "benchmark")
