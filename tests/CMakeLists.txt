@@ -25,6 +25,8 @@ target_link_libraries(reachability_test PRIVATE skillseq::planning)
 # skills: task files, skill instances and the symbolic planner
 skillseq_add_test(task_definition_test)
 target_link_libraries(task_definition_test PRIVATE skillseq::skills)
+skillseq_add_test(rigid_carry_test)
+target_link_libraries(rigid_carry_test PRIVATE skillseq::skills)
 add_dependencies(determinism_test skillseq)
 
 # bench: episode recording and the replay viewer

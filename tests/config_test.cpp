@@ -92,6 +92,10 @@ BOOST_AUTO_TEST_CASE(out_of_range_values_are_rejected) {
               {"physics.contact_dynamic_links", "[1, 7]", "got 8"});
   expectError(sceneWith("  stepper: dantzig", "  stepper: euler"),
               {"physics.stepper", "expected one of dantzig, quickstep", "'euler'"});
+  expectError(sceneWith("  carry: rigid", "  carry: glued"),
+              {"physics.carry", "expected one of dynamic, rigid", "'glued'"});
+  expectError(sceneWith("  carry_settle_steps: 20", "  carry_settle_steps: 0"),
+              {"physics.carry_settle_steps", "[1, 10000]", "got 0"});
   expectError(sceneWith("  block_x: [0.47, 0.65]", "  block_x: [0.65, 0.47]"),
               {"randomization.block_x", "low <= high"});
   expectError(sceneWith("  home: [0.177, -1.441, 0.024, 1.849, -0.003, 1.162, 0.203]", "  home: [0.1, 0.2]"),

@@ -15,6 +15,7 @@ add_library(skillseq_world
   detail/contacts.cpp
   detail/grasp_assist.cpp
   detail/motion_bound.cpp
+  detail/rigid_carry.cpp
   detail/ode_util.cpp
   detail/robot_bodies.cpp
   detail/scene_fixtures.cpp

@@ -84,6 +84,9 @@ SceneConfig SceneConfig::read(ConfigMap& top) {
   physics.read("contact_dynamic_links", c.physics.contact_dynamic_links, 1, 7);
   physics.read("auto_disable", c.physics.auto_disable);
   physics.readChoice("free_motion", c.physics.free_motion, {"skip", "step", "dynamic"});
+  physics.readChoice("carry", c.physics.carry, {"dynamic", "rigid"});
+  physics.read("carry_settle_steps", c.physics.carry_settle_steps, 1, 10000);
+  readPositive(physics, "carry_still_speed", c.physics.carry_still_speed, 1.0);
 
   ConfigMap control = top.section("control");
   readPositive(control, "arm_gain", c.control.arm_gain, 1000.0);

@@ -116,6 +116,15 @@ struct PhysicsConfig {
   /// "skip" equals bit for bit). "dynamic": the fingers stay dynamic and ODE
   /// steps every step, the physics before 2026-12-21.
   std::string free_motion{"skip"};
+  /// A block both fingers hold in the air, touching nothing else, with the
+  /// rest of the scene asleep (physics.arm hybrid). "rigid": once it has been
+  /// still in the hand for carry_settle_steps steps it rides the hand
+  /// kinematically, ODE not stepped, until a contact pass finds anything
+  /// else touching the block or the robot, the gripper opens or a guarded
+  /// move starts. "dynamic": ODE steps the fingers' friction grip throughout.
+  std::string carry{"rigid"};
+  int carry_settle_steps{20};       ///< Steps the block must be still in the hand, in [1, 10000].
+  double carry_still_speed{0.002};  ///< Still: block speed relative to the hand below this, also at its corners [m/s].
 };
 
 /// Joint servos: velocity motors toward targets, force-limited by the URDF.

@@ -166,6 +166,13 @@ void World::Impl::stepOnce() {
   }
   placeBodies();
   collisionPass();
+  if (carried >= 0) {
+    if (carryHolds()) {
+      carryStep();
+      return;
+    }
+    endCarry();
+  }
   if (freeEligible()) {
     dJointGroupEmpty(contact_group);  // ODE does not step: the scene-scene contacts go unused
     // After a free step the bodies sit exactly on FK of the kinematic state,
@@ -199,6 +206,7 @@ void World::Impl::stepOnce() {
   dt_units += static_cast<std::uint64_t>(step_multiple);
   ++step_count;
   updateGraspJoint();
+  if (carry_rigid) updateCarry();
   if (odeMessages() != before && messages >= config.physics.max_solver_messages) {
     diverged = true;
     divergence = lastOdeMessage() + " at step " + std::to_string(step_count);
@@ -234,6 +242,11 @@ void World::Impl::build(const SceneLayout& new_layout, std::uint64_t new_seed, c
   guard_valid = false;
   free_steps = 0;
   unchecked_steps = 0;
+  carry_rigid = config.physics.carry == "rigid";
+  carried = -1;
+  carry_block = -1;
+  carry_still_steps = 0;
+  carry_steps = 0;
   touching_depth.clear();
   touching.clear();
   log.clear();
@@ -263,6 +276,8 @@ void World::Impl::build(const SceneLayout& new_layout, std::uint64_t new_seed, c
   buildRobot(q0, open);
   buildEnvironment();
   indexRobotBodies();
+  hand_link = robot->link(ids.finger_left).parent;
+  hand_body = link_body[static_cast<std::size_t>(hand_link)];
   readJoints();
   q_ref = q0;
   qd_ref.setZero();
@@ -305,6 +320,8 @@ WorldState World::Impl::snapshot() const {
   s.kinematic_links = static_cast<int>(kinematic_links);
   s.free_steps = free_steps;
   s.unchecked_steps = unchecked_steps;
+  s.carry_steps = carry_steps;
+  s.carried_block = carried;
   return s;
 }
 

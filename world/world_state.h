@@ -83,6 +83,10 @@ struct WorldState {
   std::uint64_t free_steps{0};
   /// Of those, steps advanced without a contact pass (physics.free_motion skip).
   std::uint64_t unchecked_steps{0};
+  /// Steps on which a held block rode the hand (physics.carry rigid), ODE not stepped.
+  std::uint64_t carry_steps{0};
+  /// The block riding the hand now (SceneObjects::blocks index), or -1.
+  int carried_block{-1};
 };
 
 /// Gripper opening: distance the fingers' pads are apart beyond the closed gap [m].

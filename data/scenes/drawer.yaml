@@ -65,6 +65,9 @@ physics:
   contact_dynamic_links: 3  # hybrid, contact steps outside guarded moves: dynamic arm links from the hand (3: the wrist; 7: all)
   auto_disable: true     # block and drawer sleep at rest
   free_motion: skip      # contact-free steps: kinematic arm and fingers, ODE not stepped, collision checks skipped while provably clear | step | dynamic
+  carry: rigid           # a block held in the air, still in the hand: rides it kinematically until anything else touches | dynamic (ODE steps the friction grip)
+  carry_settle_steps: 20 # steps the held block must be still in the hand first
+  carry_still_speed: 0.002  # still: relative speed below this [m/s], also at the block's corners
 
 control:
   arm_gain: 20.0

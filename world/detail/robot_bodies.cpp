@@ -260,6 +260,17 @@ void World::Impl::placeBodies() const {
     dBodySetLinearVel(body.id, v.x(), v.y(), v.z());
     dBodySetAngularVel(body.id, w.x(), w.y(), w.z());
   }
+  if (carried >= 0) {  // physics.carry rigid: the block rides the hand
+    const dBodyID b = block_bodies[static_cast<std::size_t>(carried)];
+    const Eigen::Isometry3d X = X_now[static_cast<std::size_t>(hand_link)] * X_HB;
+    const Eigen::Isometry3d X_old = X_prev[static_cast<std::size_t>(hand_link)] * X_HB;
+    setPose(b, X);
+    const Eigen::Vector3d v = (X.translation() - X_old.translation()) / h;
+    const Eigen::AngleAxisd turn(X.linear() * X_old.linear().transpose());
+    const Eigen::Vector3d w = turn.axis() * (turn.angle() / h);
+    dBodySetLinearVel(b, v.x(), v.y(), v.z());
+    dBodySetAngularVel(b, w.x(), w.y(), w.z());
+  }
 }
 
 Eigen::Isometry3d World::Impl::linkPose(int link) const {

@@ -1,8 +1,8 @@
 // World's private state and the declarations of its parts, one file each:
 // world.cpp (building, stepping, state), robot_bodies.cpp (the arm and the
 // fingers in ODE), scene_fixtures.cpp (table, cabinets, drawers, blocks),
-// contacts.cpp (the contact pass and the free-motion guard) and
-// grasp_assist.cpp (grasp.mode attach).
+// contacts.cpp (the contact pass and the free-motion guard),
+// grasp_assist.cpp (grasp.mode attach) and rigid_carry.cpp (physics.carry).
 #pragma once
 
 #include <array>
@@ -154,6 +154,22 @@ struct World::Impl {
 
   // grasp_assist.cpp: grasp.mode attach.
   void updateGraspJoint();
+
+  // rigid_carry.cpp: physics.carry rigid. While `carried` >= 0 that block is
+  // kinematic, fixed in the hand at X_HB, and placeBodies places it.
+  bool carry_rigid{false};                     // physics.carry, parsed once
+  int hand_link{-1}, hand_body{-1};            // the fingers' parent link and its body
+  int carried{-1};                             // block riding the hand, or -1
+  int carry_block{-1}, carry_still_steps{0};   // the held block being counted, steps still
+  Eigen::Isometry3d X_HB{Eigen::Isometry3d::Identity()};
+  std::array<double, 2> carry_fingers{};
+  std::uint64_t carry_steps{0};
+  int heldInAir() const;
+  bool carryAllowed() const;
+  void updateCarry();
+  bool carryHolds() const;
+  void carryStep();
+  void endCarry();
 };
 
 }  // namespace skillseq::world
