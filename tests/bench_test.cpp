@@ -339,7 +339,8 @@ BOOST_AUTO_TEST_CASE(perf_reports_the_physics_modes_and_the_training_split) {
   for (auto it = std::sregex_iterator(json.begin(), json.end(), row); it != std::sregex_iterator(); ++it)
     rows[(*it)[1]] = {std::stod((*it)[2]), (*it)[4]};
   for (const char* mode : {"dynamic_hash", "dynamic_simple", "hybrid_simple", "hybrid_simple_autodisable",
-                           "hybrid_wrist_simple_autodisable", "free_step", "free_skip", "free_skip_strokes"}) {
+                           "hybrid_wrist_simple_autodisable", "free_step", "free_skip", "free_skip_strokes",
+                           "rigid_carry"}) {
     BOOST_TEST_CONTEXT(mode) {
       const auto r = rows.find(std::string("physics_") + mode);
       BOOST_TEST_REQUIRE((r != rows.end()));
@@ -358,6 +359,9 @@ BOOST_AUTO_TEST_CASE(perf_reports_the_physics_modes_and_the_training_split) {
   BOOST_TEST(share("free_step", "free") > 50);
   BOOST_TEST(share("free_step", "without a contact pass") == 0);
   BOOST_TEST(share("free_skip", "without a contact pass") > 30);
+  // Only the rigid carry rides the block in the hand: the carry from the lift to over the drawer.
+  BOOST_TEST(share("free_skip_strokes", "carried") == 0);
+  BOOST_TEST(share("rigid_carry", "carried") > 5);
   BOOST_TEST_REQUIRE(rows.count("train_env_step") == 1u);
   double total = 0.0;
   int parts = 0;

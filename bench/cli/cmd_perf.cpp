@@ -244,17 +244,20 @@ void runPerf(const PerfCli& c) {
       int contact_links;        // physics.contact_dynamic_links
       const char* free_motion;  // physics.free_motion
       int pull_multiple, push_multiple;  // pull/push.stroke_step_multiple
+      const char* carry;        // physics.carry
     };
     const Mode modes[] = {
-        {"dynamic_hash", "dynamic", "hash", false, 7, "dynamic", 1, 1},  // e25591f
-        {"dynamic_simple", "dynamic", "simple", false, 7, "dynamic", 1, 1},
-        {"hybrid_simple", "hybrid", "simple", false, 7, "dynamic", 1, 1},
-        {"hybrid_simple_autodisable", "hybrid", "simple", true, 7, "dynamic", 1, 1},
-        {"hybrid_wrist_simple_autodisable", "hybrid", "simple", true, 3, "dynamic", 1, 1},  // 735144c .. 5d49059
-        {"free_step", "hybrid", "simple", true, 3, "step", 1, 1},
-        {"free_skip", "hybrid", "simple", true, 3, "skip", 1, 1},
+        {"dynamic_hash", "dynamic", "hash", false, 7, "dynamic", 1, 1, "dynamic"},  // e25591f
+        {"dynamic_simple", "dynamic", "simple", false, 7, "dynamic", 1, 1, "dynamic"},
+        {"hybrid_simple", "hybrid", "simple", false, 7, "dynamic", 1, 1, "dynamic"},
+        {"hybrid_simple_autodisable", "hybrid", "simple", true, 7, "dynamic", 1, 1, "dynamic"},
+        {"hybrid_wrist_simple_autodisable", "hybrid", "simple", true, 3, "dynamic", 1, 1, "dynamic"},  // 735144c .. 5d49059
+        {"free_step", "hybrid", "simple", true, 3, "step", 1, 1, "dynamic"},
+        {"free_skip", "hybrid", "simple", true, 3, "skip", 1, 1, "dynamic"},
         {"free_skip_strokes", "hybrid", "simple", true, 3, "skip", config.pull.stroke_step_multiple,
-         config.push.stroke_step_multiple},  // the default
+         config.push.stroke_step_multiple, "dynamic"},  // 7645b59 .. 06e7d5e
+        {"rigid_carry", "hybrid", "simple", true, 3, "skip", config.pull.stroke_step_multiple,
+         config.push.stroke_step_multiple, "rigid"},  // the default
     };
     for (const Mode& m : modes) {
       guarded(std::string("physics_") + m.name, [&] {
@@ -264,11 +267,12 @@ void runPerf(const PerfCli& c) {
         mc.scene.physics.auto_disable = m.auto_disable;
         mc.scene.physics.contact_dynamic_links = m.contact_links;
         mc.scene.physics.free_motion = m.free_motion;
+        mc.scene.physics.carry = m.carry;
         mc.pull.stroke_step_multiple = m.pull_multiple;
         mc.push.stroke_step_multiple = m.push_multiple;
         skills::TaskEnv menv(mc);
         std::vector<double> per_episode, per_step;
-        std::uint64_t kinematic = 0, free = 0, unchecked = 0, steps = 0;
+        std::uint64_t kinematic = 0, free = 0, unchecked = 0, carried = 0, steps = 0;
         int done4 = 0;
         for (int r = 0; r < R; ++r) {
           menv.reset(500 + static_cast<std::uint64_t>(r));
@@ -286,20 +290,22 @@ void runPerf(const PerfCli& c) {
           kinematic += ws.kinematic_steps;
           free += ws.free_steps;
           unchecked += ws.unchecked_steps;
+          carried += ws.carry_steps;
           steps += ws.step;
           done4 += menv.stage() >= 4 ? 1 : 0;
         }
         const auto pct = [&](std::uint64_t k) {
           return steps > 0 ? 100.0 * static_cast<double>(k) / static_cast<double>(steps) : 0.0;
         };
-        char note[400];
+        char note[480];
         std::snprintf(note, sizeof note,
                       "ms of physics per oracle episode; physics.arm %s, contact_dynamic_links %d, broad_phase %s, "
-                      "auto_disable %s, free_motion %s, stroke multiples %d/%d: %.0f steps per episode at %.1f us, "
-                      "%.0f%% kinematic, %.0f%% free, %.0f%% without a contact pass; stage 4 in %d/%d",
+                      "auto_disable %s, free_motion %s, stroke multiples %d/%d, carry %s: %.0f steps per episode at "
+                      "%.1f us, %.0f%% kinematic, %.0f%% free, %.0f%% without a contact pass, %.0f%% carried; "
+                      "stage 4 in %d/%d",
                       m.arm, m.contact_links, m.broad_phase, m.auto_disable ? "on" : "off", m.free_motion,
-                      m.pull_multiple, m.push_multiple, static_cast<double>(steps) / R, 1e3 * medianOf(per_step),
-                      pct(kinematic), pct(free), pct(unchecked), done4, R);
+                      m.pull_multiple, m.push_multiple, m.carry, static_cast<double>(steps) / R,
+                      1e3 * medianOf(per_step), pct(kinematic), pct(free), pct(unchecked), pct(carried), done4, R);
         rows.push_back({std::string("physics_") + m.name, medianOf(per_episode), R, note});
       });
     }
