@@ -108,3 +108,22 @@ BOOST_AUTO_TEST_CASE(rigid_and_dynamic_carry_put_the_block_in_the_same_place) {
 BOOST_AUTO_TEST_CASE(the_same_rigid_run_twice_gives_the_same_hash) {
   BOOST_TEST(pullGraspPut("rigid", 2).result_hash == pullGraspPut("rigid", 2).result_hash);
 }
+
+BOOST_AUTO_TEST_CASE(a_force_on_the_riding_block_hands_it_back_to_ode) {
+  skillseq::planning::silenceOmplLogs();
+  sk::TaskEnv env(withCarry("rigid"));
+  env.reset(2);
+  for (SkillId skill : {SkillId::kPull, SkillId::kGrasp}) {
+    const sk::Action a = sk::oracleParameters(env, env.config().task.uniqueInstanceOf(skill));
+    env.step(a.skill, a.x, a.y);
+  }
+  sw::World& w = env.world();
+  BOOST_TEST_REQUIRE(w.state().carried_block == 0);
+  const Eigen::Vector3d v0 = w.state().blocks[0].velocity;
+  w.applyForce(w.partIds().blocks[0], Eigen::Vector3d(0.0, 0.0, 30.0));  // upward, more than its weight
+  BOOST_TEST(w.state().carried_block == -1);
+  w.step();
+  const sw::WorldState s = w.state();
+  BOOST_TEST(s.carried_block == -1);
+  BOOST_TEST(s.blocks[0].velocity.z() > v0.z());  // the force acted
+}

@@ -394,6 +394,8 @@ void World::applyForce(int part, const Eigen::Vector3d& force) {
   }
   if (!body) throw Error("applyForce: only blocks and drawers take external forces");
   impl_->guard_valid = false;  // the scene no longer sleeps
+  if (impl_->carried >= 0 && body == impl_->block_bodies[static_cast<std::size_t>(impl_->carried)])
+    impl_->endCarry();  // a kinematic body would ignore the force
   dBodyEnable(body);  // a sleeping body ignores forces
   dBodyAddForce(body, force.x(), force.y(), force.z());
 }
