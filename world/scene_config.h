@@ -124,7 +124,7 @@ struct PhysicsConfig {
   /// move starts. "dynamic": ODE steps the fingers' friction grip throughout.
   std::string carry{"rigid"};
   int carry_settle_steps{20};       ///< Steps the block must be still in the hand, in [1, 10000].
-  double carry_still_speed{0.002};  ///< Still: block speed relative to the hand below this, also at its corners [m/s].
+  double carry_still_speed{0.002};  ///< Still: block speed relative to the hand below this, at its centre and (from its spin) at its faces [m/s].
 };
 
 /// Joint servos: velocity motors toward targets, force-limited by the URDF.

@@ -67,7 +67,7 @@ physics:
   free_motion: skip      # contact-free steps: kinematic arm and fingers, ODE not stepped, collision checks skipped while provably clear | step | dynamic
   carry: rigid           # a block held in the air, still in the hand: rides it kinematically until anything else touches | dynamic (ODE steps the friction grip)
   carry_settle_steps: 20 # steps the held block must be still in the hand first
-  carry_still_speed: 0.002  # still: relative speed below this [m/s], also at the block's corners
+  carry_still_speed: 0.002  # still: speed relative to the hand below this [m/s], at the block's centre and its faces
 
 control:
   arm_gain: 20.0
