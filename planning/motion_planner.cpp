@@ -1,11 +1,13 @@
 #include "planning/motion_planner.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <utility>
 
@@ -16,6 +18,7 @@
 #include <ompl/base/samplers/InformedStateSampler.h>
 #include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Exception.h>
@@ -194,6 +197,38 @@ class StderrHandler : public ompl::msg::OutputHandler {
   }
 };
 
+/// OMPL's discrete motion check that remembers every motion it found valid.
+/// The final whole-path check, in replay mode, skips a segment already found
+/// valid with the same end states in the same direction: the same check
+/// points, so the same verdict; only the counted checks fall.
+class RememberingMotionValidator : public ob::DiscreteMotionValidator {
+ public:
+  using ob::DiscreteMotionValidator::DiscreteMotionValidator;
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const Key k = key(s1, s2);
+    if (replay_ && valid_.count(k) > 0) return true;
+    const bool ok = ob::DiscreteMotionValidator::checkMotion(s1, s2);
+    if (ok) valid_.insert(k);
+    return ok;
+  }
+  void setReplay(bool replay) { replay_ = replay; }
+
+ private:
+  using Key = std::array<double, 14>;
+  static Key key(const ob::State* s1, const ob::State* s2) {
+    const double* a = s1->as<ob::RealVectorStateSpace::StateType>()->values;
+    const double* b = s2->as<ob::RealVectorStateSpace::StateType>()->values;
+    Key k;
+    for (int i = 0; i < 7; ++i) {
+      k[static_cast<std::size_t>(i)] = a[i];
+      k[static_cast<std::size_t>(7 + i)] = b[i];
+    }
+    return k;
+  }
+  mutable std::set<Key> valid_;
+  bool replay_{false};
+};
+
 }  // namespace
 
 void detail::ensureOmplQuiet() {
@@ -292,6 +327,7 @@ og::SimpleSetupPtr makeSetup(const MotionPlanner& planner, const Vector7d& start
   auto ss = std::make_shared<og::SimpleSetup>(space);
   const ob::SpaceInformationPtr& si = ss->getSpaceInformation();
   ss->setStateValidityChecker(std::make_shared<JointValidityChecker>(si, planner.validity()));
+  si->setMotionValidator(std::make_shared<RememberingMotionValidator>(si));
   si->setStateValidityCheckingResolution(config.check_resolution);
 
   ob::ScopedState<> s(space), g(space);
@@ -356,6 +392,7 @@ PlanResult MotionPlanner::plan(const Vector7d& start, const Vector7d& goal, std:
     og::SimpleSetupPtr ss = makeSetup(*this, start, goal, seed);
     const ob::SpaceInformationPtr& si = ss->getSpaceInformation();
     const auto checker = std::static_pointer_cast<const JointValidityChecker>(si->getStateValidityChecker());
+    const auto motions = std::static_pointer_cast<RememberingMotionValidator>(si->getMotionValidator());
     const auto finish = [&](Status status) {
       result.status = status;
       result.checks += checker->checks();
@@ -400,6 +437,7 @@ PlanResult MotionPlanner::plan(const Vector7d& start, const Vector7d& goal, std:
       // touch on an invalid region"). Keep the result only if it passes whole;
       // else shorten the raw path by vertex-to-vertex shortcuts only, each
       // checked as a whole segment.
+      motions->setReplay(true);  // what planning and shortcutting found valid stays valid
       checked = simplified.check();
       if (checked) {
         path = simplified;
@@ -409,6 +447,7 @@ PlanResult MotionPlanner::plan(const Vector7d& start, const Vector7d& goal, std:
         simplifier->collapseCloseVertices(path);
       }
     } else {
+      motions->setReplay(true);
       checked = path.check();
     }
     result.simplify_checks = checker->checks() - before;

@@ -354,6 +354,26 @@ BOOST_AUTO_TEST_CASE(different_seed_gives_different_path) {
   }
 }
 
+// The final whole-path check skips the motions planning already found valid:
+// without shortcutting, the raw path is made of them only, so it costs one
+// check (OMPL's PathGeometric::check tests the first state itself; before, a
+// check per interpolated point); with shortcutting, only the spliced segments
+// are checked again.
+BOOST_AUTO_TEST_CASE(the_final_path_check_reuses_the_motions_found_valid) {
+  for (const char* name : {"RRTConnect", "RRT"}) {
+    BOOST_TEST_CONTEXT(name) {
+      sp::PlannerConfig c = configFor(name);
+      c.simplify = false;
+      const sp::PlanResult raw = makePlanner(c).plan(kStart, kGoal, kHashSeed);
+      BOOST_TEST_REQUIRE(raw.solved());
+      BOOST_TEST_REQUIRE(!raw.direct);
+      BOOST_TEST(raw.path.size() >= 3u);
+      BOOST_TEST(raw.simplify_checks == 1u);
+      BOOST_TEST(pathValidFine(raw.path));
+    }
+  }
+}
+
 // simplify_max_checks bounds shortcutting; 0 is OMPL's simplifyMax. The raw
 // plan is the same either way (same seed), only the simplification differs.
 BOOST_AUTO_TEST_CASE(simplify_max_checks_bounds_the_shortcutting) {
