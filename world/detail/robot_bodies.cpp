@@ -231,6 +231,19 @@ std::array<double, 2> World::Impl::fingerStep() const {
   return {std::clamp(ql + h * vl, 0.0, finger_travel), std::clamp(qr + h * vr, 0.0, finger_travel)};
 }
 
+namespace {
+// A kinematic body at X that came from X_old in one step of length h: its
+// pose, and the velocities contacts read.
+void placeMoving(dBodyID body, const Eigen::Isometry3d& X, const Eigen::Isometry3d& X_old, double h) {
+  setPose(body, X);
+  const Eigen::Vector3d v = (X.translation() - X_old.translation()) / h;
+  const Eigen::AngleAxisd turn(X.linear() * X_old.linear().transpose());
+  const Eigen::Vector3d w = turn.axis() * (turn.angle() / h);
+  dBodySetLinearVel(body, v.x(), v.y(), v.z());
+  dBodySetAngularVel(body, w.x(), w.y(), w.z());
+}
+}  // namespace
+
 // Puts the robot's bodies on FK of the kinematic state, kinematic, with the
 // velocities of the last free step. A pure function of (q_prev, q_now,
 // finger_prev, finger_now): placing once or after every step is the same.
@@ -253,24 +266,11 @@ void World::Impl::placeBodies() const {
         dBodySetFiniteRotationAxis(body.id, 0, 0, 0);
       }
     }
-    setPose(body.id, X);
-    const Eigen::Vector3d v = (X.translation() - X_old.translation()) / h;
-    const Eigen::AngleAxisd turn(X.linear() * X_old.linear().transpose());
-    const Eigen::Vector3d w = turn.axis() * (turn.angle() / h);
-    dBodySetLinearVel(body.id, v.x(), v.y(), v.z());
-    dBodySetAngularVel(body.id, w.x(), w.y(), w.z());
+    placeMoving(body.id, X, X_old, h);
   }
-  if (carried >= 0) {  // physics.carry rigid: the block rides the hand
-    const dBodyID b = block_bodies[static_cast<std::size_t>(carried)];
-    const Eigen::Isometry3d X = X_now[static_cast<std::size_t>(hand_link)] * X_HB;
-    const Eigen::Isometry3d X_old = X_prev[static_cast<std::size_t>(hand_link)] * X_HB;
-    setPose(b, X);
-    const Eigen::Vector3d v = (X.translation() - X_old.translation()) / h;
-    const Eigen::AngleAxisd turn(X.linear() * X_old.linear().transpose());
-    const Eigen::Vector3d w = turn.axis() * (turn.angle() / h);
-    dBodySetLinearVel(b, v.x(), v.y(), v.z());
-    dBodySetAngularVel(b, w.x(), w.y(), w.z());
-  }
+  if (carried >= 0)  // physics.carry rigid: the block rides the hand
+    placeMoving(block_bodies[static_cast<std::size_t>(carried)], X_now[static_cast<std::size_t>(hand_link)] * X_HB,
+                X_prev[static_cast<std::size_t>(hand_link)] * X_HB, h);
 }
 
 Eigen::Isometry3d World::Impl::linkPose(int link) const {
